@@ -1,0 +1,64 @@
+//! `limitsurf info MESH [--json]`.
+
+use anyhow::Result;
+use clap::Args;
+use limitsurf::mesh::{MeshInfo, Topology};
+use std::path::PathBuf;
+
+/// Arguments of `info`.
+#[derive(Debug, Args)]
+pub struct InfoArgs {
+    /// Mesh file (.obj, .ply, .off).
+    pub mesh: PathBuf,
+    /// Print one JSON object instead of text.
+    #[arg(long)]
+    pub json: bool,
+}
+
+/// Run `info`.
+pub fn run(args: &InfoArgs) -> Result<()> {
+    let mesh = limitsurf::io::read_mesh(&args.mesh)?;
+    let name = args.mesh.display().to_string();
+    let topology = Topology::new(&mesh).map_err(|e| e.in_file(&name))?;
+    let info = MeshInfo::of(&topology);
+    if args.json {
+        println!("{}", serde_json::to_string(&info)?);
+    } else {
+        print!("{}", text(&name, &info));
+    }
+    Ok(())
+}
+
+fn text(name: &str, i: &MeshInfo) -> String {
+    let hist = |m: &std::collections::BTreeMap<String, usize>| {
+        let mut entries: Vec<(usize, usize)> = m
+            .iter()
+            .filter_map(|(k, v)| k.parse().ok().map(|k| (k, *v)))
+            .collect();
+        entries.sort_unstable();
+        entries
+            .iter()
+            .map(|(k, v)| format!("{k}: {v}"))
+            .collect::<Vec<_>>()
+            .join(", ")
+    };
+    let genus = i.genus.map(|g| format!(", genus {g}")).unwrap_or_default();
+    format!(
+        "{name}\n  vertices {}  faces {}  edges {}\n  face sizes   {}\n  valences     {}\n  \
+         boundary     {} edges, {} vertices ({} with other than 2 faces)\n  \
+         extraordinary {} interior vertices (valence != 4)\n  \
+         {}, manifold, {} component(s), Euler characteristic {}{genus}\n",
+        i.vertices,
+        i.faces,
+        i.edges,
+        hist(&i.face_sizes),
+        hist(&i.valences),
+        i.boundary_edges,
+        i.boundary_vertices,
+        i.irregular_boundary_vertices,
+        i.extraordinary_vertices,
+        if i.closed { "closed" } else { "open" },
+        i.components,
+        i.euler_characteristic,
+    )
+}

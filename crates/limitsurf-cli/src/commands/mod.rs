@@ -1,0 +1,5 @@
+//! One module per sub-command.
+
+pub mod info;
+pub mod refine;
+pub mod shape;

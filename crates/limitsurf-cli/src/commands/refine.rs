@@ -1,0 +1,60 @@
+//! `limitsurf refine MESH --levels N [--scheme S] [--boundary B] [--limit] -o OUT`.
+
+use crate::scheme_arg::{parse_boundary, parse_scheme};
+use anyhow::{Context, Result};
+use clap::Args;
+use limitsurf::mesh::Topology;
+use limitsurf::refine::{LimitPlan, RefineOptions, RefinementPlan};
+use std::path::PathBuf;
+
+/// Arguments of `refine`.
+#[derive(Debug, Args)]
+pub struct RefineArgs {
+    /// Mesh file (.obj, .ply, .off).
+    pub mesh: PathBuf,
+    /// Number of uniform refinement steps.
+    #[arg(long, short = 'n')]
+    pub levels: usize,
+    /// Subdivision scheme: catmull-clark (cc).
+    #[arg(long, default_value = "catmull-clark")]
+    pub scheme: String,
+    /// Boundary rule: edge-only or edge-and-corner.
+    #[arg(long, default_value = "edge-only")]
+    pub boundary: String,
+    /// Push the output vertices to their limit positions and write limit normals.
+    #[arg(long)]
+    pub limit: bool,
+    /// Output mesh file (.obj, .ply, .off).
+    #[arg(long, short = 'o')]
+    pub output: PathBuf,
+}
+
+/// Run `refine`.
+pub fn run(args: &RefineArgs) -> Result<()> {
+    let scheme = parse_scheme(&args.scheme)?;
+    let options = RefineOptions::default().with_boundary(parse_boundary(&args.boundary)?);
+    limitsurf::io::MeshFormat::from_path(&args.output)?;
+    let mesh = limitsurf::io::read_mesh(&args.mesh)?;
+    let name = args.mesh.display().to_string();
+    let topology = Topology::new(&mesh).map_err(|e| e.in_file(&name))?;
+    let plan = RefinementPlan::new(&topology, scheme.as_ref(), args.levels, &options)?;
+    let mut out = plan.refine(&mesh.positions)?;
+    if args.limit {
+        let last = plan.topology(plan.levels());
+        let frame = LimitPlan::new(last, scheme.as_ref(), &options)?.apply(&out.positions)?;
+        out.positions = frame.positions;
+        out.normals = Some(frame.normals);
+    }
+    limitsurf::io::write_mesh(&args.output, &out)
+        .with_context(|| format!("writing {}", args.output.display()))?;
+    eprintln!(
+        "limitsurf: wrote {} ({} vertices, {} faces; level {}, {}{})",
+        args.output.display(),
+        out.vertex_count(),
+        out.face_count(),
+        args.levels,
+        scheme.name(),
+        if args.limit { ", at the limit" } else { "" }
+    );
+    Ok(())
+}

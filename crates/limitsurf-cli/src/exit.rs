@@ -1,0 +1,59 @@
+//! Mapping results to one-line messages and exit codes.
+
+use std::process::ExitCode;
+
+/// Exit code for bad input, unsupported requests and usage errors.
+pub const BAD_INPUT: u8 = 2;
+/// Exit code for internal errors.
+pub const INTERNAL: u8 = 1;
+
+/// Print the error (one line) and choose the exit code.
+pub fn report(result: anyhow::Result<()>) -> ExitCode {
+    match result {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(e) => {
+            let internal = e
+                .downcast_ref::<limitsurf::Error>()
+                .is_some_and(|e| !e.is_user_error());
+            eprintln!("limitsurf: error: {}", one_line(&format!("{e:#}")));
+            ExitCode::from(if internal { INTERNAL } else { BAD_INPUT })
+        }
+    }
+}
+
+/// clap's own help and version output exit 0; its usage errors exit 2.
+pub fn usage_error(e: clap::Error) -> ExitCode {
+    use clap::error::ErrorKind;
+    let code = match e.kind() {
+        ErrorKind::DisplayHelp | ErrorKind::DisplayVersion => 0,
+        ErrorKind::DisplayHelpOnMissingArgumentOrSubcommand => BAD_INPUT,
+        _ => BAD_INPUT,
+    };
+    let _ = e.print();
+    ExitCode::from(code)
+}
+
+/// A panic is a bug: say so in one line and exit 1, without a backtrace dump.
+pub fn install_panic_hook() {
+    std::panic::set_hook(Box::new(|info| {
+        let msg = info
+            .payload()
+            .downcast_ref::<&str>()
+            .map(|s| s.to_string())
+            .or_else(|| info.payload().downcast_ref::<String>().cloned())
+            .unwrap_or_else(|| "unknown panic".to_string());
+        let place = info
+            .location()
+            .map(|l| format!(" at {}:{}", l.file(), l.line()))
+            .unwrap_or_default();
+        eprintln!(
+            "limitsurf: internal error (please report): {}{place}",
+            one_line(&msg)
+        );
+        std::process::exit(INTERNAL as i32);
+    }));
+}
+
+fn one_line(text: &str) -> String {
+    text.split_whitespace().collect::<Vec<_>>().join(" ")
+}

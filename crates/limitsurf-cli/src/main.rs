@@ -1,0 +1,45 @@
+//! `limitsurf`: the command-line face of the library. Thin: parsing, I/O and messages;
+//! no math of its own.
+//!
+//! Exit codes: 0 success, 2 bad input or unsupported request (one line on stderr),
+//! 1 internal error.
+
+mod commands;
+mod exit;
+mod scheme_arg;
+
+use clap::{Parser, Subcommand};
+use std::process::ExitCode;
+
+/// Tuned Catmull-Clark subdivision surfaces: refinement, limit surfaces and
+/// polar-artifact-free polygonization (TR-689).
+#[derive(Debug, Parser)]
+#[command(name = "limitsurf", version, about, long_about = None)]
+struct Cli {
+    #[command(subcommand)]
+    command: Command,
+}
+
+#[derive(Debug, Subcommand)]
+enum Command {
+    /// Print counts, valences, face sizes and boundary information of a mesh.
+    Info(commands::info::InfoArgs),
+    /// Refine a mesh uniformly, optionally pushing the result to the limit surface.
+    Refine(commands::refine::RefineArgs),
+    /// Write one of the built-in procedural test meshes.
+    Shape(commands::shape::ShapeArgs),
+}
+
+fn main() -> ExitCode {
+    exit::install_panic_hook();
+    let cli = match Cli::try_parse() {
+        Ok(cli) => cli,
+        Err(e) => return exit::usage_error(e),
+    };
+    let result = match cli.command {
+        Command::Info(args) => commands::info::run(&args),
+        Command::Refine(args) => commands::refine::run(&args),
+        Command::Shape(args) => commands::shape::run(&args),
+    };
+    exit::report(result)
+}

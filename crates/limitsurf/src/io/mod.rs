@@ -1,0 +1,223 @@
+//! Reading and writing polygon meshes as Wavefront OBJ, PLY and OFF.
+//!
+//! # What is read
+//!
+//! * **OBJ** ([`read_obj`]): `v` positions and `f` faces of any size (indices in the
+//!   `i`, `i/t`, `i//n` and `i/t/n` forms, 1-based or negative), plus `vn` normals when
+//!   every face corner names one and each vertex ends up with a single normal.
+//! * **PLY** ([`read_ply`]): `ascii`, `binary_little_endian` and `binary_big_endian`
+//!   1.0; the `vertex` element's `x y z` (and `nx ny nz` when all three exist) of any
+//!   scalar type, and the `face` element's `vertex_indices` (or `vertex_index`) list.
+//! * **OFF** ([`read_off`]): `OFF`, `COFF`, `NOFF` and `CNOFF`; positions, faces, and
+//!   the per-vertex normals of `NOFF`/`CNOFF`.
+//!
+//! # What is ignored
+//!
+//! Texture coordinates, groups, objects, smoothing groups, materials, lines, points and
+//! OpenSubdiv tags in OBJ; every other PLY element and property; colours in OFF;
+//! comments everywhere. Nothing here checks the mesh itself (repeated vertices,
+//! manifoldness, non-finite coordinates): that is [`crate::mesh::Topology::new`]'s job.
+//! The readers only guarantee well-formed syntax and in-range face indices.
+//!
+//! # What is written
+//!
+//! Positions in Rust's shortest round-trip notation (so reading back is bit-exact), the
+//! faces, and the per-vertex normals when [`PolyMesh::normals`] holds one per vertex
+//! (a normals array of the wrong length is not written). [`write_mesh`] writes PLY as
+//! `binary_little_endian` with `double` coordinates; [`write_ply`] offers all three
+//! encodings.
+//!
+//! # Robustness
+//!
+//! The readers never panic and never allocate more than a small multiple of the input
+//! size, whatever the input claims: counts in a header are checked against the data that
+//! follows before anything is reserved. Errors are [`Error::InvalidInput`] naming the
+//! line, or the element and its index, or the byte offset at fault.
+
+mod obj;
+mod off;
+mod ply;
+
+pub use obj::{read_obj, write_obj};
+pub use off::{read_off, write_off};
+pub use ply::{read_ply, write_ply, PlyEncoding};
+
+use crate::mesh::PolyMesh;
+use crate::{Error, Result};
+use std::fmt;
+use std::io::Write;
+use std::path::Path;
+
+/// A mesh file format, chosen from a file's extension.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum MeshFormat {
+    /// Wavefront OBJ (`.obj`).
+    Obj,
+    /// Stanford PLY (`.ply`).
+    Ply,
+    /// Geomview OFF (`.off`).
+    Off,
+}
+
+impl MeshFormat {
+    /// The format named by `path`'s extension (case-insensitive).
+    ///
+    /// An unknown or missing extension is [`Error::Unsupported`], naming the supported
+    /// extensions.
+    pub fn from_path(path: &Path) -> Result<MeshFormat> {
+        let ext = path
+            .extension()
+            .and_then(|e| e.to_str())
+            .map(str::to_ascii_lowercase);
+        match ext.as_deref() {
+            Some("obj") => Ok(MeshFormat::Obj),
+            Some("ply") => Ok(MeshFormat::Ply),
+            Some("off") => Ok(MeshFormat::Off),
+            _ => Err(Error::Unsupported(format!(
+                "cannot tell the mesh format of '{}': supported extensions are .obj, .ply and .off",
+                path.display()
+            ))),
+        }
+    }
+}
+
+/// Read a mesh file, choosing the format by extension.
+///
+/// Operating-system failures are [`Error::Io`]; syntax errors are
+/// [`Error::InvalidInput`] with the path prefixed to the location (`cube.obj:line 12`).
+pub fn read_mesh(path: &Path) -> Result<PolyMesh> {
+    let format = MeshFormat::from_path(path)?;
+    let bytes = std::fs::read(path).map_err(|source| Error::Io {
+        path: path.display().to_string(),
+        source,
+    })?;
+    read_mesh_bytes(&bytes, format).map_err(|e| e.in_file(&path.display().to_string()))
+}
+
+/// Parse a mesh held in memory.
+///
+/// OBJ and OFF are text: bytes that are not UTF-8 are replaced (they can only matter
+/// inside comments, since they are never part of a valid number).
+pub fn read_mesh_bytes(bytes: &[u8], format: MeshFormat) -> Result<PolyMesh> {
+    match format {
+        MeshFormat::Obj => read_obj(&String::from_utf8_lossy(bytes)),
+        MeshFormat::Ply => read_ply(bytes),
+        MeshFormat::Off => read_off(&String::from_utf8_lossy(bytes)),
+    }
+}
+
+/// Write a mesh file, choosing the format by extension (PLY is written as
+/// `binary_little_endian`). Failures are [`Error::Io`] naming the path.
+pub fn write_mesh(path: &Path, mesh: &PolyMesh) -> Result<()> {
+    let format = MeshFormat::from_path(path)?;
+    let io_error = |source| Error::Io {
+        path: path.display().to_string(),
+        source,
+    };
+    let file = std::fs::File::create(path).map_err(io_error)?;
+    let mut w = std::io::BufWriter::new(file);
+    write_mesh_to(&mut w, mesh, format).map_err(io_error)?;
+    w.flush().map_err(io_error)
+}
+
+/// Write a mesh to any writer in the given format (PLY as `binary_little_endian`).
+///
+/// Returns the writer's own error, since there is no path to name.
+pub fn write_mesh_to(
+    w: &mut impl Write,
+    mesh: &PolyMesh,
+    format: MeshFormat,
+) -> std::io::Result<()> {
+    match format {
+        MeshFormat::Obj => write_obj(mesh, w),
+        MeshFormat::Ply => write_ply(mesh, w, PlyEncoding::BinaryLittleEndian),
+        MeshFormat::Off => write_off(mesh, w),
+    }
+}
+
+/// The mesh's normals if there is exactly one per vertex; writers ignore any other
+/// normals array rather than emit a file that contradicts itself.
+pub(crate) fn usable_normals(mesh: &PolyMesh) -> Option<&[f64]> {
+    mesh.normals
+        .as_deref()
+        .filter(|n| n.len() == mesh.vertex_count() * 3)
+}
+
+/// A number in the shortest text that reads back to the same `f64`, with integral
+/// values printed without a trailing `.0` (`1` rather than `1.0`).
+pub(crate) struct Num(pub f64);
+
+impl fmt::Display for Num {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        let x = self.0;
+        // `Display` never uses an exponent, so keep it to integers short enough to print
+        // exactly; everything else (fractions, huge values, NaN, inf) uses `Debug`, which
+        // is the shortest round-trip form with an exponent where that is shorter.
+        if x.fract() == 0.0 && x.abs() < 1e16 {
+            write!(f, "{x}")
+        } else {
+            write!(f, "{x:?}")
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn format_from_extension() {
+        assert_eq!(
+            MeshFormat::from_path(Path::new("a/b.OBJ")).ok(),
+            Some(MeshFormat::Obj)
+        );
+        assert_eq!(
+            MeshFormat::from_path(Path::new("x.Ply")).ok(),
+            Some(MeshFormat::Ply)
+        );
+        assert_eq!(
+            MeshFormat::from_path(Path::new("x.off")).ok(),
+            Some(MeshFormat::Off)
+        );
+        for bad in ["x.stl", "noext", "dir.obj/"] {
+            let msg = MeshFormat::from_path(Path::new(bad))
+                .err()
+                .map(|e| e.to_string());
+            if bad == "dir.obj/" {
+                // `Path` drops a trailing slash, so this one is still an OBJ path.
+                continue;
+            }
+            let msg = msg.unwrap_or_default();
+            assert!(msg.contains(".obj, .ply and .off"), "{msg}");
+        }
+    }
+
+    #[test]
+    fn numbers_round_trip() {
+        for x in [
+            0.1,
+            1e-300,
+            -2.5e17,
+            1.0 / 3.0,
+            1.0,
+            -0.0,
+            1e15,
+            1e16,
+            5e-324,
+            f64::MAX,
+        ] {
+            let s = Num(x).to_string();
+            let back: f64 = s.parse().unwrap_or(f64::NAN);
+            assert_eq!(back.to_bits(), x.to_bits(), "{s}");
+        }
+        assert_eq!(Num(1.0).to_string(), "1");
+        assert_eq!(
+            Num(f64::INFINITY).to_string().parse::<f64>().ok(),
+            Some(f64::INFINITY)
+        );
+        assert!(Num(f64::NAN)
+            .to_string()
+            .parse::<f64>()
+            .is_ok_and(f64::is_nan));
+    }
+}

@@ -1,0 +1,347 @@
+//! Wavefront OBJ: `v`, `vn` and `f` are read; every other keyword is ignored.
+//!
+//! Faces take indices as `i`, `i/t`, `i//n` or `i/t/n`; positive indices are 1-based and
+//! may refer forward (they are checked against the final vertex count), negative ones
+//! count back from the vertices defined so far. Lines ending in `\` continue on the next
+//! line. Per-vertex normals are kept only when every face corner names a `vn` and each
+//! vertex gets a single normal; otherwise [`PolyMesh::normals`] is `None`.
+
+use super::{usable_normals, Num};
+use crate::mesh::PolyMesh;
+use crate::{Error, Result};
+use std::io::{BufWriter, Write};
+
+/// Parse OBJ text into a mesh. Errors name the (first physical) line at fault.
+pub fn read_obj(text: &str) -> Result<PolyMesh> {
+    let mut reader = ObjReader::default();
+    for_each_line(text, |n, line| reader.line(n, line))?;
+    reader.finish()
+}
+
+/// Write `mesh` as OBJ: `v` lines, then `vn` lines and `f a//a ...` faces when the mesh
+/// has one normal per vertex, else `f a b c ...` faces. Indices are 1-based.
+pub fn write_obj(mesh: &PolyMesh, w: &mut impl Write) -> std::io::Result<()> {
+    let mut w = BufWriter::new(w);
+    writeln!(w, "# limitsurf")?;
+    for p in mesh.positions.chunks_exact(3) {
+        writeln!(w, "v {} {} {}", Num(p[0]), Num(p[1]), Num(p[2]))?;
+    }
+    let normals = usable_normals(mesh);
+    for n in normals.unwrap_or(&[]).chunks_exact(3) {
+        writeln!(w, "vn {} {} {}", Num(n[0]), Num(n[1]), Num(n[2]))?;
+    }
+    for face in mesh.faces() {
+        w.write_all(b"f")?;
+        for &v in face {
+            // u64 so that index u32::MAX still prints as a (wrong but harmless) number.
+            let i = u64::from(v) + 1;
+            if normals.is_some() {
+                write!(w, " {i}//{i}")?;
+            } else {
+                write!(w, " {i}")?;
+            }
+        }
+        w.write_all(b"\n")?;
+    }
+    w.flush()
+}
+
+/// Call `f` with each logical line and the number of its first physical line: `\r\n`
+/// ends are trimmed and lines ending in `\` are joined with the next one.
+fn for_each_line(text: &str, mut f: impl FnMut(usize, &str) -> Result<()>) -> Result<()> {
+    let mut joined = String::new();
+    let mut joined_start: Option<usize> = None;
+    for (i, raw) in text.split('\n').enumerate() {
+        let n = i + 1;
+        let line = raw.strip_suffix('\r').unwrap_or(raw);
+        if let Some(head) = line.strip_suffix('\\') {
+            joined_start.get_or_insert(n);
+            joined.push_str(head);
+            joined.push(' ');
+        } else if let Some(start) = joined_start.take() {
+            joined.push_str(line);
+            f(start, &joined)?;
+            joined.clear();
+        } else {
+            f(n, line)?;
+        }
+    }
+    match joined_start {
+        Some(start) => f(start, &joined),
+        None => Ok(()),
+    }
+}
+
+/// A forward reference to re-check once the whole file is read.
+struct Pending {
+    line: usize,
+    raw: i64,
+    what: &'static str,
+}
+
+/// Parser state: what has been read so far.
+#[derive(Default)]
+struct ObjReader {
+    positions: Vec<f64>,
+    vn: Vec<f64>,
+    face_sizes: Vec<u32>,
+    face_vertices: Vec<u32>,
+    /// The `vn` index named by each corner, parallel to `face_vertices`.
+    corner_normals: Vec<Option<u32>>,
+    pending: Vec<Pending>,
+}
+
+impl ObjReader {
+    fn line(&mut self, n: usize, line: &str) -> Result<()> {
+        // Comments run to the end of the line, also after data.
+        let data = line.split('#').next().unwrap_or("");
+        let mut tokens = data.split_ascii_whitespace();
+        match tokens.next() {
+            Some("v") => {
+                let p = parse_triple(n, tokens, "vertex coordinate", "a vertex")?;
+                self.positions.extend_from_slice(&p);
+            }
+            Some("vn") => {
+                let p = parse_triple(n, tokens, "normal component", "a normal")?;
+                self.vn.extend_from_slice(&p);
+            }
+            Some("f") => self.face(n, tokens)?,
+            // vt, g, o, s, mtllib, usemtl, l, p, t (OpenSubdiv tags), and anything unknown.
+            _ => {}
+        }
+        Ok(())
+    }
+
+    fn face<'a>(&mut self, n: usize, tokens: impl Iterator<Item = &'a str>) -> Result<()> {
+        let start = self.face_vertices.len();
+        let vertex_count = self.positions.len() / 3;
+        let normal_count = self.vn.len() / 3;
+        for token in tokens {
+            let mut parts = token.split('/');
+            let v_raw = parts.next().unwrap_or("");
+            let _texture = parts.next();
+            let n_raw = parts.next().filter(|s| !s.is_empty());
+            let v = self.resolve(n, v_raw, vertex_count, "face index", "vertices")?;
+            self.face_vertices.push(v);
+            let normal = match n_raw {
+                Some(raw) => Some(self.resolve(n, raw, normal_count, "normal index", "normals")?),
+                None => None,
+            };
+            self.corner_normals.push(normal);
+        }
+        let size = self.face_vertices.len() - start;
+        if size < 3 {
+            return Err(Error::invalid(
+                format!("line {n}"),
+                format!("face has {size} vertices; a face needs at least 3"),
+            ));
+        }
+        let size = u32::try_from(size)
+            .map_err(|_| Error::invalid(format!("line {n}"), "face has too many vertices"))?;
+        self.face_sizes.push(size);
+        Ok(())
+    }
+
+    /// Turn an OBJ index (1-based, or negative = relative to the `count` defined so far)
+    /// into a 0-based one; forward references are queued for [`ObjReader::finish`].
+    fn resolve(
+        &mut self,
+        n: usize,
+        raw: &str,
+        count: usize,
+        what: &'static str,
+        of: &str,
+    ) -> Result<u32> {
+        let err = |msg: String| Error::invalid(format!("line {n}"), msg);
+        let value: i64 = raw
+            .parse()
+            .map_err(|_| err(format!("{what} '{raw}' is not an integer")))?;
+        let count_i = i64::try_from(count).unwrap_or(i64::MAX);
+        let zero_based = match value {
+            0 => return Err(err(format!("{what} 0 is invalid (OBJ indices start at 1)"))),
+            v if v < 0 => count_i.checked_add(v).filter(|&i| i >= 0).ok_or_else(|| {
+                err(format!(
+                    "{what} {v} out of range (the file has {count} {of} so far)"
+                ))
+            })?,
+            v => v - 1,
+        };
+        let index = u32::try_from(zero_based)
+            .map_err(|_| err(format!("{what} {value} is too large for a 32-bit index")))?;
+        if zero_based >= count_i {
+            self.pending.push(Pending {
+                line: n,
+                raw: value,
+                what,
+            });
+        }
+        Ok(index)
+    }
+
+    fn finish(self) -> Result<PolyMesh> {
+        let vertex_count = self.positions.len() / 3;
+        let normal_count = self.vn.len() / 3;
+        for p in &self.pending {
+            let (count, of) = if p.what == "face index" {
+                (vertex_count, "vertices")
+            } else {
+                (normal_count, "normals")
+            };
+            // `raw` is positive here, so `raw - 1` is the 0-based index.
+            if usize::try_from(p.raw - 1).map_or(true, |i| i >= count) {
+                return Err(Error::invalid(
+                    format!("line {}", p.line),
+                    format!(
+                        "{} {} out of range (the file has {count} {of})",
+                        p.what, p.raw
+                    ),
+                ));
+            }
+        }
+        let normals = self.vertex_normals();
+        Ok(PolyMesh {
+            positions: self.positions,
+            face_sizes: self.face_sizes,
+            face_vertices: self.face_vertices,
+            normals,
+        })
+    }
+
+    /// One normal per vertex, if the corners assign exactly one to each vertex (two
+    /// different `vn` indices with bit-identical values count as one normal).
+    fn vertex_normals(&self) -> Option<Vec<f64>> {
+        let vertex_count = self.positions.len() / 3;
+        if vertex_count == 0 {
+            return None;
+        }
+        let mut assigned: Vec<Option<[f64; 3]>> = vec![None; vertex_count];
+        for (&v, &corner) in self.face_vertices.iter().zip(&self.corner_normals) {
+            let k = usize::try_from(corner?).ok()?;
+            let normal = [
+                *self.vn.get(3 * k)?,
+                *self.vn.get(3 * k + 1)?,
+                *self.vn.get(3 * k + 2)?,
+            ];
+            let slot = assigned.get_mut(usize::try_from(v).ok()?)?;
+            match slot {
+                None => *slot = Some(normal),
+                Some(prev) if same_bits(prev, &normal) => {}
+                Some(_) => return None,
+            }
+        }
+        let mut out = Vec::with_capacity(vertex_count * 3);
+        for normal in assigned {
+            out.extend_from_slice(&normal?);
+        }
+        Some(out)
+    }
+}
+
+fn same_bits(a: &[f64; 3], b: &[f64; 3]) -> bool {
+    a.iter().zip(b).all(|(x, y)| x.to_bits() == y.to_bits())
+}
+
+/// Three numbers from a `v` or `vn` line; later values (`w`, colours) are ignored.
+fn parse_triple<'a>(
+    n: usize,
+    mut tokens: impl Iterator<Item = &'a str>,
+    what: &str,
+    a_thing: &str,
+) -> Result<[f64; 3]> {
+    let mut out = [0.0; 3];
+    for (k, slot) in out.iter_mut().enumerate() {
+        let token = tokens.next().ok_or_else(|| {
+            Error::invalid(
+                format!("line {n}"),
+                format!("{a_thing} needs 3 coordinates, this line has {k}"),
+            )
+        })?;
+        // `f64::from_str` also accepts `nan` and `inf`; those are reported by the
+        // topology layer, which knows the vertex number.
+        *slot = token.parse().map_err(|_| {
+            Error::invalid(
+                format!("line {n}"),
+                format!("{what} '{token}' is not a number"),
+            )
+        })?;
+    }
+    Ok(out)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn err(text: &str) -> String {
+        read_obj(text)
+            .err()
+            .map(|e| e.to_string())
+            .unwrap_or_default()
+    }
+
+    #[test]
+    fn reads_all_index_forms() {
+        let text = "v 0 0 0\nv 1 0 0 1\nv 1 1 0\nv 0 1 0\nvt 0 0\nvn 0 0 1\n\
+                    f 1 2/1 3//1 4/1/1\nf -4 -3 -2\n";
+        let mesh = read_obj(text).ok();
+        let mesh = mesh.as_ref();
+        assert_eq!(mesh.map(|m| m.face_sizes.clone()), Some(vec![4, 3]));
+        assert_eq!(
+            mesh.map(|m| m.face_vertices.clone()),
+            Some(vec![0, 1, 2, 3, 0, 1, 2])
+        );
+        assert_eq!(mesh.and_then(|m| m.normals.clone()), None);
+    }
+
+    #[test]
+    fn continuation_comments_and_crlf() {
+        let text = "# hi\r\nv 0 0 0 # c\r\nv 1 0 \\\r\n 0\r\nv 0 1 0\r\ns off\r\nf 1 2 \\\n3\r\n";
+        let mesh = read_obj(text).ok();
+        assert_eq!(
+            mesh.map(|m| (m.positions.len(), m.face_vertices)),
+            Some((9, vec![0, 1, 2]))
+        );
+        assert!(err("v 0 0 0\nv 1 \\\n0 x\n").starts_with("line 2:"));
+    }
+
+    #[test]
+    fn normals_only_when_consistent() {
+        let base = "v 0 0 0\nv 1 0 0\nv 0 1 0\nvn 0 0 1\nvn 0 0 -1\n";
+        let ok = read_obj(&format!("{base}f 1//1 2//1 3//1\n")).ok();
+        assert_eq!(
+            ok.and_then(|m| m.normals),
+            Some(vec![0.0, 0.0, 1.0].repeat(3))
+        );
+        let conflict = read_obj(&format!("{base}f 1//1 2//1 3//1\nf 1//2 3//1 2//1\n")).ok();
+        assert_eq!(conflict.map(|m| m.normals.is_none()), Some(true));
+        let partial = read_obj(&format!("{base}f 1//1 2 3//1\n")).ok();
+        assert_eq!(partial.map(|m| m.normals.is_none()), Some(true));
+    }
+
+    #[test]
+    fn forward_and_error_cases() {
+        assert!(read_obj("f 1 2 3\nv 0 0 0\nv 1 0 0\nv 0 1 0\n").is_ok());
+        assert_eq!(
+            err("f 1 2 4\nv 0 0 0\nv 1 0 0\nv 0 1 0\n"),
+            "line 1: face index 4 out of range (the file has 3 vertices)"
+        );
+        assert_eq!(
+            err("v 0 0 0\nf -1 -2 1"),
+            "line 2: face index -2 out of range (the file has 1 vertices so far)"
+        );
+        assert!(err("v 0 0 0\nf 1 1 x").contains("face index 'x' is not an integer"));
+        assert!(err("v 0 0\n").contains("line 1: a vertex needs 3 coordinates, this line has 2"));
+        assert!(err("v 0 0 0\nvn 0 0 0\nf 1//2 1 1").contains("normal index 2 out of range"));
+        assert!(err("f 99999999999 1 1").contains("too large"));
+        assert!(err("f -9223372036854775808 1 1").contains("out of range"));
+    }
+
+    #[test]
+    fn non_finite_coordinates_parse() {
+        let mesh = read_obj("v nan inf -inf\n").ok();
+        let p = mesh.map(|m| m.positions).unwrap_or_default();
+        assert!(
+            p.len() == 3 && p[0].is_nan() && p[1] == f64::INFINITY && p[2] == f64::NEG_INFINITY
+        );
+    }
+}

@@ -1,0 +1,18 @@
+//! Polygon meshes: the flat-array [`PolyMesh`], its validation, and the adjacency
+//! [`Topology`] that refinement and evaluation walk.
+//!
+//! A `PolyMesh` is only data; [`Topology::new`] validates it (indices, degenerate and
+//! duplicate faces, non-finite coordinates, manifoldness, orientation, valence limits) and
+//! builds the adjacency once. Everything downstream takes a `Topology`, so nothing
+//! downstream needs to re-check the mesh.
+
+mod info;
+mod polymesh;
+mod ring;
+mod topology;
+mod validate;
+
+pub use info::MeshInfo;
+pub use polymesh::PolyMesh;
+pub use ring::VertexRing;
+pub use topology::{Topology, TopologyOptions, INVALID};

@@ -1,0 +1,260 @@
+//! A refinement plan: the topology and stencils of every level, computed once, then
+//! applied to any number of position sets (animation).
+
+use super::config::vertex_config;
+use super::level::{child_topology, ChildLayout};
+use super::override_rules::neighbourhood_overrides;
+use super::stencil::StencilTable;
+use super::RefineOptions;
+use crate::mesh::{PolyMesh, Topology};
+use crate::scheme::{Scheme, VertexConfig, VertexMask};
+use crate::{Error, Result};
+use std::collections::HashMap;
+
+/// The stencils that take one level to the next. Face points read the old points;
+/// edge and vertex points read the old points followed by the new face points.
+#[derive(Debug, Clone)]
+pub(crate) struct LevelStencils {
+    pub(crate) layout: ChildLayout,
+    pub(crate) face_points: StencilTable,
+    pub(crate) edge_points: StencilTable,
+    pub(crate) vertex_points: StencilTable,
+}
+
+impl LevelStencils {
+    /// Positions of the child level from the parent's.
+    pub(crate) fn apply(&self, parent: &[f64]) -> Vec<f64> {
+        let l = &self.layout;
+        let mut source = Vec::with_capacity(parent.len() + 3 * l.faces);
+        source.extend_from_slice(parent);
+        source.resize(parent.len() + 3 * l.faces, 0.0);
+        self.face_points.apply(parent, &mut source[parent.len()..]);
+        let mut out = vec![0.0; 3 * l.total()];
+        out[..3 * l.faces].copy_from_slice(&source[parent.len()..]);
+        let (edge_out, vertex_out) = out[3 * l.faces..].split_at_mut(3 * l.edges);
+        self.edge_points.apply(&source, edge_out);
+        self.vertex_points.apply(&source, vertex_out);
+        out
+    }
+}
+
+/// Uniform refinement of one topology with one scheme, to a fixed number of levels.
+///
+/// Building the plan does all topological work and asks the scheme for every mask;
+/// [`RefinementPlan::refine_positions`] then only evaluates stencils (in parallel for
+/// large levels), so re-applying the plan to new positions is cheap.
+#[derive(Debug, Clone)]
+pub struct RefinementPlan {
+    topologies: Vec<Topology>,
+    stencils: Vec<LevelStencils>,
+    scheme_name: String,
+}
+
+impl RefinementPlan {
+    /// Plan `levels` uniform steps of `scheme` on `topology`.
+    pub fn new(
+        topology: &Topology,
+        scheme: &dyn Scheme,
+        levels: usize,
+        options: &RefineOptions,
+    ) -> Result<Self> {
+        if levels > RefineOptions::MAX_LEVELS {
+            return Err(Error::Unsupported(format!(
+                "{levels} levels; at most {} uniform levels are supported (each multiplies \
+                 the face count by about 4)",
+                RefineOptions::MAX_LEVELS
+            )));
+        }
+        let mut topologies = vec![topology.clone()];
+        let mut stencils = Vec::with_capacity(levels);
+        for _ in 0..levels {
+            let parent = topologies.last().expect("level 0 exists");
+            check_size(parent)?;
+            let level = level_stencils(parent, scheme, options)?;
+            let child = child_topology(parent)?;
+            stencils.push(level);
+            topologies.push(child);
+        }
+        Ok(RefinementPlan {
+            topologies,
+            stencils,
+            scheme_name: scheme.name(),
+        })
+    }
+
+    /// Number of refinement steps.
+    pub fn levels(&self) -> usize {
+        self.stencils.len()
+    }
+
+    /// The topology of `level` (0 is the base mesh).
+    pub fn topology(&self, level: usize) -> &Topology {
+        &self.topologies[level]
+    }
+
+    /// The name of the scheme the plan was built with.
+    pub fn scheme_name(&self) -> &str {
+        &self.scheme_name
+    }
+
+    /// Positions of every level, from the base positions (xyz per base vertex).
+    pub fn refine_all(&self, base: &[f64]) -> Result<Vec<Vec<f64>>> {
+        self.check_base(base)?;
+        let mut out = vec![base.to_vec()];
+        for level in &self.stencils {
+            let next = level.apply(out.last().expect("base level"));
+            out.push(next);
+        }
+        Ok(out)
+    }
+
+    /// Positions of the last level, from the base positions.
+    pub fn refine_positions(&self, base: &[f64]) -> Result<Vec<f64>> {
+        self.check_base(base)?;
+        let mut current = base.to_vec();
+        for level in &self.stencils {
+            current = level.apply(&current);
+        }
+        Ok(current)
+    }
+
+    /// The refined mesh of the last level, from the base positions.
+    pub fn refine(&self, base: &[f64]) -> Result<PolyMesh> {
+        let positions = self.refine_positions(base)?;
+        Ok(mesh_of(self.topology(self.levels()), positions))
+    }
+
+    fn check_base(&self, base: &[f64]) -> Result<()> {
+        let expected = 3 * self.topologies[0].vertex_count();
+        if base.len() != expected {
+            return Err(Error::invalid(
+                "positions",
+                format!(
+                    "{} values given, the plan's base mesh needs {expected}",
+                    base.len()
+                ),
+            ));
+        }
+        if let Some(i) = base.iter().position(|x| !x.is_finite()) {
+            return Err(Error::invalid(
+                format!("vertex {}", i / 3),
+                "coordinate is not finite",
+            ));
+        }
+        Ok(())
+    }
+}
+
+/// A `PolyMesh` from a topology and positions.
+pub(crate) fn mesh_of(topology: &Topology, positions: Vec<f64>) -> PolyMesh {
+    let offsets = topology.face_offsets();
+    PolyMesh {
+        positions,
+        face_sizes: offsets.windows(2).map(|w| w[1] - w[0]).collect(),
+        face_vertices: topology.face_vertices().to_vec(),
+        normals: None,
+    }
+}
+
+/// Refuse a level whose child would overflow 32-bit indices.
+fn check_size(parent: &Topology) -> Result<()> {
+    let child_corners = 4 * parent.corner_count() as u64;
+    if child_corners >= (u32::MAX / 4) as u64 {
+        return Err(Error::Unsupported(format!(
+            "refining a level with {} faces would create {child_corners} face corners; \
+             limitsurf indexes with 32 bits: use fewer levels",
+            parent.face_count()
+        )));
+    }
+    Ok(())
+}
+
+/// All stencils of one step: standard masks, then the scheme's overrides near EVs.
+pub(crate) fn level_stencils(
+    parent: &Topology,
+    scheme: &dyn Scheme,
+    options: &RefineOptions,
+) -> Result<LevelStencils> {
+    let layout = ChildLayout::of(parent);
+    let mut face_points = face_stencils(parent, scheme);
+    let mut edge_points = edge_stencils(parent, scheme);
+    let mut vertex_points = vertex_stencils(parent, scheme, options)?;
+    let overrides = neighbourhood_overrides(parent, scheme, options)?;
+    face_points.replace_rows(&overrides.faces);
+    edge_points.replace_rows(&overrides.edges);
+    vertex_points.replace_rows(&overrides.vertices);
+    Ok(LevelStencils {
+        layout,
+        face_points,
+        edge_points,
+        vertex_points,
+    })
+}
+
+fn face_stencils(parent: &Topology, scheme: &dyn Scheme) -> StencilTable {
+    let mut masks: HashMap<usize, Vec<f64>> = HashMap::new();
+    let mut table = StencilTable::with_capacity(parent.face_count(), 4);
+    for f in 0..parent.face_count() {
+        let face = parent.face(f);
+        let mask = masks
+            .entry(face.len())
+            .or_insert_with(|| scheme.face_mask(face.len()));
+        for (&v, &w) in face.iter().zip(mask.iter()) {
+            table.push(v, w);
+        }
+        table.end_row();
+    }
+    table
+}
+
+fn edge_stencils(parent: &Topology, scheme: &dyn Scheme) -> StencilTable {
+    let nv = parent.vertex_count() as u32;
+    let interior = scheme.edge_mask(false);
+    let boundary = scheme.edge_mask(true);
+    let mut table = StencilTable::with_capacity(parent.edge_count(), 4);
+    for e in 0..parent.edge_count() {
+        let [a, b] = parent.edge(e);
+        let faces = parent.edge_faces(e);
+        let mask = if parent.is_boundary_edge(e) {
+            &boundary
+        } else {
+            &interior
+        };
+        table.push(a, mask.ends[0]);
+        table.push(b, mask.ends[1]);
+        for (&f, &w) in faces.iter().zip(&mask.faces) {
+            if f != crate::mesh::INVALID {
+                table.push(nv + f, w);
+            }
+        }
+        table.end_row();
+    }
+    table
+}
+
+fn vertex_stencils(
+    parent: &Topology,
+    scheme: &dyn Scheme,
+    options: &RefineOptions,
+) -> Result<StencilTable> {
+    let nv = parent.vertex_count() as u32;
+    let mut masks: HashMap<VertexConfig, VertexMask> = HashMap::new();
+    let mut table = StencilTable::with_capacity(parent.vertex_count(), 9);
+    for v in 0..parent.vertex_count() {
+        let config = vertex_config(parent, v, options.boundary);
+        let mask = match masks.get(&config) {
+            Some(m) => m,
+            None => masks.entry(config).or_insert(scheme.vertex_mask(&config)?),
+        };
+        let ring = parent.ring(v);
+        table.push(v as u32, mask.vertex);
+        for (&e, &w) in ring.edges.iter().zip(&mask.edges) {
+            table.push(parent.other_end(e as usize, v as u32), w);
+        }
+        for (&f, &w) in ring.faces.iter().zip(&mask.faces) {
+            table.push(nv + f, w);
+        }
+        table.end_row();
+    }
+    Ok(table)
+}

@@ -1,0 +1,52 @@
+//! Subdivision schemes: every weight the refinement applies comes from a [`Scheme`].
+//!
+//! A scheme is pure: it is told the configuration of a vertex ([`VertexConfig`]: rule,
+//! valence, face count) and returns masks laid out over the vertex's ordered
+//! neighbourhood ([`mask`]); it never sees topology (as OpenSubdiv's `Sdc`). The
+//! refinement gathers the neighbours and applies the masks.
+//!
+//! Standard rules apply everywhere; a scheme may replace them around interior
+//! extraordinary vertices through [`Scheme::neighbourhood_rules`] — the seam tuned schemes
+//! use to change the local subdivision matrix (new EV point, spoke edge points, face
+//! points of the EV's quads) without touching the refinement code.
+//!
+//! [`CatmullClark`] reproduces OpenSubdiv 3.5's `SCHEME_CATMARK` (`CREASE_UNIFORM`,
+//! `TRI_SUB_CATMARK`) exactly, up to floating-point rounding.
+
+mod catmull_clark;
+mod config;
+pub mod mask;
+
+pub use catmull_clark::CatmullClark;
+pub use config::{BoundaryInterpolation, VertexConfig, VertexRule};
+pub use mask::{EdgeMask, LimitMask, LimitMasks, NeighbourhoodRules, VertexMask};
+
+use crate::Result;
+use std::sync::Arc;
+
+/// A subdivision scheme for quad-dominant meshes (Catmull-Clark and its tunings).
+pub trait Scheme: Send + Sync + std::fmt::Debug {
+    /// The scheme's name as the CLI spells it (`catmull-clark`, `bounded:lambda=0.9`, ...).
+    fn name(&self) -> String;
+
+    /// Weights of a new face point over the face's `size` corners, in face order.
+    fn face_mask(&self, size: usize) -> Vec<f64>;
+
+    /// Weights of a new edge point; `boundary` when the edge has a single face.
+    fn edge_mask(&self, boundary: bool) -> EdgeMask;
+
+    /// Weights of the new vertex point of a vertex in configuration `config`.
+    fn vertex_mask(&self, config: &VertexConfig) -> Result<VertexMask>;
+
+    /// Rules replacing the standard ones around an interior vertex of valence `valence`
+    /// surrounded by quads, or `None` to keep the standard rules (the default).
+    /// Errors when the scheme cannot be built at this valence.
+    fn neighbourhood_rules(&self, valence: usize) -> Result<Option<Arc<NeighbourhoodRules>>> {
+        let _ = valence;
+        Ok(None)
+    }
+
+    /// Limit position and tangent masks of a vertex surrounded by quads
+    /// (`config.all_quads` must be true).
+    fn limit_masks(&self, config: &VertexConfig) -> Result<LimitMasks>;
+}

@@ -1,0 +1,39 @@
+//! Procedural test cages: every mesh the tests, benchmarks and demos use is generated
+//! here, by our own code (no third-party models).
+//!
+//! All closed shapes are consistently oriented with outward normals (counter-clockwise
+//! faces seen from outside); open shapes face +z.
+
+mod fan;
+mod solids;
+
+pub use fan::{boundary_fan, fan, pole};
+pub use solids::{cube, grid, octahedron, prism, pyramid, tetrahedron, torus};
+
+use crate::mesh::PolyMesh;
+
+/// The asset suite: a named mesh for every configuration the tests must cover —
+/// closed meshes of quads, triangles and n-gons, valences 3…64, open grids and fans whose
+/// boundaries exercise both boundary rules.
+pub fn asset_suite() -> Vec<(String, PolyMesh)> {
+    let mut out = vec![
+        ("cube".to_string(), cube()),
+        ("tetrahedron".to_string(), tetrahedron()),
+        ("octahedron".to_string(), octahedron()),
+        ("torus-12x8".to_string(), torus(12, 8)),
+        ("grid-4x3".to_string(), grid(4, 3)),
+        ("prism-5".to_string(), prism(5)),
+        ("prism-6".to_string(), prism(6)),
+        ("pyramid-7".to_string(), pyramid(7)),
+        ("fan-8".to_string(), fan(8, 3)),
+        ("fan-3".to_string(), fan(3, 3)),
+        ("boundary-fan-1".to_string(), boundary_fan(1, 3)),
+        ("boundary-fan-3".to_string(), boundary_fan(3, 3)),
+        ("boundary-fan-5".to_string(), boundary_fan(5, 2)),
+    ];
+    for n in [3, 5, 6, 7, 8, 12] {
+        out.push((format!("pole-{n}"), pole(n, 2)));
+    }
+    out.push(("pole-64".to_string(), pole(64, 1)));
+    out
+}

@@ -1,0 +1,579 @@
+//! Harness around the OpenSubdiv oracle (`tests/oracle/osd_oracle.cpp`).
+//!
+//! Std only and independent of the `limitsurf` API (meshes are plain arrays),
+//! so it can be included from integration tests via `mod common;` and from
+//! examples via `#[path = "../tests/common/oracle.rs"] mod oracle;`.
+//! Not every includer uses every helper, hence the blanket allow.
+#![allow(dead_code)]
+
+use std::collections::HashMap;
+use std::fmt::Write as _;
+use std::fs;
+use std::io::{BufWriter, Write};
+use std::path::{Path, PathBuf};
+use std::process::Command;
+use std::sync::atomic::{AtomicU64, Ordering};
+use std::sync::OnceLock;
+use std::time::{SystemTime, UNIX_EPOCH};
+
+const INSTALL_HINT: &str = "(install libosd-dev: apt-get install -y libosd-dev)";
+
+/// One refinement level as reported by OpenSubdiv, in OpenSubdiv's order.
+#[derive(Debug, Clone, Default)]
+pub struct OracleLevel {
+    pub positions: Vec<[f64; 3]>,
+    pub faces: Vec<Vec<u32>>,
+    pub limit: Vec<[f64; 3]>,
+    pub tan1: Vec<[f64; 3]>,
+    pub tan2: Vec<[f64; 3]>,
+}
+
+fn manifest_dir() -> PathBuf {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+}
+
+fn oracle_source() -> PathBuf {
+    manifest_dir().join("tests/oracle/osd_oracle.cpp")
+}
+
+fn oracle_output() -> PathBuf {
+    manifest_dir().join("../../target/osd-oracle/osd_oracle")
+}
+
+/// A name no other thread or process will pick: pid separates test
+/// binaries, the counter separates threads, the clock separates reruns.
+fn unique_suffix() -> String {
+    static COUNTER: AtomicU64 = AtomicU64::new(0);
+    let n = COUNTER.fetch_add(1, Ordering::Relaxed);
+    let nanos = SystemTime::now()
+        .duration_since(UNIX_EPOCH)
+        .map_or(0, |d| d.as_nanos());
+    format!("{}-{n}-{nanos}", std::process::id())
+}
+
+fn mtime(p: &Path) -> Option<SystemTime> {
+    fs::metadata(p).and_then(|m| m.modified()).ok()
+}
+
+fn binary_is_fresh(bin: &Path, src: &Path) -> bool {
+    match (mtime(bin), mtime(src)) {
+        (Some(b), Some(s)) => b >= s,
+        _ => false,
+    }
+}
+
+/// Compiles to a private temp name and renames into place: rename is atomic,
+/// so concurrent test binaries never see (or run) a half-written executable
+/// and no lock file is needed; the last finisher simply wins.
+fn compile_oracle(src: &Path, bin: &Path) -> Result<(), String> {
+    let dir = bin.parent().ok_or("oracle output path has no parent")?;
+    fs::create_dir_all(dir).map_err(|e| {
+        format!(
+            "OpenSubdiv oracle unavailable: cannot create {}: {e}",
+            dir.display()
+        )
+    })?;
+    let tmp = dir.join(format!("osd_oracle.tmp-{}", unique_suffix()));
+    let out = Command::new("g++")
+        .args(["-O2", "-std=c++14"])
+        .arg(src)
+        .arg("-o")
+        .arg(&tmp)
+        .arg("-losdCPU")
+        .output()
+        .map_err(|e| {
+            format!("OpenSubdiv oracle unavailable: cannot run g++: {e} (install g++ and libosd-dev: apt-get install -y g++ libosd-dev)")
+        })?;
+    if !out.status.success() {
+        let _ = fs::remove_file(&tmp);
+        let stderr = String::from_utf8_lossy(&out.stderr);
+        return Err(format!(
+            "OpenSubdiv oracle unavailable: g++ failed: {} {INSTALL_HINT}",
+            stderr.trim()
+        ));
+    }
+    fs::rename(&tmp, bin).map_err(|e| {
+        let _ = fs::remove_file(&tmp);
+        format!(
+            "OpenSubdiv oracle unavailable: cannot install {}: {e}",
+            bin.display()
+        )
+    })
+}
+
+fn build_oracle() -> Result<PathBuf, String> {
+    let src = oracle_source();
+    let bin = oracle_output();
+    if !src.exists() {
+        return Err(format!(
+            "OpenSubdiv oracle unavailable: source {} is missing",
+            src.display()
+        ));
+    }
+    if !binary_is_fresh(&bin, &src) {
+        compile_oracle(&src, &bin)?;
+    }
+    Ok(bin)
+}
+
+/// Path of the compiled oracle, building it at most once per process and
+/// only when the binary is missing or older than its source.
+pub fn oracle_binary() -> Result<PathBuf, String> {
+    static BINARY: OnceLock<Result<PathBuf, String>> = OnceLock::new();
+    BINARY.get_or_init(build_oracle).clone()
+}
+
+/// The oracle, or a panic explaining what to install.  `LIMITSURF_SKIP_OSD=1`
+/// turns the panic into a skip for machines that cannot install OpenSubdiv;
+/// skipping must be an explicit choice so CI cannot silently lose coverage.
+pub fn require_oracle() -> Option<PathBuf> {
+    match oracle_binary() {
+        Ok(p) => Some(p),
+        Err(e) if std::env::var("LIMITSURF_SKIP_OSD").as_deref() == Ok("1") => {
+            eprintln!("skipping: {e}");
+            None
+        }
+        Err(e) => panic!("{e}"),
+    }
+}
+
+// ------------------------------------------------------------ running ---
+
+/// Removes the temp mesh however the caller exits (including `?`).
+struct TempObj(PathBuf);
+
+impl Drop for TempObj {
+    fn drop(&mut self) {
+        let _ = fs::remove_file(&self.0);
+    }
+}
+
+fn write_obj(positions: &[[f64; 3]], faces: &[Vec<u32>]) -> Result<TempObj, String> {
+    let path = std::env::temp_dir().join(format!("limitsurf-osd-{}.obj", unique_suffix()));
+    let guard = TempObj(path);
+    let file = fs::File::create(&guard.0)
+        .map_err(|e| format!("cannot create {}: {e}", guard.0.display()))?;
+    let mut w = BufWriter::new(file);
+    // `{:?}` prints the shortest string that round-trips, so OpenSubdiv
+    // starts from bit-identical coordinates.
+    let mut write_all = || -> std::io::Result<()> {
+        for p in positions {
+            writeln!(w, "v {:?} {:?} {:?}", p[0], p[1], p[2])?;
+        }
+        for f in faces {
+            write!(w, "f")?;
+            for &i in f {
+                write!(w, " {}", u64::from(i) + 1)?;
+            }
+            writeln!(w)?;
+        }
+        w.flush()
+    };
+    write_all().map_err(|e| format!("cannot write {}: {e}", guard.0.display()))?;
+    Ok(guard)
+}
+
+fn run_oracle(
+    mode: &str,
+    obj: &Path,
+    levels: u32,
+    boundary: &str,
+    extra: &[String],
+) -> Result<String, String> {
+    let bin = oracle_binary()?;
+    let out = Command::new(&bin)
+        .arg(mode)
+        .arg(obj)
+        .args(["--levels", &levels.to_string(), "--boundary", boundary])
+        .args(extra)
+        .output()
+        .map_err(|e| format!("cannot run {}: {e}", bin.display()))?;
+    if !out.status.success() {
+        return Err(format!(
+            "osd_oracle {mode} failed ({}): {}",
+            out.status,
+            String::from_utf8_lossy(&out.stderr).trim()
+        ));
+    }
+    String::from_utf8(out.stdout).map_err(|e| format!("osd_oracle output is not UTF-8: {e}"))
+}
+
+/// Refines with OpenSubdiv; element `k` of the result is level `k + 1`.
+/// `boundary` is `"edge-only"` or `"edge-and-corner"`.
+pub fn oracle_refine(
+    positions: &[[f64; 3]],
+    faces: &[Vec<u32>],
+    levels: u32,
+    boundary: &str,
+) -> Result<Vec<OracleLevel>, String> {
+    let obj = write_obj(positions, faces)?;
+    let text = run_oracle("refine", &obj.0, levels, boundary, &[])?;
+    parse_refine_output(&text, levels)
+}
+
+/// Runs `osd_oracle bench` and returns its single JSON line verbatim.
+pub fn oracle_bench(
+    positions: &[[f64; 3]],
+    faces: &[Vec<u32>],
+    levels: u32,
+    reps: u32,
+    boundary: &str,
+) -> Result<String, String> {
+    let obj = write_obj(positions, faces)?;
+    let extra = ["--reps".to_string(), reps.to_string()];
+    let text = run_oracle("bench", &obj.0, levels, boundary, &extra)?;
+    let line = text.trim();
+    if line.starts_with('{') && line.ends_with('}') && !line.contains('\n') {
+        Ok(line.to_string())
+    } else {
+        Err(format!(
+            "osd_oracle bench printed unexpected output: {line:?}"
+        ))
+    }
+}
+
+// ------------------------------------------------------------ parsing ---
+
+/// Line cursor that keeps line numbers for error messages.
+struct Lines<'a> {
+    iter: std::iter::Enumerate<std::str::Lines<'a>>,
+}
+
+impl<'a> Lines<'a> {
+    /// The next line, split into its tag and the remaining fields.
+    fn next_tagged(&mut self, tag: &str) -> Result<(usize, Vec<&'a str>), String> {
+        let (i, line) = self
+            .iter
+            .next()
+            .ok_or_else(|| format!("oracle output ended early, expected '{tag}' line"))?;
+        let mut fields = line.split_ascii_whitespace();
+        if fields.next() != Some(tag) {
+            return Err(format!(
+                "oracle output line {}: expected '{tag}', got {line:?}",
+                i + 1
+            ));
+        }
+        Ok((i + 1, fields.collect()))
+    }
+}
+
+fn parse_nums<T: std::str::FromStr>(
+    fields: &[&str],
+    n: usize,
+    line: usize,
+) -> Result<Vec<T>, String> {
+    if fields.len() != n {
+        return Err(format!(
+            "oracle output line {line}: expected {n} numbers, got {}",
+            fields.len()
+        ));
+    }
+    fields
+        .iter()
+        .map(|s| {
+            s.parse()
+                .map_err(|_| format!("oracle output line {line}: bad number {s:?}"))
+        })
+        .collect()
+}
+
+fn point(v: &[f64]) -> [f64; 3] {
+    [v[0], v[1], v[2]]
+}
+
+fn parse_face(fields: &[&str], line: usize, nv: usize) -> Result<Vec<u32>, String> {
+    let n: usize = parse_nums(fields.get(..1).unwrap_or(&[]), 1, line)?[0];
+    let face: Vec<u32> = parse_nums(&fields[1..], n, line)?;
+    match face.iter().find(|&&i| i as usize >= nv) {
+        Some(i) => Err(format!(
+            "oracle output line {line}: vertex {i} out of range ({nv})"
+        )),
+        None => Ok(face),
+    }
+}
+
+fn parse_level(lines: &mut Lines, expect_level: u32) -> Result<OracleLevel, String> {
+    let (ln, head) = lines.next_tagged("level")?;
+    let head: Vec<usize> = parse_nums(&head, 3, ln)?;
+    if head[0] != expect_level as usize {
+        return Err(format!(
+            "oracle output line {ln}: expected level {expect_level}, got {}",
+            head[0]
+        ));
+    }
+    let (nv, nf) = (head[1], head[2]);
+    let mut lvl = OracleLevel::default();
+    for _ in 0..nv {
+        let (ln, f) = lines.next_tagged("v")?;
+        lvl.positions.push(point(&parse_nums::<f64>(&f, 3, ln)?));
+    }
+    for _ in 0..nf {
+        let (ln, f) = lines.next_tagged("f")?;
+        lvl.faces.push(parse_face(&f, ln, nv)?);
+    }
+    for _ in 0..nv {
+        let (ln, f) = lines.next_tagged("l")?;
+        let v = parse_nums::<f64>(&f, 9, ln)?;
+        lvl.limit.push(point(&v[0..3]));
+        lvl.tan1.push(point(&v[3..6]));
+        lvl.tan2.push(point(&v[6..9]));
+    }
+    Ok(lvl)
+}
+
+fn parse_refine_output(text: &str, levels: u32) -> Result<Vec<OracleLevel>, String> {
+    let mut lines = Lines {
+        iter: text.lines().enumerate(),
+    };
+    let result = (1..=levels)
+        .map(|l| parse_level(&mut lines, l))
+        .collect::<Result<Vec<_>, _>>()?;
+    match lines.iter.next() {
+        Some((i, l)) => Err(format!(
+            "oracle output line {}: unexpected trailing {l:?}",
+            i + 1
+        )),
+        None => Ok(result),
+    }
+}
+
+// ----------------------------------------------------------- matching ---
+
+/// Tolerances are relative to the model size, but never tighter than
+/// absolute `rel_tol` so tiny models near the origin are not over-strict.
+fn point_scale(pts: &[[f64; 3]]) -> f64 {
+    pts.iter()
+        .flat_map(|p| p.iter())
+        .fold(1.0_f64, |m, &c| m.max(c.abs()))
+}
+
+fn dist(a: &[f64; 3], b: &[f64; 3]) -> f64 {
+    ((a[0] - b[0]).powi(2) + (a[1] - b[1]).powi(2) + (a[2] - b[2]).powi(2)).sqrt()
+}
+
+type Cell = (i64, i64, i64);
+
+/// Uniform grid whose cells are wider than the tolerance, so every partner
+/// within tolerance lies in the query cell or one of its 26 neighbours.
+struct Grid {
+    cell: f64,
+    buckets: HashMap<Cell, Vec<usize>>,
+}
+
+impl Grid {
+    fn new(pts: &[[f64; 3]], tol: f64) -> Grid {
+        let mut g = Grid {
+            cell: 4.0 * tol,
+            buckets: HashMap::with_capacity(pts.len()),
+        };
+        for (i, p) in pts.iter().enumerate() {
+            let c = g.cell_of(p);
+            g.buckets.entry(c).or_default().push(i);
+        }
+        g
+    }
+
+    fn cell_of(&self, p: &[f64; 3]) -> Cell {
+        // `as` saturates (and maps NaN to 0), which is harmless: such
+        // points just fail the distance test later.
+        let k = |x: f64| (x / self.cell).floor() as i64;
+        (k(p[0]), k(p[1]), k(p[2]))
+    }
+
+    fn neighbours(&self, p: &[f64; 3]) -> impl Iterator<Item = usize> + '_ {
+        let (x, y, z) = self.cell_of(p);
+        (-1..=1)
+            .flat_map(move |dx| (-1..=1).flat_map(move |dy| (-1..=1).map(move |dz| (dx, dy, dz))))
+            .filter_map(move |(dx, dy, dz)| {
+                let c = (
+                    x.saturating_add(dx),
+                    y.saturating_add(dy),
+                    z.saturating_add(dz),
+                );
+                self.buckets.get(&c)
+            })
+            .flatten()
+            .copied()
+    }
+}
+
+/// Nearest point of `theirs` to `p` by brute force; only used to make the
+/// "no partner" error message useful.
+fn nearest(p: &[f64; 3], theirs: &[[f64; 3]]) -> Option<(usize, f64)> {
+    theirs
+        .iter()
+        .enumerate()
+        .map(|(j, q)| (j, dist(p, q)))
+        .min_by(|a, b| a.1.total_cmp(&b.1))
+}
+
+fn no_partner_error(i: usize, p: &[f64; 3], theirs: &[[f64; 3]], tol: f64) -> String {
+    let mut msg = format!("ours[{i}] = {p:?} has no partner within {tol:e}");
+    if let Some((j, d)) = nearest(p, theirs) {
+        let _ = write!(
+            msg,
+            "; nearest is theirs[{j}] = {:?} at distance {d:e}",
+            theirs[j]
+        );
+    }
+    msg
+}
+
+/// Among the candidates within `tol`, the nearest one not yet taken (so
+/// coincident points in `theirs` still pair up one-to-one), else the nearest
+/// taken one so the caller can report the collision.
+fn best_candidate(
+    p: &[f64; 3],
+    theirs: &[[f64; 3]],
+    grid: &Grid,
+    owner: &[Option<usize>],
+    tol: f64,
+) -> Option<(usize, bool)> {
+    let mut best: Option<(bool, f64, usize)> = None;
+    for j in grid.neighbours(p) {
+        let d = dist(p, &theirs[j]);
+        let taken = owner[j].is_some();
+        let better = best.is_none_or(|(bt, bd, _)| (taken, d) < (bt, bd));
+        if d <= tol && better {
+            best = Some((taken, d, j));
+        }
+    }
+    best.map(|(taken, _, j)| (j, taken))
+}
+
+/// Order-independent bijection: `map[i]` is the index in `theirs` of the
+/// point matching `ours[i]` within `rel_tol * max(1, max |coord of theirs|)`.
+pub fn match_points(
+    ours: &[[f64; 3]],
+    theirs: &[[f64; 3]],
+    rel_tol: f64,
+) -> Result<Vec<usize>, String> {
+    if ours.len() != theirs.len() {
+        return Err(format!(
+            "point counts differ: ours {} vs theirs {}",
+            ours.len(),
+            theirs.len()
+        ));
+    }
+    let tol = rel_tol * point_scale(theirs);
+    if !(tol > 0.0 && tol.is_finite()) {
+        return Err(format!("invalid tolerance {tol} (rel_tol {rel_tol})"));
+    }
+    let grid = Grid::new(theirs, tol);
+    let mut owner: Vec<Option<usize>> = vec![None; theirs.len()];
+    let mut map = Vec::with_capacity(ours.len());
+    for (i, p) in ours.iter().enumerate() {
+        match best_candidate(p, theirs, &grid, &owner, tol) {
+            None => return Err(no_partner_error(i, p, theirs, tol)),
+            Some((j, true)) => {
+                let k = owner[j].unwrap_or(usize::MAX);
+                return Err(format!(
+                    "not a bijection: ours[{k}] and ours[{i}] = {p:?} both match only theirs[{j}] = {:?}",
+                    theirs[j]
+                ));
+            }
+            Some((j, false)) => {
+                owner[j] = Some(i);
+                map.push(j);
+            }
+        }
+    }
+    Ok(map)
+}
+
+/// Largest `|a[i] - b[map[i]]|`, relative to the same scale `match_points`
+/// uses (`max(1, max |coord of b|)`).
+pub fn max_rel_diff(a: &[[f64; 3]], b: &[[f64; 3]], map: &[usize]) -> f64 {
+    assert_eq!(
+        a.len(),
+        map.len(),
+        "max_rel_diff: map length differs from a"
+    );
+    let scale = point_scale(b);
+    a.iter()
+        .zip(map)
+        .map(|(p, &j)| dist(p, &b[j]) / scale)
+        .fold(0.0, f64::max)
+}
+
+/// Rotation of `face` that is lexicographically smallest: equal for all
+/// cyclic rotations, different for the reversed orientation.
+fn canonical_rotation(face: &[u32]) -> Vec<u32> {
+    let n = face.len();
+    let rotated = |r: usize| {
+        face[r..]
+            .iter()
+            .chain(&face[..r])
+            .copied()
+            .collect::<Vec<u32>>()
+    };
+    (0..n).map(rotated).min().unwrap_or_default()
+}
+
+fn map_face(face: &[u32], map: &[usize], fi: usize) -> Result<Vec<u32>, String> {
+    face.iter()
+        .map(|&v| match map.get(v as usize) {
+            Some(&m) => u32::try_from(m).map_err(|_| format!("mapped index {m} exceeds u32")),
+            None => Err(format!(
+                "ours face {fi} {face:?}: vertex {v} outside map (len {})",
+                map.len()
+            )),
+        })
+        .collect()
+}
+
+/// Per canonical face: how often it occurs in ours and theirs, and one
+/// occurrence of each for the error message.
+#[derive(Default)]
+struct FaceTally {
+    ours: usize,
+    theirs: usize,
+    ours_example: Option<(usize, Vec<u32>)>,
+    theirs_example: Option<usize>,
+}
+
+fn describe_mismatch(key: &[u32], t: &FaceTally) -> String {
+    let ours = match &t.ours_example {
+        Some((i, f)) => format!(", e.g. ours face {i} {f:?}"),
+        None => String::new(),
+    };
+    let theirs = match t.theirs_example {
+        Some(i) => format!(", e.g. theirs face {i}"),
+        None => String::new(),
+    };
+    format!(
+        "face {key:?} (in theirs' numbering) occurs {} times in ours{ours} but {} times in theirs{theirs}",
+        t.ours, t.theirs
+    )
+}
+
+/// After renumbering ours through `map`, both face lists must be equal as
+/// multisets of faces up to cyclic rotation (orientation included).
+pub fn same_faces(ours: &[Vec<u32>], theirs: &[Vec<u32>], map: &[usize]) -> Result<(), String> {
+    let mut tally: HashMap<Vec<u32>, FaceTally> = HashMap::with_capacity(theirs.len());
+    let mut order: Vec<Vec<u32>> = Vec::new();
+    for (i, f) in ours.iter().enumerate() {
+        let key = canonical_rotation(&map_face(f, map, i)?);
+        let t = tally.entry(key.clone()).or_default();
+        t.ours += 1;
+        t.ours_example.get_or_insert_with(|| (i, f.clone()));
+        order.push(key);
+    }
+    for (i, f) in theirs.iter().enumerate() {
+        let key = canonical_rotation(f);
+        let t = tally.entry(key.clone()).or_default();
+        t.theirs += 1;
+        t.theirs_example.get_or_insert(i);
+        order.push(key);
+    }
+    // Walk in input order so the reported face is deterministic.
+    match order.iter().find(|k| tally[*k].ours != tally[*k].theirs) {
+        Some(k) => Err(format!(
+            "face lists differ (ours {} faces, theirs {}): {}",
+            ours.len(),
+            theirs.len(),
+            describe_mismatch(k, &tally[k])
+        )),
+        None => Ok(()),
+    }
+}
