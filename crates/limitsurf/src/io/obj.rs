@@ -308,10 +308,7 @@ mod tests {
     fn normals_only_when_consistent() {
         let base = "v 0 0 0\nv 1 0 0\nv 0 1 0\nvn 0 0 1\nvn 0 0 -1\n";
         let ok = read_obj(&format!("{base}f 1//1 2//1 3//1\n")).ok();
-        assert_eq!(
-            ok.and_then(|m| m.normals),
-            Some(vec![0.0, 0.0, 1.0].repeat(3))
-        );
+        assert_eq!(ok.and_then(|m| m.normals), Some([0.0, 0.0, 1.0].repeat(3)));
         let conflict = read_obj(&format!("{base}f 1//1 2//1 3//1\nf 1//2 3//1 2//1\n")).ok();
         assert_eq!(conflict.map(|m| m.normals.is_none()), Some(true));
         let partial = read_obj(&format!("{base}f 1//1 2 3//1\n")).ok();

@@ -28,16 +28,38 @@ use crate::scheme::{BoundaryInterpolation, Scheme};
 use crate::Result;
 
 /// Options of refinement and limit evaluation.
-#[derive(Debug, Clone, Default, PartialEq)]
+#[derive(Debug, Clone, PartialEq)]
 #[non_exhaustive]
 pub struct RefineOptions {
     /// Boundary rule. Default: [`BoundaryInterpolation::EdgeOnly`] (OpenSubdiv's default).
     pub boundary: BoundaryInterpolation,
+    /// Largest number of faces a plan may produce at its last level, checked before any
+    /// work starts so that an absurd level count fails at once instead of exhausting
+    /// memory. Default: [`RefineOptions::DEFAULT_MAX_FACES`].
+    pub max_faces: u64,
+}
+
+impl Default for RefineOptions {
+    fn default() -> Self {
+        RefineOptions {
+            boundary: BoundaryInterpolation::default(),
+            max_faces: Self::DEFAULT_MAX_FACES,
+        }
+    }
 }
 
 impl RefineOptions {
     /// Most uniform levels a plan accepts; 32-bit indices overflow long before.
     pub const MAX_LEVELS: usize = 16;
+    /// Default for [`RefineOptions::max_faces`]: 2²⁴ ≈ 16.8 million faces, about 5 GB
+    /// of topology, stencils and positions over all levels.
+    pub const DEFAULT_MAX_FACES: u64 = 1 << 24;
+
+    /// Set [`RefineOptions::max_faces`].
+    pub fn with_max_faces(mut self, max_faces: u64) -> Self {
+        self.max_faces = max_faces;
+        self
+    }
 
     /// Set [`RefineOptions::boundary`].
     pub fn with_boundary(mut self, boundary: BoundaryInterpolation) -> Self {

@@ -65,11 +65,11 @@ impl RefinementPlan {
                 RefineOptions::MAX_LEVELS
             )));
         }
+        check_output_size(topology, levels, options.max_faces)?;
         let mut topologies = vec![topology.clone()];
         let mut stencils = Vec::with_capacity(levels);
         for _ in 0..levels {
             let parent = topologies.last().expect("level 0 exists");
-            check_size(parent)?;
             let level = level_stencils(parent, scheme, options)?;
             let child = child_topology(parent)?;
             stencils.push(level);
@@ -90,6 +90,15 @@ impl RefinementPlan {
     /// The topology of `level` (0 is the base mesh).
     pub fn topology(&self, level: usize) -> &Topology {
         &self.topologies[level]
+    }
+
+    /// The linear operator of step `step` (0-based), as three stencil tables: the face
+    /// points over the parent's points, then the edge points and the vertex points over
+    /// the parent's points followed by the new face points. Child vertex order is face
+    /// points, edge points, vertex points ([`super::ChildLayout`]).
+    pub fn step_stencils(&self, step: usize) -> [&StencilTable; 3] {
+        let s = &self.stencils[step];
+        [&s.face_points, &s.edge_points, &s.vertex_points]
     }
 
     /// The name of the scheme the plan was built with.
@@ -156,14 +165,25 @@ pub(crate) fn mesh_of(topology: &Topology, positions: Vec<f64>) -> PolyMesh {
     }
 }
 
-/// Refuse a level whose child would overflow 32-bit indices.
-fn check_size(parent: &Topology) -> Result<()> {
-    let child_corners = 4 * parent.corner_count() as u64;
-    if child_corners >= (u32::MAX / 4) as u64 {
+/// Refuse a plan whose last level would exceed `max_faces` faces: after the first step
+/// every face is a quad, so level n has (base corners) × 4ⁿ⁻¹ faces.
+fn check_output_size(topology: &Topology, levels: usize, max_faces: u64) -> Result<()> {
+    if levels == 0 {
+        return Ok(());
+    }
+    let faces = (topology.corner_count() as f64) * 4f64.powi(levels as i32 - 1);
+    if faces > max_faces as f64 {
         return Err(Error::Unsupported(format!(
-            "refining a level with {} faces would create {child_corners} face corners; \
-             limitsurf indexes with 32 bits: use fewer levels",
-            parent.face_count()
+            "{levels} levels of a mesh with {} faces would make {faces:.3e} faces; the \
+             limit is {max_faces} (RefineOptions::max_faces): use fewer levels",
+            topology.face_count()
+        )));
+    }
+    let corners = faces * 4.0;
+    if corners >= (u32::MAX / 4) as f64 {
+        return Err(Error::Unsupported(format!(
+            "{levels} levels would make {corners:.3e} face corners; limitsurf indexes \
+             with 32 bits: use fewer levels"
         )));
     }
     Ok(())

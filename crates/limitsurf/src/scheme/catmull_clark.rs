@@ -31,9 +31,21 @@ use std::f64::consts::PI;
 #[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
 pub struct CatmullClark;
 
-/// Subdominant eigenvalue of a frequency with angle `theta` of the Catmull-Clark
-/// subdivision matrix: (5 + cos θ + cos(θ/2) √(2 (9 + cos θ))) / 16.
-pub fn subdominant_eigenvalue(theta: f64) -> f64 {
+/// Subdominant eigenvalue λ of Catmull-Clark at an interior vertex of valence `n`
+/// (θ = 2π/n): 0.5 at n = 4, 0.6111 at n = 8.
+pub fn interior_subdominant(n: usize) -> f64 {
+    subdominant_eigenvalue(2.0 * PI / n as f64)
+}
+
+/// The largest eigenvalue of the interior (non-boundary-curve) modes at a boundary
+/// vertex with `k` faces (θ = π/k): 0.5 at k = 2; the eigenvalue of the cross tangent.
+pub fn boundary_subdominant(k: usize) -> f64 {
+    subdominant_eigenvalue(PI / k as f64)
+}
+
+/// The larger eigenvalue of a Catmull-Clark frequency block with angle `theta`:
+/// (5 + cos θ + cos(θ/2) √(2 (9 + cos θ))) / 16.
+fn subdominant_eigenvalue(theta: f64) -> f64 {
     let c = theta.cos();
     (5.0 + c + (theta / 2.0).cos() * (2.0 * (9.0 + c)).sqrt()) / 16.0
 }

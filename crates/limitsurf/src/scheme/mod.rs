@@ -17,7 +17,10 @@ mod catmull_clark;
 mod config;
 pub mod mask;
 
-pub use catmull_clark::CatmullClark;
+pub use catmull_clark::{
+    boundary_subdominant as catmull_clark_boundary_subdominant,
+    interior_subdominant as catmull_clark_subdominant, CatmullClark,
+};
 pub use config::{BoundaryInterpolation, VertexConfig, VertexRule};
 pub use mask::{EdgeMask, LimitMask, LimitMasks, NeighbourhoodRules, VertexMask};
 

@@ -5,9 +5,11 @@
 //! faces seen from outside); open shapes face +z.
 
 mod fan;
+mod octagons;
 mod solids;
 
 pub use fan::{boundary_fan, fan, pole};
+pub use octagons::octagon_torus;
 pub use solids::{cube, grid, octahedron, prism, pyramid, tetrahedron, torus};
 
 use crate::mesh::PolyMesh;
@@ -35,5 +37,6 @@ pub fn asset_suite() -> Vec<(String, PolyMesh)> {
         out.push((format!("pole-{n}"), pole(n, 2)));
     }
     out.push(("pole-64".to_string(), pole(64, 1)));
+    out.push(("octagon-torus-4x3".to_string(), octagon_torus(4, 3)));
     out
 }

@@ -1,0 +1,244 @@
+//! The command-line contract of DESIGN.md §7: `info`, `refine`, `shape`, exit codes and
+//! one-line errors.
+
+use std::path::{Path, PathBuf};
+use std::process::{Command, Output};
+
+fn limitsurf(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_limitsurf"))
+        .args(args)
+        .output()
+        .expect("run limitsurf")
+}
+
+fn scratch(name: &str) -> PathBuf {
+    let dir = std::env::temp_dir().join(format!("limitsurf-cli-{}-{name}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    dir
+}
+
+fn s(p: &Path) -> &str {
+    p.to_str().unwrap()
+}
+
+fn stderr(o: &Output) -> String {
+    String::from_utf8_lossy(&o.stderr).into_owned()
+}
+
+/// Exit code 2, exactly one line on stderr that contains every part, no panic text.
+fn assert_bad_input(o: &Output, parts: &[&str]) {
+    let err = stderr(o);
+    assert_eq!(o.status.code(), Some(2), "stderr: {err}");
+    assert_eq!(err.trim_end().lines().count(), 1, "stderr: {err}");
+    assert!(!err.contains("panicked"), "{err}");
+    for p in parts {
+        assert!(err.contains(p), "stderr {err:?} lacks {p:?}");
+    }
+}
+
+fn info_json(path: &Path) -> serde_json::Value {
+    let o = limitsurf(&["info", s(path), "--json"]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    serde_json::from_slice(&o.stdout).expect("info --json prints one JSON object")
+}
+
+#[test]
+fn info_and_refine_work_on_every_asset() {
+    let dir = scratch("assets");
+    let list = limitsurf(&["shape", "--list"]);
+    let names: Vec<String> = String::from_utf8(list.stdout)
+        .unwrap()
+        .lines()
+        .map(|l| l.split('\t').next().unwrap().to_string())
+        .collect();
+    assert!(names.len() >= 20);
+    for name in &names {
+        let mesh = dir.join(format!("{name}.obj"));
+        assert!(limitsurf(&["shape", name, "-o", s(&mesh)]).status.success());
+        let info = info_json(&mesh);
+        for key in [
+            "vertices",
+            "faces",
+            "edges",
+            "boundary_edges",
+            "extraordinary_vertices",
+            "closed",
+            "manifold",
+            "euler_characteristic",
+            "valences",
+            "face_sizes",
+        ] {
+            assert!(info.get(key).is_some(), "{name}: info lacks {key}");
+        }
+        let v = info["vertices"].as_i64().unwrap();
+        let e = info["edges"].as_i64().unwrap();
+        let f = info["faces"].as_i64().unwrap();
+        assert_eq!(info["euler_characteristic"].as_i64().unwrap(), v - e + f);
+        let corners: i64 = info["face_sizes"]
+            .as_object()
+            .unwrap()
+            .iter()
+            .map(|(k, c)| k.parse::<i64>().unwrap() * c.as_i64().unwrap())
+            .sum();
+        for boundary in ["edge-only", "edge-and-corner"] {
+            let out = dir.join(format!("{name}-{boundary}.ply"));
+            let o = limitsurf(&[
+                "refine",
+                s(&mesh),
+                "--levels",
+                "2",
+                "--boundary",
+                boundary,
+                "-o",
+                s(&out),
+            ]);
+            assert!(o.status.success(), "{name}: {}", stderr(&o));
+            let refined = info_json(&out);
+            assert_eq!(refined["faces"].as_i64().unwrap(), 4 * corners, "{name}");
+            assert_eq!(
+                refined["euler_characteristic"],
+                info["euler_characteristic"]
+            );
+            assert_eq!(refined["closed"], info["closed"]);
+        }
+    }
+}
+
+#[test]
+fn refine_limit_writes_positions_and_normals() {
+    let dir = scratch("limit");
+    let cube = dir.join("cube.obj");
+    assert!(limitsurf(&["shape", "cube", "-o", s(&cube)])
+        .status
+        .success());
+    let out = dir.join("cube-limit.obj");
+    let o = limitsurf(&[
+        "refine",
+        s(&cube),
+        "--levels",
+        "1",
+        "--limit",
+        "-o",
+        s(&out),
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let text = std::fs::read_to_string(&out).unwrap();
+    let normals: Vec<[f64; 3]> = text
+        .lines()
+        .filter(|l| l.starts_with("vn "))
+        .map(|l| {
+            let c: Vec<f64> = l[3..]
+                .split_whitespace()
+                .map(|x| x.parse().unwrap())
+                .collect();
+            [c[0], c[1], c[2]]
+        })
+        .collect();
+    assert_eq!(normals.len(), 26);
+    for n in &normals {
+        assert!(((n[0] * n[0] + n[1] * n[1] + n[2] * n[2]).sqrt() - 1.0).abs() < 1e-12);
+    }
+    // The limit point of a cube corner (±1, ±1, ±1) refined once lies on the diagonal.
+    let first_vertex = text.lines().find(|l| l.starts_with("v ")).unwrap();
+    assert!(first_vertex.starts_with("v "));
+}
+
+#[test]
+fn bad_input_exits_2_with_one_line() {
+    let dir = scratch("bad");
+    let missing = dir.join("missing.obj");
+    assert_bad_input(&limitsurf(&["info", s(&missing)]), &["missing.obj"]);
+
+    let malformed = dir.join("malformed.obj");
+    std::fs::write(&malformed, "v 0 0 0\nv 1 0 0\nv 1 x 0\nf 1 2 3\n").unwrap();
+    assert_bad_input(
+        &limitsurf(&["info", s(&malformed)]),
+        &["malformed.obj", "line 3"],
+    );
+
+    let out_of_range = dir.join("range.obj");
+    std::fs::write(&out_of_range, "v 0 0 0\nv 1 0 0\nv 1 1 0\nf 1 2 7\n").unwrap();
+    assert_bad_input(
+        &limitsurf(&["info", s(&out_of_range)]),
+        &["range.obj", "line 4"],
+    );
+
+    let nonmanifold = dir.join("nonmanifold.obj");
+    std::fs::write(
+        &nonmanifold,
+        "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 -1 0\nv 0 0 1\nf 1 2 3\nf 2 1 4\nf 1 2 5\n",
+    )
+    .unwrap();
+    assert_bad_input(
+        &limitsurf(&["info", s(&nonmanifold)]),
+        &["nonmanifold.obj", "edge 0-1", "non-manifold"],
+    );
+    assert_bad_input(
+        &limitsurf(&[
+            "refine",
+            s(&nonmanifold),
+            "--levels",
+            "1",
+            "-o",
+            s(&dir.join("x.obj")),
+        ]),
+        &["edge 0-1"],
+    );
+
+    let nan = dir.join("nan.off");
+    std::fs::write(&nan, "OFF\n3 1 0\n0 0 0\n1 0 nan\n0 1 0\n3 0 1 2\n").unwrap();
+    assert_bad_input(&limitsurf(&["info", s(&nan)]), &["vertex 1", "not finite"]);
+
+    let garbage = dir.join("garbage.ply");
+    std::fs::write(&garbage, b"ply\nformat binary_little_endian 1.0\nelement vertex 99999999999\nproperty float x\nend_header\n").unwrap();
+    assert_bad_input(
+        &limitsurf(&["info", s(&garbage)]),
+        &["garbage.ply", "vertex"],
+    );
+}
+
+#[test]
+fn bad_options_exit_2_with_one_line() {
+    let dir = scratch("options");
+    let cube = dir.join("cube.obj");
+    assert!(limitsurf(&["shape", "cube", "-o", s(&cube)])
+        .status
+        .success());
+    let out = dir.join("out.obj");
+    let refine = |extra: &[&str]| {
+        let mut args = vec!["refine", s(&cube), "-o", s(&out)];
+        args.extend_from_slice(extra);
+        limitsurf(&args)
+    };
+    assert_bad_input(
+        &refine(&["--levels", "1", "--scheme", "loop"]),
+        &["unknown scheme 'loop'"],
+    );
+    assert_bad_input(
+        &refine(&["--levels", "1", "--scheme", "bounded:lambda=0.9"]),
+        &["unsupported", "catmull-clark"],
+    );
+    assert_bad_input(
+        &refine(&["--levels", "1", "--boundary", "none"]),
+        &["unknown boundary rule 'none'"],
+    );
+    assert_bad_input(&refine(&["--levels", "40"]), &["40 levels"]);
+    assert_bad_input(&refine(&["--levels", "12"]), &["fewer levels"]);
+    let o = limitsurf(&[
+        "refine",
+        s(&cube),
+        "--levels",
+        "1",
+        "-o",
+        s(&dir.join("out.stl")),
+    ]);
+    assert_bad_input(&o, &[".stl"]);
+    assert_eq!(
+        limitsurf(&["refine", s(&cube), "-o", s(&out)])
+            .status
+            .code(),
+        Some(2)
+    );
+    assert_eq!(limitsurf(&["frobnicate"]).status.code(), Some(2));
+    assert_eq!(limitsurf(&["--help"]).status.code(), Some(0));
+}

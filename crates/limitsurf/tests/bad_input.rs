@@ -1,0 +1,159 @@
+//! One test per kind of bad mesh: validation refuses it with a message that names the
+//! culprit, and nothing panics.
+
+use limitsurf::mesh::{PolyMesh, Topology, TopologyOptions};
+use limitsurf::refine::{RefineOptions, RefinementPlan};
+use limitsurf::scheme::CatmullClark;
+use limitsurf::Error;
+
+fn square_grid_points() -> Vec<[f64; 3]> {
+    (0..9)
+        .map(|i| [(i % 3) as f64, (i / 3) as f64, 0.0])
+        .collect()
+}
+
+fn message(mesh: &PolyMesh) -> String {
+    match Topology::new(mesh) {
+        Ok(_) => panic!("mesh accepted"),
+        Err(e) => {
+            assert!(e.is_user_error(), "{e}");
+            e.to_string()
+        }
+    }
+}
+
+fn has_all(text: &str, parts: &[&str]) {
+    for p in parts {
+        assert!(text.contains(p), "message {text:?} lacks {p:?}");
+    }
+}
+
+#[test]
+fn face_index_out_of_range() {
+    let m = PolyMesh::from_faces(
+        &square_grid_points(),
+        &[vec![0, 1, 4, 3], vec![1, 2, 12, 4]],
+    );
+    has_all(&message(&m), &["face 1", "vertex 12", "9 vertices"]);
+}
+
+#[test]
+fn face_with_fewer_than_three_vertices() {
+    let m = PolyMesh::from_faces(&square_grid_points(), &[vec![0, 1, 4, 3], vec![1, 2]]);
+    has_all(&message(&m), &["face 1", "2 vertices", "at least 3"]);
+}
+
+#[test]
+fn face_with_a_repeated_vertex() {
+    let m = PolyMesh::from_faces(&square_grid_points(), &[vec![0, 1, 4, 1]]);
+    has_all(&message(&m), &["face 0", "vertex 1 appears twice"]);
+}
+
+#[test]
+fn duplicate_faces() {
+    let m = PolyMesh::from_faces(&square_grid_points(), &[vec![0, 1, 4, 3], vec![1, 4, 3, 0]]);
+    has_all(&message(&m), &["face 1", "duplicates face 0"]);
+}
+
+#[test]
+fn non_finite_coordinates() {
+    let mut p = square_grid_points();
+    p[4][2] = f64::NAN;
+    let m = PolyMesh::from_faces(&p, &[vec![0, 1, 4, 3]]);
+    has_all(&message(&m), &["vertex 4", "not finite"]);
+    p[4][2] = f64::INFINITY;
+    let m = PolyMesh::from_faces(&p, &[vec![0, 1, 4, 3]]);
+    has_all(&message(&m), &["vertex 4", "inf"]);
+}
+
+#[test]
+fn edge_shared_by_three_faces() {
+    let mut p = square_grid_points();
+    p.push([0.5, 0.5, 1.0]);
+    let m = PolyMesh::from_faces(&p, &[vec![0, 1, 4, 3], vec![1, 0, 6, 7], vec![0, 1, 9]]);
+    has_all(
+        &message(&m),
+        &["edge 0-1", "non-manifold edge", "more than two faces"],
+    );
+}
+
+#[test]
+fn vertex_where_two_fans_meet() {
+    // Two quads touching only at vertex 4 (a bow tie).
+    let m = PolyMesh::from_faces(&square_grid_points(), &[vec![0, 1, 4, 3], vec![4, 5, 8, 7]]);
+    has_all(
+        &message(&m),
+        &["vertex 4", "non-manifold vertex", "more than one fan"],
+    );
+}
+
+#[test]
+fn inconsistently_oriented_neighbours() {
+    let m = PolyMesh::from_faces(&square_grid_points(), &[vec![0, 1, 4, 3], vec![1, 4, 5, 2]]);
+    has_all(
+        &message(&m),
+        &["faces 0 and 1", "inconsistently oriented", "1->4"],
+    );
+}
+
+#[test]
+fn empty_mesh() {
+    has_all(
+        &message(&PolyMesh::default()),
+        &["empty", "0 vertices", "0 faces"],
+    );
+    let points_only = PolyMesh::from_faces(&square_grid_points(), &[]);
+    has_all(&message(&points_only), &["empty", "9 vertices"]);
+}
+
+#[test]
+fn mismatched_arrays() {
+    let mut m = PolyMesh::from_faces(&square_grid_points(), &[vec![0, 1, 4, 3]]);
+    m.face_sizes = vec![5];
+    has_all(&message(&m), &["5 corners", "4 face vertex indices"]);
+    m.face_sizes = vec![4];
+    m.positions.push(1.0);
+    has_all(&message(&m), &["not a multiple of 3"]);
+}
+
+#[test]
+fn absurd_valence_is_refused_with_the_limit() {
+    let fan = limitsurf::shapes::fan(600, 1);
+    let e = Topology::new(&fan).unwrap_err();
+    assert!(matches!(e, Error::Unsupported(_)));
+    has_all(&e.to_string(), &["vertex 0", "valence 600", "512"]);
+    // A caller who knows what they do may raise the limit.
+    let options = TopologyOptions::default().with_max_valence(1000);
+    assert!(Topology::with_options(&fan, &options).is_ok());
+}
+
+#[test]
+fn too_many_levels_and_wrong_position_counts() {
+    let cube = limitsurf::shapes::cube();
+    let t = Topology::new(&cube).unwrap();
+    let e = RefinementPlan::new(&t, &CatmullClark, 40, &RefineOptions::default()).unwrap_err();
+    has_all(&e.to_string(), &["40 levels", "at most 16"]);
+    let plan = RefinementPlan::new(&t, &CatmullClark, 1, &RefineOptions::default()).unwrap();
+    let e = plan.refine_positions(&[0.0; 9]).unwrap_err();
+    has_all(&e.to_string(), &["9 values", "needs 24"]);
+    let mut nan = cube.positions.clone();
+    nan[7] = f64::NAN;
+    has_all(
+        &plan.refine_positions(&nan).unwrap_err().to_string(),
+        &["vertex 2", "not finite"],
+    );
+}
+
+#[test]
+fn levels_that_would_overflow_indices_are_refused() {
+    let mesh = limitsurf::shapes::torus(100, 100);
+    let t = Topology::new(&mesh).unwrap();
+    let e = RefinementPlan::new(&t, &CatmullClark, 10, &RefineOptions::default()).unwrap_err();
+    has_all(
+        &e.to_string(),
+        &["10 levels", "10000 faces", "fewer levels"],
+    );
+    let roomy = RefineOptions::default().with_max_faces(u64::MAX);
+    let e = RefinementPlan::new(&t, &CatmullClark, 16, &roomy).unwrap_err();
+    has_all(&e.to_string(), &["32 bits", "fewer levels"]);
+}

@@ -1,0 +1,332 @@
+//! Properties every refinement must have, on the whole asset suite: stencils are affine
+//! combinations, refinement commutes with affine maps, planes stay planes, limit masks
+//! are left eigenvectors, and the scheme seam reproduces Catmull-Clark when a scheme
+//! writes its rules out explicitly.
+
+use limitsurf::mesh::{PolyMesh, Topology};
+use limitsurf::refine::{child_topology, ChildLayout, LimitPlan, RefineOptions, RefinementPlan};
+use limitsurf::scheme::{
+    BoundaryInterpolation, CatmullClark, EdgeMask, LimitMasks, NeighbourhoodRules, Scheme,
+    VertexConfig, VertexMask,
+};
+use limitsurf::shapes::{asset_suite, grid};
+use proptest::prelude::*;
+use std::sync::Arc;
+
+fn both_rules() -> [RefineOptions; 2] {
+    [
+        RefineOptions::default(),
+        RefineOptions::default().with_boundary(BoundaryInterpolation::EdgeAndCorner),
+    ]
+}
+
+#[test]
+fn every_stencil_row_sums_to_one() {
+    for (name, mesh) in asset_suite() {
+        let topology = Topology::new(&mesh).unwrap();
+        for options in both_rules() {
+            let plan = RefinementPlan::new(&topology, &CatmullClark, 2, &options).unwrap();
+            for step in 0..2 {
+                for table in plan.step_stencils(step) {
+                    for r in 0..table.rows() {
+                        let sum: f64 = table.row(r).1.iter().sum();
+                        assert!(
+                            (sum - 1.0).abs() < 1e-14,
+                            "{name} step {step} row {r}: {sum}"
+                        );
+                    }
+                }
+            }
+        }
+    }
+}
+
+fn affine(p: &[f64], m: &[[f64; 3]; 3], t: [f64; 3]) -> Vec<f64> {
+    p.chunks_exact(3)
+        .flat_map(|x| (0..3).map(move |i| m[i][0] * x[0] + m[i][1] * x[1] + m[i][2] * x[2] + t[i]))
+        .collect()
+}
+
+fn max_abs_diff(a: &[f64], b: &[f64]) -> f64 {
+    a.iter()
+        .zip(b)
+        .map(|(x, y)| (x - y).abs())
+        .fold(0.0, f64::max)
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(24))]
+    #[test]
+    fn refinement_and_limit_commute_with_affine_maps(
+        m in prop::array::uniform3(prop::array::uniform3(-2.0f64..2.0)),
+        t in prop::array::uniform3(-10.0f64..10.0),
+        which in 0usize..21,
+    ) {
+        let suite = asset_suite();
+        let (name, mesh) = &suite[which % suite.len()];
+        let topology = Topology::new(mesh).unwrap();
+        let options = RefineOptions::default();
+        let plan = RefinementPlan::new(&topology, &CatmullClark, 2, &options).unwrap();
+        let limit = LimitPlan::new(plan.topology(2), &CatmullClark, &options).unwrap();
+        let moved = affine(&mesh.positions, &m, t);
+        let a = affine(&plan.refine_positions(&mesh.positions).unwrap(), &m, t);
+        let b = plan.refine_positions(&moved).unwrap();
+        let scale = 1.0 + b.iter().fold(0.0f64, |s, x| s.max(x.abs()));
+        prop_assert!(max_abs_diff(&a, &b) <= 1e-12 * scale, "{}", name);
+        let la = affine(&limit.apply(&plan.refine_positions(&mesh.positions).unwrap()).unwrap().positions, &m, t);
+        let lb = limit.apply(&b).unwrap().positions;
+        prop_assert!(max_abs_diff(&la, &lb) <= 1e-12 * scale, "{}", name);
+    }
+}
+
+#[test]
+fn a_planar_grid_stays_planar_at_every_level_and_in_the_limit() {
+    let mut mesh = grid(5, 4);
+    // Flatten, then tilt into the plane n·x = 0.3 with n = (1, 2, 2)/3.
+    let n = [1.0 / 3.0, 2.0 / 3.0, 2.0 / 3.0];
+    for p in mesh.positions.chunks_exact_mut(3) {
+        let (u, v) = (p[0], p[1]);
+        let e1 = [2.0 / 3.0, -2.0 / 3.0, 1.0 / 3.0];
+        let e2 = [2.0 / 3.0, 1.0 / 3.0, -2.0 / 3.0];
+        for k in 0..3 {
+            p[k] = 0.3 * n[k] + u * e1[k] + v * e2[k];
+        }
+    }
+    for options in both_rules() {
+        let topology = Topology::new(&mesh).unwrap();
+        let plan = RefinementPlan::new(&topology, &CatmullClark, 4, &options).unwrap();
+        let levels = plan.refine_all(&mesh.positions).unwrap();
+        let off_plane = |p: &[f64]| {
+            p.chunks_exact(3)
+                .map(|x| (n[0] * x[0] + n[1] * x[1] + n[2] * x[2] - 0.3).abs())
+                .fold(0.0, f64::max)
+        };
+        for (level, positions) in levels.iter().enumerate() {
+            assert!(off_plane(positions) < 1e-13, "level {level}");
+        }
+        let frame = LimitPlan::new(plan.topology(4), &CatmullClark, &options)
+            .unwrap()
+            .apply(&levels[4])
+            .unwrap();
+        assert!(off_plane(&frame.positions) < 1e-13);
+        for normal in frame.normals.chunks_exact(3) {
+            let cos = normal[0] * n[0] + normal[1] * n[1] + normal[2] * n[2];
+            assert!((cos - 1.0).abs() < 1e-12, "normal {normal:?}");
+        }
+    }
+}
+
+/// Apply the limit masks at a vertex before and after one step: the position must not
+/// move and each tangent must scale by its eigenvalue.
+#[test]
+fn limit_masks_are_left_eigenvectors() {
+    use limitsurf::scheme::VertexRule;
+    for (name, mesh) in asset_suite() {
+        let base = Topology::new(&mesh).unwrap();
+        let options = RefineOptions::default();
+        // Level 1 is all quads; compare its vertices with their children at level 2.
+        let plan = RefinementPlan::new(&base, &CatmullClark, 2, &options).unwrap();
+        let levels = plan.refine_all(&mesh.positions).unwrap();
+        let (l1, l2) = (plan.topology(1), plan.topology(2));
+        let f1 = LimitPlan::new(l1, &CatmullClark, &options)
+            .unwrap()
+            .apply(&levels[1])
+            .unwrap();
+        let f2 = LimitPlan::new(l2, &CatmullClark, &options)
+            .unwrap()
+            .apply(&levels[2])
+            .unwrap();
+        let layout = ChildLayout::of(l1);
+        assert_eq!(
+            child_topology(l1).unwrap().vertex_count(),
+            l2.vertex_count()
+        );
+        for v in 0..l1.vertex_count() {
+            let c = layout.vertex_point(v) as usize;
+            let config = limitsurf::refine::vertex_config(l1, v, options.boundary);
+            let p = |f: &[f64], i: usize| [f[3 * i], f[3 * i + 1], f[3 * i + 2]];
+            let scale = 1.0
+                + p(&f1.positions, v)
+                    .iter()
+                    .fold(0.0f64, |s, x| s.max(x.abs()));
+            let d = max_abs_diff(&p(&f1.positions, v), &p(&f2.positions, c));
+            assert!(d < 1e-13 * scale, "{name}: vertex {v} limit moved by {d:e}");
+            let sigmas = match config.rule {
+                VertexRule::Smooth if config.edges > 2 => {
+                    let l = limitsurf::scheme::catmull_clark_subdominant(config.edges);
+                    [l, l]
+                }
+                VertexRule::Crease if config.faces >= 2 => [
+                    0.5,
+                    limitsurf::scheme::catmull_clark_boundary_subdominant(config.faces),
+                ],
+                _ => continue,
+            };
+            for (k, sigma) in sigmas.iter().enumerate() {
+                let (t1, t2) = if k == 0 {
+                    (&f1.tangents1, &f2.tangents1)
+                } else {
+                    (&f1.tangents2, &f2.tangents2)
+                };
+                let before = p(t1, v).map(|x| x * sigma);
+                let d = max_abs_diff(&before, &p(t2, c));
+                let size = 1.0 + before.iter().fold(0.0f64, |s, x| s.max(x.abs()));
+                assert!(
+                    d < 1e-12 * size,
+                    "{name}: vertex {v} ({config:?}) tangent {k} off by {d:e}"
+                );
+            }
+        }
+    }
+}
+
+/// Catmull-Clark everywhere, except for the EV rules `rules` returns through the seam
+/// tuned schemes use.
+#[derive(Debug)]
+struct WithRules {
+    rules: fn(usize) -> NeighbourhoodRules,
+}
+
+impl Scheme for WithRules {
+    fn name(&self) -> String {
+        "test-rules".into()
+    }
+    fn face_mask(&self, size: usize) -> Vec<f64> {
+        CatmullClark.face_mask(size)
+    }
+    fn edge_mask(&self, boundary: bool) -> EdgeMask {
+        CatmullClark.edge_mask(boundary)
+    }
+    fn vertex_mask(&self, config: &VertexConfig) -> limitsurf::Result<VertexMask> {
+        CatmullClark.vertex_mask(config)
+    }
+    fn limit_masks(&self, config: &VertexConfig) -> limitsurf::Result<LimitMasks> {
+        CatmullClark.limit_masks(config)
+    }
+    fn neighbourhood_rules(&self, n: usize) -> limitsurf::Result<Option<Arc<NeighbourhoodRules>>> {
+        Ok(Some(Arc::new((self.rules)(n))))
+    }
+}
+
+/// Catmull-Clark's EV rules written out over the 1-ring `[v, e_0.., f_0..]`.
+fn explicit_catmull_clark(n: usize) -> NeighbourhoodRules {
+    let len = 2 * n + 1;
+    let (e, f) = (|i: usize| 1 + i % n, |i: usize| 1 + n + i % n);
+    let nf = n as f64;
+    let mut vertex = vec![0.0; len];
+    vertex[0] = 1.0 - 7.0 / (4.0 * nf);
+    for i in 0..n {
+        vertex[e(i)] = 3.0 / (2.0 * nf * nf);
+        vertex[f(i)] = 1.0 / (4.0 * nf * nf);
+    }
+    let spokes = (0..n)
+        .map(|i| {
+            let mut w = vec![0.0; len];
+            w[0] = 3.0 / 8.0;
+            w[e(i)] += 3.0 / 8.0;
+            for j in [i + n - 1, i + 1] {
+                w[e(j)] += 1.0 / 16.0;
+            }
+            for j in [i + n - 1, i] {
+                w[f(j)] += 1.0 / 16.0;
+            }
+            w
+        })
+        .collect();
+    let faces = (0..n)
+        .map(|i| {
+            let mut w = vec![0.0; len];
+            for k in [0, e(i), e(i + 1), f(i)] {
+                w[k] += 0.25;
+            }
+            w
+        })
+        .collect();
+    NeighbourhoodRules {
+        valence: n,
+        vertex: Some(vertex),
+        spoke_edges: Some(spokes),
+        faces: Some(faces),
+    }
+}
+
+/// Spoke edge points pulled 0.1 towards the EV (still affine), other rules standard.
+fn shifted_spokes(n: usize) -> NeighbourhoodRules {
+    let mut rules = explicit_catmull_clark(n);
+    for w in rules.spoke_edges.as_mut().unwrap() {
+        w[0] += 0.1;
+        w[1 + n] -= 0.1;
+    }
+    rules.vertex = None;
+    rules.faces = None;
+    rules
+}
+
+#[test]
+fn the_scheme_seam_reproduces_catmull_clark() {
+    for (name, mesh) in asset_suite() {
+        let topology = Topology::new(&mesh).unwrap();
+        let options = RefineOptions::default();
+        let a = RefinementPlan::new(&topology, &CatmullClark, 3, &options).unwrap();
+        let b = RefinementPlan::new(
+            &topology,
+            &WithRules {
+                rules: explicit_catmull_clark,
+            },
+            3,
+            &options,
+        )
+        .unwrap();
+        let pa = a.refine_positions(&mesh.positions).unwrap();
+        let pb = b.refine_positions(&mesh.positions).unwrap();
+        let scale = 1.0 + pa.iter().fold(0.0f64, |s, x| s.max(x.abs()));
+        assert!(max_abs_diff(&pa, &pb) < 1e-14 * scale, "{name}");
+    }
+}
+
+/// A scheme that changes the spoke edge rule at EVs must change the result there, and
+/// only on levels where the EV is isolated (on the cube's base mesh every face holds
+/// several EVs, so level 0 keeps the standard rules).
+#[test]
+fn tuned_rules_apply_only_where_evs_are_isolated() {
+    let cube: PolyMesh = limitsurf::shapes::cube();
+    let topology = Topology::new(&cube).unwrap();
+    let options = RefineOptions::default();
+    let one_a = RefinementPlan::new(&topology, &CatmullClark, 1, &options).unwrap();
+    let one_b = RefinementPlan::new(
+        &topology,
+        &WithRules {
+            rules: shifted_spokes,
+        },
+        1,
+        &options,
+    )
+    .unwrap();
+    assert_eq!(
+        one_a.refine_positions(&cube.positions).unwrap(),
+        one_b.refine_positions(&cube.positions).unwrap()
+    );
+    let two_a = RefinementPlan::new(&topology, &CatmullClark, 2, &options).unwrap();
+    let two_b = RefinementPlan::new(
+        &topology,
+        &WithRules {
+            rules: shifted_spokes,
+        },
+        2,
+        &options,
+    )
+    .unwrap();
+    let (pa, pb) = (
+        two_a.refine_positions(&cube.positions).unwrap(),
+        two_b.refine_positions(&cube.positions).unwrap(),
+    );
+    let layout = ChildLayout::of(two_a.topology(1));
+    let level1 = two_a.topology(1);
+    for e in 0..level1.edge_count() {
+        let [a, b] = level1.edge(e);
+        let touches_ev = [a, b].iter().any(|&v| level1.valence(v as usize) == 3);
+        let i = layout.edge_point(e) as usize;
+        let moved = max_abs_diff(&pa[3 * i..3 * i + 3], &pb[3 * i..3 * i + 3]) > 1e-3;
+        assert_eq!(moved, touches_ev, "edge {e}");
+    }
+}
