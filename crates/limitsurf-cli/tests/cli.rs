@@ -242,3 +242,22 @@ fn bad_options_exit_2_with_one_line() {
     assert_eq!(limitsurf(&["frobnicate"]).status.code(), Some(2));
     assert_eq!(limitsurf(&["--help"]).status.code(), Some(0));
 }
+
+/// The meshes bundled under `assets/` are exactly what `limitsurf shape` generates, so
+/// anyone can regenerate them: `limitsurf shape NAME -o assets/NAME.obj`.
+#[test]
+fn bundled_assets_are_regenerable() {
+    let assets = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../assets");
+    let dir = scratch("regen");
+    let mut checked = 0;
+    for entry in std::fs::read_dir(&assets).unwrap() {
+        let path = entry.unwrap().path();
+        let name = path.file_stem().unwrap().to_str().unwrap().to_string();
+        let fresh = dir.join(format!("{name}.obj"));
+        let o = limitsurf(&["shape", &name, "-o", s(&fresh)]);
+        assert!(o.status.success(), "{name}: {}", stderr(&o));
+        assert_eq!(std::fs::read(&path).unwrap(), std::fs::read(&fresh).unwrap(), "{name}");
+        checked += 1;
+    }
+    assert!(checked >= 5);
+}

@@ -1,6 +1,8 @@
 //! Standard Catmull-Clark against OpenSubdiv 3.5 (`SCHEME_CATMARK`), on the whole asset
 //! suite, levels 1–4, both boundary rules: refined positions, refined faces and limit
-//! positions agree to 1e-12 relative; interior limit normals agree in direction.
+//! positions agree to 1e-12 relative; limit normals agree in direction except at
+//! boundary vertices with more than two faces, where OpenSubdiv's cross tangent is not
+//! an eigenvector of its own rules (the difference is printed).
 
 mod common;
 
@@ -39,8 +41,9 @@ fn cross(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
 }
 
 /// Compare every level of one mesh under one boundary rule; returns the worst
-/// differences (position, limit, interior normal angle).
-fn compare(name: &str, mesh: &PolyMesh, boundary: BoundaryInterpolation) -> [f64; 3] {
+/// differences (position, limit, normal angle, normal angle at boundary vertices with
+/// more than two faces).
+fn compare(name: &str, mesh: &PolyMesh, boundary: BoundaryInterpolation) -> [f64; 4] {
     let options = RefineOptions::default().with_boundary(boundary);
     let topology = Topology::new(mesh).unwrap();
     let plan = RefinementPlan::new(&topology, &CatmullClark, LEVELS, &options).unwrap();
@@ -52,7 +55,7 @@ fn compare(name: &str, mesh: &PolyMesh, boundary: BoundaryInterpolation) -> [f64
         boundary.name(),
     )
     .unwrap_or_else(|e| panic!("{name}: oracle failed: {e}"));
-    let mut worst = [0.0f64; 3];
+    let mut worst = [0.0f64; 4];
     for level in 1..=LEVELS {
         let what = format!("{name} ({}) level {level}", boundary.name());
         let osd = &theirs[level - 1];
@@ -77,10 +80,15 @@ fn compare(name: &str, mesh: &PolyMesh, boundary: BoundaryInterpolation) -> [f64
         worst[1] = worst[1].max(d);
         let normals = points(&frame.normals);
         for (v, &j) in map.iter().enumerate() {
-            if level_topology.is_boundary_vertex(v) {
+            let a = angle(normals[v], cross(osd.tan1[j], osd.tan2[j]));
+            let faces = level_topology.ring(v).face_count();
+            if level_topology.is_boundary_vertex(v) && faces > 2 {
+                // OpenSubdiv's cross tangent here is Biermann et al.'s, made for their
+                // modified boundary rules; ours is the exact eigenvector of the rules
+                // both apply. Report the difference, do not require agreement.
+                worst[3] = worst[3].max(a);
                 continue;
             }
-            let a = angle(normals[v], cross(osd.tan1[j], osd.tan2[j]));
             assert!(a < 1e-10, "{what}: vertex {v} normal differs by {a:e} rad");
             worst[2] = worst[2].max(a);
         }
@@ -107,11 +115,13 @@ fn asset_suite_matches_opensubdiv() {
         for boundary in rules {
             let worst = compare(&name, &mesh, boundary);
             eprintln!(
-                "{name:>16} {:>15}: positions {:.1e}  limit {:.1e}  interior normals {:.1e} rad",
+                "{name:>17} {:>15}: positions {:.1e}  limit {:.1e}  normals {:.1e} rad  \
+                 (boundary with >2 faces: {:.1e} rad)",
                 boundary.name(),
                 worst[0],
                 worst[1],
-                worst[2]
+                worst[2],
+                worst[3]
             );
         }
     }

@@ -19,6 +19,16 @@
 //!   and for k = 1 the limit of the defective ¼-eigenspace, e₀ + e₁ − 2v;
 //! * corner: the vertex itself; tangents along its two boundary edges.
 //!
+//! Boundary vertices with k ≥ 4 faces: under these (OpenSubdiv's, unmodified) boundary
+//! rules the second interior frequency has an eigenvalue σ(2π/k) ≥ ½, equal to the
+//! boundary curve's ½ at k = 4 and above it for k ≥ 5. The limit surface then has no
+//! single tangent plane at such a vertex (it is not C¹ there; Biermann et al.'s modified
+//! rules exist to fix this). The masks above give the plane spanned by the boundary
+//! tangent and the dominant interior mode — the limit of the tangent plane along the
+//! boundary curve. OpenSubdiv uses Biermann's cross tangent, which is not an eigenvector
+//! of the rules it applies; at k = 3, where the tangent plane is unique, it is off by
+//! 5·10⁻³ rad and ours is exact (`tests/osd_refine.rs` prints the difference).
+//!
 //! Valence-2 interior vertices (two faces sharing two edges) have no rotational
 //! frequency to build a cross tangent from: their tangents are e₀ − e₁ and f₀ − f₁,
 //! a plausible frame rather than an exact one.
