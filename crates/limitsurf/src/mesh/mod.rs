@@ -9,10 +9,12 @@
 mod info;
 mod polymesh;
 mod ring;
+mod rings;
 mod topology;
 mod validate;
 
 pub use info::MeshInfo;
 pub use polymesh::PolyMesh;
 pub use ring::VertexRing;
+pub(crate) use rings::Rings as RingArrays;
 pub use topology::{Topology, TopologyOptions, INVALID};

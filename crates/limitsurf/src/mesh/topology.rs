@@ -112,6 +112,43 @@ impl Topology {
         Ok(t)
     }
 
+    /// Build from arrays whose rings are known too (refinement derives a child level's
+    /// rings from its parent's without walking). Edge faces are still derived and
+    /// checked.
+    pub(crate) fn assemble_with_rings(
+        arrays: (Vec<u32>, Vec<u32>, Vec<u32>, Vec<[u32; 2]>),
+        vertex_count: usize,
+        rings: super::RingArrays,
+    ) -> Result<Self> {
+        let (face_offsets, face_vertices, face_edges, edges) = arrays;
+        let edge_faces = edge_faces(&face_offsets, &face_vertices, &face_edges, &edges)?;
+        Ok(Topology {
+            vertex_count,
+            face_offsets,
+            face_vertices,
+            face_edges,
+            edges,
+            edge_faces,
+            ring_offsets: rings.offsets,
+            ring_edges: rings.edges,
+            ring_faces: rings.faces,
+            ring_corners: rings.corners,
+            boundary: rings.boundary,
+        })
+    }
+
+    /// The rings in CSR form (what [`Topology::assemble_with_rings`] takes).
+    #[cfg(test)]
+    pub(crate) fn ring_arrays(&self) -> super::RingArrays {
+        super::RingArrays {
+            offsets: self.ring_offsets.clone(),
+            edges: self.ring_edges.clone(),
+            faces: self.ring_faces.clone(),
+            corners: self.ring_corners.clone(),
+            boundary: self.boundary.clone(),
+        }
+    }
+
     /// Number of vertices.
     pub fn vertex_count(&self) -> usize {
         self.vertex_count
@@ -227,116 +264,22 @@ impl Topology {
         Ok(())
     }
 
-    /// Order the faces around every vertex counter-clockwise by walking across edges.
+    /// Order the faces around every vertex counter-clockwise (see `rings.rs`).
     fn build_rings(&mut self) -> Result<()> {
-        let corners_of = vertex_corners(self.vertex_count, &self.face_vertices);
-        let n = self.vertex_count;
-        let mut ring_offsets = Vec::with_capacity(n + 1);
-        ring_offsets.push(0u32);
-        let mut boundary = vec![false; n];
-        let cap = self.face_vertices.len() + self.edges.len();
-        let (mut re, mut rf, mut rc) = (
-            Vec::with_capacity(cap),
-            Vec::with_capacity(cap),
-            Vec::with_capacity(cap),
-        );
-        for (v, on_boundary) in boundary.iter_mut().enumerate() {
-            let incident = corners_of.get(v);
-            let walk = self.walk_fan(v as u32, incident)?;
-            *on_boundary = walk.boundary;
-            re.extend_from_slice(&walk.edges);
-            rf.extend_from_slice(&walk.faces);
-            rc.extend_from_slice(&walk.corners);
-            if walk.boundary {
-                rf.push(INVALID);
-                rc.push(INVALID);
-            }
-            ring_offsets.push(re.len() as u32);
-        }
-        self.ring_offsets = ring_offsets;
-        self.ring_edges = re;
-        self.ring_faces = rf;
-        self.ring_corners = rc;
-        self.boundary = boundary;
+        let rings = super::rings::build(&super::rings::Incidence {
+            vertex_count: self.vertex_count,
+            face_offsets: &self.face_offsets,
+            face_vertices: &self.face_vertices,
+            face_edges: &self.face_edges,
+            edge_faces: &self.edge_faces,
+        })?;
+        self.ring_offsets = rings.offsets;
+        self.ring_edges = rings.edges;
+        self.ring_faces = rings.faces;
+        self.ring_corners = rings.corners;
+        self.boundary = rings.boundary;
         Ok(())
     }
-
-    /// Walk the fan of faces around `v`, given all its corners (global corner indices).
-    fn walk_fan(&self, v: u32, incident: &[u32]) -> Result<Fan> {
-        let mut fan = Fan::default();
-        if incident.is_empty() {
-            return Ok(fan);
-        }
-        let start = incident
-            .iter()
-            .copied()
-            .find(|&c| self.is_boundary_edge(self.face_edges[c as usize] as usize));
-        fan.boundary = start.is_some();
-        let mut corner = start.unwrap_or(incident[0]);
-        loop {
-            let (f, i) = self.corner_face(corner);
-            fan.edges.push(self.face_edges[corner as usize]);
-            fan.faces.push(f);
-            fan.corners.push(i);
-            let incoming = self.incoming_edge(f as usize, i as usize);
-            let [f0, f1] = self.edge_faces[incoming as usize];
-            let next_face = if f0 == f { f1 } else { f0 };
-            if next_face == INVALID {
-                fan.edges.push(incoming);
-                break;
-            }
-            corner = self.corner_of_vertex(next_face as usize, v)?;
-            if Some(corner) == start || corner == incident[0] && start.is_none() {
-                break;
-            }
-            if fan.faces.len() > incident.len() {
-                return Err(Error::Internal(format!("ring walk at vertex {v} loops")));
-            }
-        }
-        if fan.faces.len() != incident.len() {
-            return Err(non_manifold_vertex(v, &fan.faces, incident.len()));
-        }
-        Ok(fan)
-    }
-
-    fn corner_face(&self, corner: u32) -> (u32, u32) {
-        let f = self.face_offsets.partition_point(|&o| o <= corner) - 1;
-        (f as u32, corner - self.face_offsets[f])
-    }
-
-    fn incoming_edge(&self, f: usize, i: usize) -> u32 {
-        let (a, b) = self.face_range(f);
-        let k = b - a;
-        self.face_edges[a + (i + k - 1) % k]
-    }
-
-    fn corner_of_vertex(&self, f: usize, v: u32) -> Result<u32> {
-        let (a, _) = self.face_range(f);
-        match self.face(f).iter().position(|&w| w == v) {
-            Some(i) => Ok((a + i) as u32),
-            None => Err(Error::Internal(format!(
-                "face {f} is adjacent to vertex {v} but does not contain it"
-            ))),
-        }
-    }
-}
-
-#[derive(Default)]
-struct Fan {
-    edges: Vec<u32>,
-    faces: Vec<u32>,
-    corners: Vec<u32>,
-    boundary: bool,
-}
-
-fn non_manifold_vertex(v: u32, fan: &[u32], total: usize) -> Error {
-    Error::invalid(
-        format!("vertex {v}"),
-        format!(
-            "non-manifold vertex: its {total} faces form more than one fan \
-             (the fan through faces {fan:?} misses the others); split the vertex"
-        ),
-    )
 }
 
 /// Prefix sums of face sizes.
@@ -421,36 +364,4 @@ fn orientation_error(g: u32, f: u32, from: u32, edge: [u32; 2]) -> Error {
              direction; reverse the vertex order of one of them"
         ),
     )
-}
-
-/// All corners of every vertex, as a CSR table.
-struct VertexCorners {
-    offsets: Vec<u32>,
-    corners: Vec<u32>,
-}
-
-impl VertexCorners {
-    fn get(&self, v: usize) -> &[u32] {
-        &self.corners[self.offsets[v] as usize..self.offsets[v + 1] as usize]
-    }
-}
-
-fn vertex_corners(vertex_count: usize, fv: &[u32]) -> VertexCorners {
-    let mut counts = vec![0u32; vertex_count + 1];
-    for &v in fv {
-        counts[v as usize + 1] += 1;
-    }
-    for i in 0..vertex_count {
-        counts[i + 1] += counts[i];
-    }
-    let mut fill = counts.clone();
-    let mut corners = vec![0u32; fv.len()];
-    for (c, &v) in fv.iter().enumerate() {
-        corners[fill[v as usize] as usize] = c as u32;
-        fill[v as usize] += 1;
-    }
-    VertexCorners {
-        offsets: counts,
-        corners,
-    }
 }

@@ -50,6 +50,22 @@ impl ChildLayout {
 /// Build the child topology of `parent` (valid by construction: no validation pass).
 pub fn child_topology(parent: &Topology) -> Result<Topology> {
     let layout = ChildLayout::of(parent);
+    let rings = super::level_rings::child_rings(parent, &layout)?;
+    Topology::assemble_with_rings(child_arrays(parent), layout.total(), rings)
+}
+
+/// As [`child_topology`], with the rings found by walking (the reference the derived
+/// rings are tested against).
+#[cfg(test)]
+pub(crate) fn child_topology_walked(parent: &Topology) -> Result<Topology> {
+    let (offsets, fv, fe, edges) = child_arrays(parent);
+    Topology::assemble(ChildLayout::of(parent).total(), offsets, fv, fe, edges)
+}
+
+/// Face offsets, face vertices, face edges and edges of the child level.
+#[allow(clippy::type_complexity)]
+fn child_arrays(parent: &Topology) -> (Vec<u32>, Vec<u32>, Vec<u32>, Vec<[u32; 2]>) {
+    let layout = ChildLayout::of(parent);
     let corners = parent.corner_count();
     let ne = parent.edge_count();
     let mut face_vertices = Vec::with_capacity(4 * corners);
@@ -79,13 +95,7 @@ pub fn child_topology(parent: &Topology) -> Result<Topology> {
     }
     let edges = child_edges(parent, &layout);
     let child_offsets: Vec<u32> = (0..=corners as u32).map(|c| 4 * c).collect();
-    Topology::assemble(
-        layout.total(),
-        child_offsets,
-        face_vertices,
-        face_edges,
-        edges,
-    )
+    (child_offsets, face_vertices, face_edges, edges)
 }
 
 /// The child edge covering the half of parent edge `e` that touches vertex `v`.

@@ -7,7 +7,7 @@
 //! mesh with triangles or n-gons) the plan takes one refinement step first and applies
 //! the masks to each vertex's child point, whose limit is the same point.
 
-use super::config::vertex_config;
+use super::config::ConfigCache;
 use super::level::{child_topology, ChildLayout};
 use super::plan::{level_stencils, mesh_of, LevelStencils};
 use super::stencil::StencilTable;
@@ -15,7 +15,6 @@ use super::RefineOptions;
 use crate::mesh::{PolyMesh, Topology};
 use crate::scheme::{LimitMask, LimitMasks, Scheme, VertexConfig};
 use crate::{Error, Result};
-use std::collections::HashMap;
 
 /// Limit positions and frames of every vertex of a level.
 #[derive(Debug, Clone, PartialEq)]
@@ -146,20 +145,18 @@ fn limit_tables(
     scheme: &dyn Scheme,
     options: &RefineOptions,
 ) -> Result<[StencilTable; 3]> {
-    let mut cache: HashMap<VertexConfig, LimitMasks> = HashMap::new();
+    let mut cache: ConfigCache<LimitMasks> = ConfigCache::new(topology, options.boundary);
     let mut tables = [
         StencilTable::with_capacity(vertices.len(), 9),
         StencilTable::with_capacity(vertices.len(), 9),
         StencilTable::with_capacity(vertices.len(), 9),
     ];
     for &v in vertices {
-        let config = vertex_config(topology, v, options.boundary);
-        if let std::collections::hash_map::Entry::Vacant(slot) = cache.entry(config) {
-            let masks = scheme.limit_masks(&config)?;
-            check_limit_masks(&masks, &config, &scheme.name())?;
-            slot.insert(masks);
-        }
-        let masks = &cache[&config];
+        let masks = cache.get(v, |config| {
+            let masks = scheme.limit_masks(config)?;
+            check_limit_masks(&masks, config, &scheme.name())?;
+            Ok(masks)
+        })?;
         let mask_refs = [&masks.position, &masks.tangents[0], &masks.tangents[1]];
         for (table, mask) in tables.iter_mut().zip(mask_refs) {
             push_limit_row(table, topology, v, mask);

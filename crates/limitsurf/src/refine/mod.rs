@@ -12,6 +12,7 @@
 
 mod config;
 mod level;
+mod level_rings;
 mod limit;
 mod override_rules;
 mod plan;

@@ -7,7 +7,7 @@
 //! uniform refinement has separated them. This is the usual convention for tuned
 //! schemes, whose analysis concerns an isolated EV.
 
-use super::config::{one_ring, vertex_config};
+use super::config::{one_ring, ConfigCache};
 use super::RefineOptions;
 use crate::mesh::Topology;
 use crate::scheme::{NeighbourhoodRules, Scheme};
@@ -33,8 +33,13 @@ pub(crate) fn neighbourhood_overrides(
 ) -> Result<Overrides> {
     let mut rules_by_valence: HashMap<usize, Option<Arc<NeighbourhoodRules>>> = HashMap::new();
     let mut candidates = Vec::new();
+    let configs: ConfigCache<()> = ConfigCache::new(parent, options.boundary);
     for v in 0..parent.vertex_count() {
-        let config = vertex_config(parent, v, options.boundary);
+        // Cheap test first: most vertices of a refined level are regular.
+        if parent.valence(v) == 4 || parent.is_boundary_vertex(v) {
+            continue;
+        }
+        let config = configs.config(v);
         if !(config.is_extraordinary() && config.all_quads) {
             continue;
         }

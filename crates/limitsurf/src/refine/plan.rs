@@ -1,7 +1,7 @@
 //! A refinement plan: the topology and stencils of every level, computed once, then
 //! applied to any number of position sets (animation).
 
-use super::config::vertex_config;
+use super::config::ConfigCache;
 use super::level::{child_topology, ChildLayout};
 use super::override_rules::neighbourhood_overrides;
 use super::stencil::StencilTable;
@@ -258,14 +258,10 @@ fn vertex_stencils(
     options: &RefineOptions,
 ) -> Result<StencilTable> {
     let nv = parent.vertex_count() as u32;
-    let mut masks: HashMap<VertexConfig, VertexMask> = HashMap::new();
+    let mut masks: ConfigCache<VertexMask> = ConfigCache::new(parent, options.boundary);
     let mut table = StencilTable::with_capacity(parent.vertex_count(), 9);
     for v in 0..parent.vertex_count() {
-        let config = vertex_config(parent, v, options.boundary);
-        let mask = match masks.get(&config) {
-            Some(m) => m,
-            None => masks.entry(config).or_insert(scheme.vertex_mask(&config)?),
-        };
+        let mask = masks.get(v, |config| checked_vertex_mask(scheme, config))?;
         let ring = parent.ring(v);
         table.push(v as u32, mask.vertex);
         for (&e, &w) in ring.edges.iter().zip(&mask.edges) {
@@ -277,4 +273,16 @@ fn vertex_stencils(
         table.end_row();
     }
     Ok(table)
+}
+
+/// The scheme's vertex mask, refused if its shape does not fit the configuration.
+fn checked_vertex_mask(scheme: &dyn Scheme, config: &VertexConfig) -> Result<VertexMask> {
+    let mask = scheme.vertex_mask(config)?;
+    if mask.edges.len() != config.edges || mask.faces.len() != config.faces {
+        return Err(Error::Internal(format!(
+            "scheme {} returned a vertex mask of the wrong shape for {config:?}",
+            scheme.name()
+        )));
+    }
+    Ok(mask)
 }
