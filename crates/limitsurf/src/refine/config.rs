@@ -54,10 +54,20 @@ pub(crate) struct ConfigCache<'a, T> {
 
 impl<'a, T> ConfigCache<'a, T> {
     pub(crate) fn new(topology: &'a Topology, boundary: BoundaryInterpolation) -> Self {
+        Self::with_quads(topology, boundary, topology.is_all_quads())
+    }
+
+    /// As [`ConfigCache::new`], when the caller already knows whether every face of the
+    /// level is a quad (parallel blocks each build their own cache).
+    pub(crate) fn with_quads(
+        topology: &'a Topology,
+        boundary: BoundaryInterpolation,
+        all_quads: bool,
+    ) -> Self {
         ConfigCache {
             topology,
             boundary,
-            all_quads: topology.is_all_quads(),
+            all_quads,
             entries: Vec::new(),
         }
     }

@@ -145,24 +145,24 @@ fn limit_tables(
     scheme: &dyn Scheme,
     options: &RefineOptions,
 ) -> Result<[StencilTable; 3]> {
-    let mut cache: ConfigCache<LimitMasks> = ConfigCache::new(topology, options.boundary);
-    let mut tables = [
-        StencilTable::with_capacity(vertices.len(), 9),
-        StencilTable::with_capacity(vertices.len(), 9),
-        StencilTable::with_capacity(vertices.len(), 9),
-    ];
-    for &v in vertices {
-        let masks = cache.get(v, |config| {
-            let masks = scheme.limit_masks(config)?;
-            check_limit_masks(&masks, config, &scheme.name())?;
-            Ok(masks)
-        })?;
-        let mask_refs = [&masks.position, &masks.tangents[0], &masks.tangents[1]];
-        for (table, mask) in tables.iter_mut().zip(mask_refs) {
-            push_limit_row(table, topology, v, mask);
-        }
-    }
-    Ok(tables)
+    let all_quads = topology.is_all_quads();
+    let table = |which: usize| {
+        StencilTable::build_blocks(vertices.len(), |range| {
+            let mut cache = ConfigCache::with_quads(topology, options.boundary, all_quads);
+            let mut table = StencilTable::with_capacity(range.len(), 9);
+            for &v in &vertices[range] {
+                let masks = cache.get(v, |config| {
+                    let masks = scheme.limit_masks(config)?;
+                    check_limit_masks(&masks, config, &scheme.name())?;
+                    Ok(masks)
+                })?;
+                let mask = [&masks.position, &masks.tangents[0], &masks.tangents[1]][which];
+                push_limit_row(&mut table, topology, v, mask);
+            }
+            Ok(table)
+        })
+    };
+    Ok([table(0)?, table(1)?, table(2)?])
 }
 
 fn push_limit_row(table: &mut StencilTable, topology: &Topology, v: usize, mask: &LimitMask) {

@@ -9,7 +9,6 @@ use super::RefineOptions;
 use crate::mesh::{PolyMesh, Topology};
 use crate::scheme::{Scheme, VertexConfig, VertexMask};
 use crate::{Error, Result};
-use std::collections::HashMap;
 
 /// The stencils that take one level to the next. Face points read the old points;
 /// edge and vertex points read the old points followed by the new face points.
@@ -196,8 +195,8 @@ pub(crate) fn level_stencils(
     options: &RefineOptions,
 ) -> Result<LevelStencils> {
     let layout = ChildLayout::of(parent);
-    let mut face_points = face_stencils(parent, scheme);
-    let mut edge_points = edge_stencils(parent, scheme);
+    let mut face_points = face_stencils(parent, scheme)?;
+    let mut edge_points = edge_stencils(parent, scheme)?;
     let mut vertex_points = vertex_stencils(parent, scheme, options)?;
     let overrides = neighbourhood_overrides(parent, scheme, options)?;
     face_points.replace_rows(&overrides.faces);
@@ -211,45 +210,53 @@ pub(crate) fn level_stencils(
     })
 }
 
-fn face_stencils(parent: &Topology, scheme: &dyn Scheme) -> StencilTable {
-    let mut masks: HashMap<usize, Vec<f64>> = HashMap::new();
-    let mut table = StencilTable::with_capacity(parent.face_count(), 4);
-    for f in 0..parent.face_count() {
-        let face = parent.face(f);
-        let mask = masks
-            .entry(face.len())
-            .or_insert_with(|| scheme.face_mask(face.len()));
-        for (&v, &w) in face.iter().zip(mask.iter()) {
-            table.push(v, w);
+fn face_stencils(parent: &Topology, scheme: &dyn Scheme) -> Result<StencilTable> {
+    StencilTable::build_blocks(parent.face_count(), |range| {
+        let mut masks: Vec<(usize, Vec<f64>)> = Vec::new();
+        let mut table = StencilTable::with_capacity(range.len(), 4);
+        for f in range {
+            let face = parent.face(f);
+            let at = match masks.iter().position(|(k, _)| *k == face.len()) {
+                Some(i) => i,
+                None => {
+                    masks.push((face.len(), scheme.face_mask(face.len())));
+                    masks.len() - 1
+                }
+            };
+            for (&v, &w) in face.iter().zip(masks[at].1.iter()) {
+                table.push(v, w);
+            }
+            table.end_row();
         }
-        table.end_row();
-    }
-    table
+        Ok(table)
+    })
 }
 
-fn edge_stencils(parent: &Topology, scheme: &dyn Scheme) -> StencilTable {
+fn edge_stencils(parent: &Topology, scheme: &dyn Scheme) -> Result<StencilTable> {
     let nv = parent.vertex_count() as u32;
     let interior = scheme.edge_mask(false);
     let boundary = scheme.edge_mask(true);
-    let mut table = StencilTable::with_capacity(parent.edge_count(), 4);
-    for e in 0..parent.edge_count() {
-        let [a, b] = parent.edge(e);
-        let faces = parent.edge_faces(e);
-        let mask = if parent.is_boundary_edge(e) {
-            &boundary
-        } else {
-            &interior
-        };
-        table.push(a, mask.ends[0]);
-        table.push(b, mask.ends[1]);
-        for (&f, &w) in faces.iter().zip(&mask.faces) {
-            if f != crate::mesh::INVALID {
-                table.push(nv + f, w);
+    StencilTable::build_blocks(parent.edge_count(), |range| {
+        let mut table = StencilTable::with_capacity(range.len(), 4);
+        for e in range {
+            let [a, b] = parent.edge(e);
+            let faces = parent.edge_faces(e);
+            let mask = if parent.is_boundary_edge(e) {
+                &boundary
+            } else {
+                &interior
+            };
+            table.push(a, mask.ends[0]);
+            table.push(b, mask.ends[1]);
+            for (&f, &w) in faces.iter().zip(&mask.faces) {
+                if f != crate::mesh::INVALID {
+                    table.push(nv + f, w);
+                }
             }
+            table.end_row();
         }
-        table.end_row();
-    }
-    table
+        Ok(table)
+    })
 }
 
 fn vertex_stencils(
@@ -258,21 +265,25 @@ fn vertex_stencils(
     options: &RefineOptions,
 ) -> Result<StencilTable> {
     let nv = parent.vertex_count() as u32;
-    let mut masks: ConfigCache<VertexMask> = ConfigCache::new(parent, options.boundary);
-    let mut table = StencilTable::with_capacity(parent.vertex_count(), 9);
-    for v in 0..parent.vertex_count() {
-        let mask = masks.get(v, |config| checked_vertex_mask(scheme, config))?;
-        let ring = parent.ring(v);
-        table.push(v as u32, mask.vertex);
-        for (&e, &w) in ring.edges.iter().zip(&mask.edges) {
-            table.push(parent.other_end(e as usize, v as u32), w);
+    let all_quads = parent.is_all_quads();
+    StencilTable::build_blocks(parent.vertex_count(), |range| {
+        let mut masks: ConfigCache<VertexMask> =
+            ConfigCache::with_quads(parent, options.boundary, all_quads);
+        let mut table = StencilTable::with_capacity(range.len(), 9);
+        for v in range {
+            let mask = masks.get(v, |config| checked_vertex_mask(scheme, config))?;
+            let ring = parent.ring(v);
+            table.push(v as u32, mask.vertex);
+            for (&e, &w) in ring.edges.iter().zip(&mask.edges) {
+                table.push(parent.other_end(e as usize, v as u32), w);
+            }
+            for (&f, &w) in ring.faces.iter().zip(&mask.faces) {
+                table.push(nv + f, w);
+            }
+            table.end_row();
         }
-        for (&f, &w) in ring.faces.iter().zip(&mask.faces) {
-            table.push(nv + f, w);
-        }
-        table.end_row();
-    }
-    Ok(table)
+        Ok(table)
+    })
 }
 
 /// The scheme's vertex mask, refused if its shape does not fit the configuration.

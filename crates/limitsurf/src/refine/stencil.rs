@@ -29,6 +29,40 @@ impl StencilTable {
         }
     }
 
+    /// Build a table of `rows` rows in parallel blocks: `block` builds the rows of one
+    /// range of row indices, in order. The result does not depend on the thread count.
+    pub fn build_blocks<F>(rows: usize, block: F) -> crate::Result<Self>
+    where
+        F: Fn(std::ops::Range<usize>) -> crate::Result<StencilTable> + Sync,
+    {
+        const BLOCK_ROWS: usize = 16384;
+        let ranges: Vec<_> = (0..rows)
+            .step_by(BLOCK_ROWS)
+            .map(|a| a..(a + BLOCK_ROWS).min(rows))
+            .collect();
+        let parts: Vec<StencilTable> = ranges
+            .into_par_iter()
+            .map(block)
+            .collect::<crate::Result<_>>()?;
+        Ok(Self::concatenate(parts))
+    }
+
+    fn concatenate(parts: Vec<StencilTable>) -> Self {
+        let rows = parts.iter().map(|p| p.rows()).sum();
+        let entries = parts.iter().map(|p| p.indices.len()).sum();
+        let mut out = StencilTable::with_capacity(rows, 0);
+        out.indices.reserve(entries);
+        out.weights.reserve(entries);
+        for part in parts {
+            let base = out.indices.len() as u32;
+            out.offsets
+                .extend(part.offsets[1..].iter().map(|o| o + base));
+            out.indices.extend_from_slice(&part.indices);
+            out.weights.extend_from_slice(&part.weights);
+        }
+        out
+    }
+
     /// Number of rows.
     pub fn rows(&self) -> usize {
         self.offsets.len() - 1
