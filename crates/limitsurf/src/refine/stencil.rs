@@ -42,7 +42,7 @@ impl StencilTable {
             .collect();
         let parts: Vec<StencilTable> = ranges
             .into_par_iter()
-            .map(block)
+            .map(&block)
             .collect::<crate::Result<_>>()?;
         Ok(Self::concatenate(parts))
     }
