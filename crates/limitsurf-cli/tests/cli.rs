@@ -256,7 +256,11 @@ fn bundled_assets_are_regenerable() {
         let fresh = dir.join(format!("{name}.obj"));
         let o = limitsurf(&["shape", &name, "-o", s(&fresh)]);
         assert!(o.status.success(), "{name}: {}", stderr(&o));
-        assert_eq!(std::fs::read(&path).unwrap(), std::fs::read(&fresh).unwrap(), "{name}");
+        assert_eq!(
+            std::fs::read(&path).unwrap(),
+            std::fs::read(&fresh).unwrap(),
+            "{name}"
+        );
         checked += 1;
     }
     assert!(checked >= 5);

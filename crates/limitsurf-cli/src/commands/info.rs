@@ -46,7 +46,7 @@ fn text(name: &str, i: &MeshInfo) -> String {
     format!(
         "{name}\n  vertices {}  faces {}  edges {}\n  face sizes   {}\n  valences     {}\n  \
          boundary     {} edges, {} vertices ({} with other than 2 faces)\n  \
-         extraordinary {} interior vertices (valence != 4)\n  \
+         extraordinary {} (interior vertices of valence other than 4)\n  \
          {}, manifold, {} component(s), Euler characteristic {}{genus}\n",
         i.vertices,
         i.faces,
