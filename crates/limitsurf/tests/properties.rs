@@ -6,8 +6,8 @@
 use limitsurf::mesh::{PolyMesh, Topology};
 use limitsurf::refine::{child_topology, ChildLayout, LimitPlan, RefineOptions, RefinementPlan};
 use limitsurf::scheme::{
-    BoundaryInterpolation, CatmullClark, EdgeMask, LimitMasks, NeighbourhoodRules, Scheme,
-    VertexConfig, VertexMask,
+    BoundaryInterpolation, CatmullClark, EdgeMask, LimitMasks, NeighbourhoodLimit,
+    NeighbourhoodRules, Reach, Scheme, VertexConfig, VertexMask,
 };
 use limitsurf::shapes::{asset_suite, grid};
 use proptest::prelude::*;
@@ -243,10 +243,99 @@ fn explicit_catmull_clark(n: usize) -> NeighbourhoodRules {
         })
         .collect();
     NeighbourhoodRules {
-        valence: n,
         vertex: Some(vertex),
         spoke_edges: Some(spokes),
         faces: Some(faces),
+        ..NeighbourhoodRules::standard(n, Reach::OneRing)
+    }
+}
+
+/// Catmull-Clark written out over the 2-ring: every group of new points the seam can
+/// replace, and the limit stencils, in the documented order of [`Reach::TwoRing`].
+fn explicit_catmull_clark_two_ring(n: usize) -> NeighbourhoodRules {
+    let len = 6 * n + 1;
+    let e = |i: usize| 1 + i % n;
+    let f = |i: usize| 1 + n + i % n;
+    let r = |i: usize, k: usize| 1 + 2 * n + 4 * (i % n) + k;
+    let prev = |i: usize| i + n - 1;
+    let stencil = |terms: &[(usize, f64)]| {
+        let mut w = vec![0.0; len];
+        terms.iter().for_each(|&(p, x)| w[p] += x);
+        w
+    };
+    // Face points of the quads around the ring, as lists of corners.
+    let sector = |i: usize| [0, e(i), f(i), e(i + 1)];
+    let outer_a = |i: usize| [e(i), f(prev(i)), r(prev(i), 3), r(i, 0)];
+    let outer_b = |i: usize| [e(i), r(i, 0), r(i, 1), f(i)];
+    let outer_c = |i: usize| [f(i), e(i + 1), r(i + 1, 0), r(i, 3)];
+    let diagonal = |i: usize| [f(i), r(i, 1), r(i, 2), r(i, 3)];
+    let face_terms = |quads: &[[usize; 4]], weight: f64| -> Vec<(usize, f64)> {
+        quads.iter().flatten().map(|&p| (p, weight / 4.0)).collect()
+    };
+    let regular_vertex = |centre: usize, neighbours: [usize; 4], quads: [[usize; 4]; 4]| {
+        let mut t = vec![(centre, 0.5)];
+        t.extend(neighbours.iter().map(|&p| (p, 1.0 / 16.0)));
+        t.extend(face_terms(&quads, 1.0 / 16.0));
+        stencil(&t)
+    };
+    let edge = |a: usize, b: usize, q0: [usize; 4], q1: [usize; 4]| {
+        let mut t = vec![(a, 0.25), (b, 0.25)];
+        t.extend(face_terms(&[q0, q1], 0.25));
+        stencil(&t)
+    };
+    let mut ring_vertices: Vec<Vec<f64>> = (0..n)
+        .map(|i| {
+            regular_vertex(
+                e(i),
+                [0, f(prev(i)), r(i, 0), f(i)],
+                [sector(i), sector(prev(i)), outer_a(i), outer_b(i)],
+            )
+        })
+        .collect();
+    ring_vertices.extend((0..n).map(|i| {
+        regular_vertex(
+            f(i),
+            [e(i), e(i + 1), r(i, 1), r(i, 3)],
+            [sector(i), outer_b(i), diagonal(i), outer_c(i)],
+        )
+    }));
+    let ring_edges = (0..n)
+        .flat_map(|i| {
+            [
+                edge(e(i), f(i), sector(i), outer_b(i)),
+                edge(f(i), e(i + 1), sector(i), outer_c(i)),
+            ]
+        })
+        .collect();
+    let one = explicit_catmull_clark(n);
+    let widen = |w: &Vec<f64>| {
+        let mut out = w.clone();
+        out.resize(len, 0.0);
+        out
+    };
+    let masks = CatmullClark
+        .limit_masks(&VertexConfig::interior(n))
+        .unwrap();
+    let flat = |m: &limitsurf::scheme::LimitMask| {
+        let mut w = vec![m.vertex];
+        w.extend(&m.edges);
+        w.extend(&m.faces);
+        widen(&w)
+    };
+    NeighbourhoodRules {
+        vertex: one.vertex.as_ref().map(widen),
+        spoke_edges: one
+            .spoke_edges
+            .as_ref()
+            .map(|g| g.iter().map(widen).collect()),
+        faces: one.faces.as_ref().map(|g| g.iter().map(widen).collect()),
+        ring_vertices: Some(ring_vertices),
+        ring_edges: Some(ring_edges),
+        limit: Some(NeighbourhoodLimit {
+            position: flat(&masks.position),
+            tangents: [flat(&masks.tangents[0]), flat(&masks.tangents[1])],
+        }),
+        ..NeighbourhoodRules::standard(n, Reach::TwoRing)
     }
 }
 
@@ -264,24 +353,84 @@ fn shifted_spokes(n: usize) -> NeighbourhoodRules {
 
 #[test]
 fn the_scheme_seam_reproduces_catmull_clark() {
+    let rules: [fn(usize) -> NeighbourhoodRules; 2] =
+        [explicit_catmull_clark, explicit_catmull_clark_two_ring];
     for (name, mesh) in asset_suite() {
         let topology = Topology::new(&mesh).unwrap();
         let options = RefineOptions::default();
         let a = RefinementPlan::new(&topology, &CatmullClark, 3, &options).unwrap();
-        let b = RefinementPlan::new(
-            &topology,
-            &WithRules {
-                rules: explicit_catmull_clark,
-            },
-            3,
-            &options,
-        )
-        .unwrap();
         let pa = a.refine_positions(&mesh.positions).unwrap();
-        let pb = b.refine_positions(&mesh.positions).unwrap();
+        let la = LimitPlan::new(a.topology(3), &CatmullClark, &options)
+            .unwrap()
+            .apply(&pa)
+            .unwrap();
         let scale = 1.0 + pa.iter().fold(0.0f64, |s, x| s.max(x.abs()));
-        assert!(max_abs_diff(&pa, &pb) < 1e-14 * scale, "{name}");
+        for rules in rules {
+            let scheme = WithRules { rules };
+            let b = RefinementPlan::new(&topology, &scheme, 3, &options).unwrap();
+            let pb = b.refine_positions(&mesh.positions).unwrap();
+            assert!(max_abs_diff(&pa, &pb) < 1e-14 * scale, "{name}");
+            let lb = LimitPlan::new(b.topology(3), &scheme, &options)
+                .unwrap()
+                .apply(&pb)
+                .unwrap();
+            assert!(
+                max_abs_diff(&la.positions, &lb.positions) < 1e-14 * scale,
+                "{name}"
+            );
+            assert!(max_abs_diff(&la.normals, &lb.normals) < 1e-12, "{name}");
+        }
     }
+}
+
+/// The 2-ring gatherer finds regular 2-rings where they exist (its ordering is checked
+/// above: the written-out rules would differ from Catmull-Clark on any misplaced point).
+#[test]
+fn two_rings_are_found_around_isolated_evs() {
+    let mesh = limitsurf::shapes::pole(8, 2);
+    let topology = Topology::new(&mesh).unwrap();
+    let plan = RefinementPlan::new(&topology, &CatmullClark, 1, &RefineOptions::default()).unwrap();
+    let level1 = plan.topology(1);
+    let mut found = 0;
+    for v in 0..level1.vertex_count() {
+        if level1.valence(v) == 8 {
+            let hood =
+                limitsurf::refine::gather(level1, v, Reach::TwoRing).expect("regular 2-ring");
+            assert_eq!(hood.points.len(), 49);
+            assert_eq!(hood.ring_edges.len(), 16);
+            found += 1;
+        }
+    }
+    assert_eq!(found, 2);
+    // Rules over the 2-ring do apply (already on the base mesh, whose 2-rings are
+    // regular too): perturbing the rule of the EVs' neighbours moves exactly their
+    // vertex points (2 EVs × 16 neighbours) after one step.
+    fn perturbed(n: usize) -> NeighbourhoodRules {
+        let mut rules = explicit_catmull_clark_two_ring(n);
+        for w in rules.ring_vertices.as_mut().unwrap() {
+            w[0] += 0.01;
+            w[1 + 2 * n] -= 0.01;
+        }
+        rules.limit = None;
+        rules
+    }
+    let options = RefineOptions::default();
+    let a = RefinementPlan::new(&topology, &CatmullClark, 1, &options).unwrap();
+    let scheme = WithRules { rules: perturbed };
+    let b = RefinementPlan::new(&topology, &scheme, 1, &options).unwrap();
+    let (pa, pb) = (
+        a.refine_positions(&mesh.positions).unwrap(),
+        b.refine_positions(&mesh.positions).unwrap(),
+    );
+    let moved = (0..pa.len() / 3)
+        .filter(|&i| max_abs_diff(&pa[3 * i..3 * i + 3], &pb[3 * i..3 * i + 3]) > 1e-9)
+        .count();
+    assert_eq!(moved, 32);
+    // On the base cube the 2-ring of a corner folds onto the cube itself.
+    let cube = limitsurf::shapes::cube();
+    let t = Topology::new(&cube).unwrap();
+    assert!(limitsurf::refine::gather(&t, 0, Reach::TwoRing).is_none());
+    assert!(limitsurf::refine::gather(&t, 0, Reach::OneRing).is_some());
 }
 
 /// A scheme that changes the spoke edge rule at EVs must change the result there, and

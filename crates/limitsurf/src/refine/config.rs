@@ -95,21 +95,3 @@ impl<'a, T> ConfigCache<'a, T> {
         Ok(&self.entries[at].1)
     }
 }
-
-/// The 1-ring of an interior vertex surrounded by quads, in the order of
-/// [`crate::scheme::NeighbourhoodRules`]: `[v, e_0 … e_{n-1}, f_0 … f_{n-1}]`.
-pub fn one_ring(topology: &Topology, v: usize) -> Vec<u32> {
-    let ring = topology.ring(v);
-    let mut out = Vec::with_capacity(2 * ring.valence() + 1);
-    out.push(v as u32);
-    out.extend(
-        ring.edges
-            .iter()
-            .map(|&e| topology.other_end(e as usize, v as u32)),
-    );
-    out.extend(ring.faces.iter().zip(ring.corners).map(|(&f, &c)| {
-        let face = topology.face(f as usize);
-        face[(c as usize + 2) % face.len()]
-    }));
-    out
-}

@@ -4,17 +4,25 @@
 //! (closed forms for Catmull-Clark, see [`crate::scheme::CatmullClark`]), so the results
 //! are the limit surface's points and tangent planes at the vertices, to rounding.
 //! Limit masks need quads around a vertex; where a level still has other faces (a base
-//! mesh with triangles or n-gons) the plan takes one refinement step first and applies
-//! the masks to each vertex's child point, whose limit is the same point.
+//! mesh with triangles or n-gons), or where a tuned scheme's EVs are not yet isolated
+//! enough for its rules to apply, the plan takes refinement steps first (at most
+//! [`MAX_PRE_STEPS`]) and applies the masks to each vertex's descendant vertex point,
+//! whose limit is the same point. A tuned EV whose rules carry their own limit stencils
+//! ([`crate::scheme::NeighbourhoodRules::limit`]) gets those.
 
 use super::config::ConfigCache;
 use super::level::{child_topology, ChildLayout};
+use super::override_rules::{has_conflicts, tuned_evs};
 use super::plan::{level_stencils, mesh_of, LevelStencils};
-use super::stencil::StencilTable;
+use super::stencil::{Row, StencilTable};
 use super::RefineOptions;
 use crate::mesh::{PolyMesh, Topology};
 use crate::scheme::{LimitMask, LimitMasks, Scheme, VertexConfig};
 use crate::{Error, Result};
+use std::collections::HashMap;
+
+/// Most refinement steps a [`LimitPlan`] takes before applying limit masks.
+pub const MAX_PRE_STEPS: usize = 4;
 
 /// Limit positions and frames of every vertex of a level.
 #[derive(Debug, Clone, PartialEq)]
@@ -33,7 +41,7 @@ pub struct LimitFrame {
 #[derive(Debug, Clone)]
 pub struct LimitPlan {
     vertex_count: usize,
-    pre_step: Option<LevelStencils>,
+    pre_steps: Vec<LevelStencils>,
     position: StencilTable,
     tangents: [StencilTable; 2],
 }
@@ -41,34 +49,33 @@ pub struct LimitPlan {
 impl LimitPlan {
     /// Limit stencils of every vertex of `topology` under `scheme`.
     pub fn new(topology: &Topology, scheme: &dyn Scheme, options: &RefineOptions) -> Result<Self> {
-        let vertices: Vec<usize> = (0..topology.vertex_count()).collect();
-        if topology.is_all_quads() {
-            let tables = limit_tables(topology, &vertices, scheme, options)?;
-            return Ok(Self::from_tables(topology.vertex_count(), None, tables));
+        let mut rows: Vec<usize> = (0..topology.vertex_count()).collect();
+        let mut pre_steps = Vec::new();
+        let mut child: Topology;
+        let mut level = topology;
+        while needs_step(level, scheme, options)? {
+            if pre_steps.len() == MAX_PRE_STEPS {
+                return Err(Error::Unsupported(format!(
+                    "scheme {}: extraordinary vertices still share neighbourhoods after {} \
+                     steps; limit masks cannot be applied",
+                    scheme.name(),
+                    MAX_PRE_STEPS
+                )));
+            }
+            pre_steps.push(level_stencils(level, scheme, options)?);
+            let layout = ChildLayout::of(level);
+            rows.iter_mut()
+                .for_each(|r| *r = layout.vertex_point(*r) as usize);
+            child = child_topology(level)?;
+            level = &child;
         }
-        let step = level_stencils(topology, scheme, options)?;
-        let child = child_topology(topology)?;
-        let layout = ChildLayout::of(topology);
-        let rows: Vec<usize> = vertices
-            .iter()
-            .map(|&v| layout.vertex_point(v) as usize)
-            .collect();
-        let tables = limit_tables(&child, &rows, scheme, options)?;
-        Ok(Self::from_tables(
-            topology.vertex_count(),
-            Some(step),
-            tables,
-        ))
-    }
-
-    fn from_tables(n: usize, pre_step: Option<LevelStencils>, t: [StencilTable; 3]) -> Self {
-        let [position, t1, t2] = t;
-        LimitPlan {
-            vertex_count: n,
-            pre_step,
+        let [position, t1, t2] = limit_tables(level, &rows, scheme, options)?;
+        Ok(LimitPlan {
+            vertex_count: topology.vertex_count(),
+            pre_steps,
             position,
             tangents: [t1, t2],
-        }
+        })
     }
 
     /// Limit positions, tangents and normals for `positions` (xyz per vertex).
@@ -83,14 +90,11 @@ impl LimitPlan {
                 ),
             ));
         }
-        let stepped;
-        let source = match &self.pre_step {
-            Some(step) => {
-                stepped = step.apply(positions);
-                &stepped
-            }
-            None => positions,
-        };
+        let mut stepped: Option<Vec<f64>> = None;
+        for step in &self.pre_steps {
+            stepped = Some(step.apply(stepped.as_deref().unwrap_or(positions)));
+        }
+        let source = stepped.as_deref().unwrap_or(positions);
         let n3 = 3 * self.vertex_count;
         let mut frame = LimitFrame {
             positions: vec![0.0; n3],
@@ -121,6 +125,11 @@ pub fn limit_points(
     let mut out = mesh_of(&topology, frame.positions);
     out.normals = Some(frame.normals);
     Ok(out)
+}
+
+/// Limit masks apply directly only to all-quad levels whose tuned EVs are isolated.
+fn needs_step(level: &Topology, scheme: &dyn Scheme, options: &RefineOptions) -> Result<bool> {
+    Ok(!level.is_all_quads() || has_conflicts(level, scheme, options)?)
 }
 
 /// `a × b / |a × b|`, or zero when the cross product vanishes.
@@ -162,7 +171,40 @@ fn limit_tables(
             Ok(table)
         })
     };
-    Ok([table(0)?, table(1)?, table(2)?])
+    let mut tables = [table(0)?, table(1)?, table(2)?];
+    apply_neighbourhood_limits(&mut tables, topology, vertices, scheme, options)?;
+    Ok(tables)
+}
+
+/// Replace the rows of tuned EVs whose rules bring their own limit stencils.
+fn apply_neighbourhood_limits(
+    tables: &mut [StencilTable; 3],
+    topology: &Topology,
+    vertices: &[usize],
+    scheme: &dyn Scheme,
+    options: &RefineOptions,
+) -> Result<()> {
+    let tuned = tuned_evs(topology, scheme, options)?;
+    if tuned.iter().all(|(_, rules)| rules.limit.is_none()) {
+        return Ok(());
+    }
+    let row_of: HashMap<usize, usize> = vertices.iter().enumerate().map(|(r, &v)| (v, r)).collect();
+    let mut replacements: [Vec<Row>; 3] = Default::default();
+    for (hood, rules) in &tuned {
+        let (Some(limit), Some(&row)) = (&rules.limit, row_of.get(&(hood.points[0] as usize)))
+        else {
+            continue;
+        };
+        let stencils = [&limit.position, &limit.tangents[0], &limit.tangents[1]];
+        for (k, w) in stencils.iter().enumerate() {
+            let entries = hood.points.iter().copied().zip(w.iter().copied()).collect();
+            replacements[k].push((row, entries));
+        }
+    }
+    for (table, rows) in tables.iter_mut().zip(&replacements) {
+        table.replace_rows(rows);
+    }
+    Ok(())
 }
 
 fn push_limit_row(table: &mut StencilTable, topology: &Topology, v: usize, mask: &LimitMask) {

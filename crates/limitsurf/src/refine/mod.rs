@@ -14,13 +14,15 @@ mod config;
 mod level;
 mod level_rings;
 mod limit;
+mod neighbourhood;
 mod override_rules;
 mod plan;
 mod stencil;
 
-pub use config::{one_ring, vertex_config};
+pub use config::vertex_config;
 pub use level::{child_topology, ChildLayout};
 pub use limit::{limit_points, LimitFrame, LimitPlan};
+pub use neighbourhood::{gather, Neighbourhood};
 pub use plan::RefinementPlan;
 pub use stencil::StencilTable;
 

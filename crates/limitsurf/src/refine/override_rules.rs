@@ -1,13 +1,17 @@
 //! Applying a scheme's [`NeighbourhoodRules`] around extraordinary vertices.
 //!
-//! An interior EV whose faces are all quads gets the scheme's rules for its new vertex
-//! point, its spoke edge points and the face points of its quads. Where two EVs would
-//! claim the same new point (EVs sharing a face, as on a cube's base mesh), neither gets
+//! An interior EV whose neighbourhood has the shape the rules' reach needs (see
+//! [`super::neighbourhood::gather`]) gets the scheme's rules for every group of new
+//! points they replace. Where two EVs would replace the same new point (EVs sharing a
+//! face, as on a cube's base mesh, or closer than their 2-rings allow), neither gets
 //! tuned rules at that level: both keep the standard rules for one step, after which
-//! uniform refinement has separated them. This is the usual convention for tuned
-//! schemes, whose analysis concerns an isolated EV.
+//! uniform refinement has moved them apart. This is the usual convention for tuned
+//! schemes, whose analysis concerns an isolated EV. An EV whose neighbourhood never
+//! takes the required shape (a boundary within its 2-ring) keeps the standard rules.
 
-use super::config::{one_ring, ConfigCache};
+use super::config::ConfigCache;
+use super::neighbourhood::{gather, Neighbourhood};
+use super::stencil::Row;
 use super::RefineOptions;
 use crate::mesh::Topology;
 use crate::scheme::{NeighbourhoodRules, Scheme};
@@ -18,11 +22,64 @@ use std::sync::Arc;
 /// Replacement rows for the three stencil tables of a level (row index, entries).
 #[derive(Debug, Default)]
 pub(crate) struct Overrides {
-    pub(crate) faces: Vec<(usize, Vec<(u32, f64)>)>,
-    pub(crate) edges: Vec<(usize, Vec<(u32, f64)>)>,
-    pub(crate) vertices: Vec<(usize, Vec<(u32, f64)>)>,
-    /// The EVs that received tuned rules.
-    pub(crate) tuned: Vec<u32>,
+    pub(crate) faces: Vec<Row>,
+    pub(crate) edges: Vec<Row>,
+    pub(crate) vertices: Vec<Row>,
+}
+
+/// Rules per valence, asked of the scheme once and checked.
+pub(crate) struct RulesCache<'a> {
+    scheme: &'a dyn Scheme,
+    by_valence: HashMap<usize, Option<Arc<NeighbourhoodRules>>>,
+}
+
+impl<'a> RulesCache<'a> {
+    pub(crate) fn new(scheme: &'a dyn Scheme) -> Self {
+        RulesCache {
+            scheme,
+            by_valence: HashMap::new(),
+        }
+    }
+
+    pub(crate) fn get(&mut self, n: usize) -> Result<Option<Arc<NeighbourhoodRules>>> {
+        if let Some(r) = self.by_valence.get(&n) {
+            return Ok(r.clone());
+        }
+        let r = self.scheme.neighbourhood_rules(n)?;
+        if let Some(r) = &r {
+            check_rules(r, n, &self.scheme.name())?;
+        }
+        self.by_valence.insert(n, r.clone());
+        Ok(r)
+    }
+}
+
+/// Every interior EV of the level with rules from the scheme and a neighbourhood of
+/// the shape the rules need.
+pub(crate) fn tuned_evs(
+    level: &Topology,
+    scheme: &dyn Scheme,
+    options: &RefineOptions,
+) -> Result<Vec<(Neighbourhood, Arc<NeighbourhoodRules>)>> {
+    let mut cache = RulesCache::new(scheme);
+    let configs: ConfigCache<()> = ConfigCache::new(level, options.boundary);
+    let mut out = Vec::new();
+    for v in 0..level.vertex_count() {
+        // Cheap test first: most vertices of a refined level are regular.
+        if level.valence(v) == 4 || level.is_boundary_vertex(v) {
+            continue;
+        }
+        let config = configs.config(v);
+        if !(config.is_extraordinary() && config.all_quads) {
+            continue;
+        }
+        if let Some(rules) = cache.get(config.edges)? {
+            if let Some(hood) = gather(level, v, rules.reach) {
+                out.push((hood, rules));
+            }
+        }
+    }
+    Ok(out)
 }
 
 /// Collect the overrides the scheme asks for on this level.
@@ -31,105 +88,139 @@ pub(crate) fn neighbourhood_overrides(
     scheme: &dyn Scheme,
     options: &RefineOptions,
 ) -> Result<Overrides> {
-    let mut rules_by_valence: HashMap<usize, Option<Arc<NeighbourhoodRules>>> = HashMap::new();
-    let mut candidates = Vec::new();
-    let configs: ConfigCache<()> = ConfigCache::new(parent, options.boundary);
-    for v in 0..parent.vertex_count() {
-        // Cheap test first: most vertices of a refined level are regular.
-        if parent.valence(v) == 4 || parent.is_boundary_vertex(v) {
-            continue;
-        }
-        let config = configs.config(v);
-        if !(config.is_extraordinary() && config.all_quads) {
-            continue;
-        }
-        let rules = match rules_by_valence.get(&config.edges) {
-            Some(r) => r.clone(),
-            None => {
-                let r = scheme.neighbourhood_rules(config.edges)?;
-                if let Some(r) = &r {
-                    check_rules(r, config.edges, &scheme.name())?;
-                }
-                rules_by_valence.insert(config.edges, r.clone());
-                r
-            }
-        };
-        if let Some(rules) = rules {
-            candidates.push((v, rules));
-        }
-    }
-    Ok(exclusive_overrides(parent, &candidates))
+    Ok(collect(parent, scheme, options)?.0)
 }
 
-/// Keep only EVs whose faces no other candidate EV touches, and build their rows.
-fn exclusive_overrides(
-    parent: &Topology,
-    candidates: &[(usize, Arc<NeighbourhoodRules>)],
-) -> Overrides {
-    let mut claims: HashMap<u32, u32> = HashMap::new();
-    for (v, _) in candidates {
-        for &f in parent.ring(*v).faces {
-            *claims.entry(f).or_insert(0) += 1;
+/// True when some EV of the level would get tuned rules but cannot, because another
+/// EV claims the same new points (the level is not yet isolated for this scheme).
+pub(crate) fn has_conflicts(
+    level: &Topology,
+    scheme: &dyn Scheme,
+    options: &RefineOptions,
+) -> Result<bool> {
+    Ok(collect(level, scheme, options)?.1 > 0)
+}
+
+/// The exclusive overrides of a level and the number of EVs dropped for conflicts.
+fn collect(
+    level: &Topology,
+    scheme: &dyn Scheme,
+    options: &RefineOptions,
+) -> Result<(Overrides, usize)> {
+    let candidates = tuned_evs(level, scheme, options)?;
+    let rows: Vec<Overrides> = candidates
+        .iter()
+        .map(|(hood, rules)| rows_of(hood, rules))
+        .collect();
+    Ok(exclusive(rows))
+}
+
+/// The replacement rows of one EV.
+fn rows_of(hood: &Neighbourhood, rules: &NeighbourhoodRules) -> Overrides {
+    let row = |w: &Vec<f64>| -> Vec<(u32, f64)> {
+        hood.points.iter().copied().zip(w.iter().copied()).collect()
+    };
+    let mut out = Overrides::default();
+    let v = hood.points[0] as usize;
+    let n = rules.valence;
+    if let Some(w) = &rules.vertex {
+        out.vertices.push((v, row(w)));
+    }
+    for (targets, stencils, table) in [
+        (&hood.spokes, &rules.spoke_edges, 0),
+        (&hood.faces, &rules.faces, 1),
+        (&hood.ring_edges, &rules.ring_edges, 0),
+    ] {
+        for (&t, w) in targets.iter().zip(stencils.iter().flatten()) {
+            let list = if table == 0 {
+                &mut out.edges
+            } else {
+                &mut out.faces
+            };
+            list.push((t as usize, row(w)));
         }
     }
-    let mut out = Overrides::default();
-    for (v, rules) in candidates {
-        let ring = parent.ring(*v);
-        if ring.faces.iter().any(|f| claims[f] > 1) {
-            continue;
+    if let Some(stencils) = &rules.ring_vertices {
+        for (k, w) in stencils.iter().enumerate() {
+            out.vertices
+                .push((hood.points[1 + k % (2 * n)] as usize, row(w)));
         }
-        let neighbourhood = one_ring(parent, *v);
-        let row = |weights: &[f64]| -> Vec<(u32, f64)> {
-            neighbourhood
-                .iter()
-                .copied()
-                .zip(weights.iter().copied())
-                .collect()
-        };
-        if let Some(w) = &rules.vertex {
-            out.vertices.push((*v, row(w)));
-        }
-        if let Some(spokes) = &rules.spoke_edges {
-            for (&e, w) in ring.edges.iter().zip(spokes) {
-                out.edges.push((e as usize, row(w)));
-            }
-        }
-        if let Some(faces) = &rules.faces {
-            for (&f, w) in ring.faces.iter().zip(faces) {
-                out.faces.push((f as usize, row(w)));
-            }
-        }
-        out.tuned.push(*v as u32);
     }
     out
 }
 
+/// Merge the EVs' rows, dropping every EV that claims a row another EV claims too;
+/// also returns how many EVs were dropped.
+fn exclusive(per_ev: Vec<Overrides>) -> (Overrides, usize) {
+    let mut claims: HashMap<(u8, usize), u32> = HashMap::new();
+    let keys = |o: &Overrides| -> Vec<(u8, usize)> {
+        let mut k: Vec<(u8, usize)> = o.faces.iter().map(|r| (0, r.0)).collect();
+        k.extend(o.edges.iter().map(|r| (1, r.0)));
+        k.extend(o.vertices.iter().map(|r| (2, r.0)));
+        k
+    };
+    for o in &per_ev {
+        for key in keys(o) {
+            *claims.entry(key).or_insert(0) += 1;
+        }
+    }
+    let mut out = Overrides::default();
+    let mut dropped = 0;
+    for o in per_ev {
+        if keys(&o).iter().any(|k| claims[k] > 1) {
+            dropped += 1;
+            continue;
+        }
+        out.faces.extend(o.faces);
+        out.edges.extend(o.edges);
+        out.vertices.extend(o.vertices);
+    }
+    (out, dropped)
+}
+
 /// A scheme's rules must have the documented shape and be affine invariant.
 fn check_rules(rules: &NeighbourhoodRules, valence: usize, scheme: &str) -> Result<()> {
-    let len = 2 * valence + 1;
-    let bad = |what: &str| {
+    let len = rules.stencil_len();
+    let bad = |what: String| {
         Error::Internal(format!(
             "scheme {scheme} returned malformed rules at valence {valence}: {what}"
         ))
     };
     if rules.valence != valence {
-        return Err(bad("wrong valence"));
+        return Err(bad("wrong valence".into()));
     }
-    let mut stencils: Vec<&Vec<f64>> = Vec::new();
-    stencils.extend(rules.vertex.iter());
-    for group in [&rules.spoke_edges, &rules.faces].into_iter().flatten() {
-        if group.len() != valence {
-            return Err(bad("a group does not have one stencil per spoke"));
+    let mut stencils: Vec<(&Vec<f64>, f64)> = rules.vertex.iter().map(|s| (s, 1.0)).collect();
+    let groups = [
+        ("spoke_edges", &rules.spoke_edges, valence),
+        ("faces", &rules.faces, valence),
+        ("ring_vertices", &rules.ring_vertices, 2 * valence),
+        ("ring_edges", &rules.ring_edges, 2 * valence),
+    ];
+    for (name, group, count) in groups {
+        if let Some(g) = group {
+            if g.len() != count {
+                return Err(bad(format!("{name} has {} stencils, not {count}", g.len())));
+            }
+            stencils.extend(g.iter().map(|s| (s, 1.0)));
         }
-        stencils.extend(group.iter());
     }
-    for s in stencils {
-        if s.len() != len {
-            return Err(bad("a stencil does not have 2n+1 weights"));
-        }
+    let two_ring_only = rules.ring_vertices.is_some() || rules.ring_edges.is_some();
+    if two_ring_only && rules.reach != crate::scheme::Reach::TwoRing {
+        return Err(bad(
+            "ring_vertices and ring_edges need Reach::TwoRing".into()
+        ));
+    }
+    if let Some(limit) = &rules.limit {
+        stencils.push((&limit.position, 1.0));
+        stencils.extend(limit.tangents.iter().map(|t| (t, 0.0)));
+    }
+    for (s, expected) in stencils {
         let sum: f64 = s.iter().sum();
-        if (sum - 1.0).abs() > 1e-9 || s.iter().any(|w| !w.is_finite()) {
-            return Err(bad(&format!("a stencil sums to {sum}, not 1")));
+        if s.len() != len {
+            return Err(bad(format!("a stencil has {} weights, not {len}", s.len())));
+        }
+        if (sum - expected).abs() > 1e-9 || s.iter().any(|w| !w.is_finite()) {
+            return Err(bad(format!("a stencil sums to {sum}, not {expected}")));
         }
     }
     Ok(())

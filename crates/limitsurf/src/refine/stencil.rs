@@ -8,6 +8,9 @@ const PARALLEL_ROWS: usize = 4096;
 /// Rows per parallel task.
 const CHUNK_ROWS: usize = 1024;
 
+/// A replacement row for [`StencilTable::replace_rows`]: row index and entries.
+pub type Row = (usize, Vec<(u32, f64)>);
+
 /// A compressed-row table of stencils: row `r` is `Σ weights[k] · src[indices[k]]` for
 /// `k` in `offsets[r]..offsets[r + 1]`, applied to xyz points.
 #[derive(Debug, Clone, Default, PartialEq)]
@@ -88,7 +91,7 @@ impl StencilTable {
     }
 
     /// Replace row `r` (used for the few rows a scheme overrides near an EV).
-    pub fn replace_rows(&mut self, replacements: &[(usize, Vec<(u32, f64)>)]) {
+    pub fn replace_rows(&mut self, replacements: &[Row]) {
         if replacements.is_empty() {
             return;
         }

@@ -72,29 +72,89 @@ pub struct LimitMasks {
     pub tangents: [LimitMask; 2],
 }
 
+/// Which old points a [`NeighbourhoodRules`] stencil weighs, and in which order.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum Reach {
+    /// The 1-ring, 2n + 1 points: `[v, e_0 … e_{n-1}, f_0 … f_{n-1}]`.
+    OneRing,
+    /// The 2-ring, 6n + 1 points: the 1-ring, then four points per sector `i`,
+    /// `[r_{i,0}, r_{i,1}, r_{i,2}, r_{i,3}]` at index `1 + 2n + 4i + k`:
+    /// `r_{i,0}` continues spoke `e_i` outwards, `r_{i,1}` is the far corner of the quad
+    /// outside edge `e_i f_i`, `r_{i,2}` the corner diagonally opposite `f_i`, and
+    /// `r_{i,3}` the corner next to `f_i` in the quad outside edge `f_i e_{i+1}`.
+    /// Needs a regular 2-ring: `e_i` and `f_i` interior, valence 4, all faces quads.
+    TwoRing,
+}
+
+impl Reach {
+    /// Number of old points for valence `n`.
+    pub fn len(self, n: usize) -> usize {
+        match self {
+            Reach::OneRing => 2 * n + 1,
+            Reach::TwoRing => 6 * n + 1,
+        }
+    }
+}
+
+/// Limit stencils of an EV over its neighbourhood (in the order of a [`Reach`]).
+#[derive(Debug, Clone, PartialEq)]
+pub struct NeighbourhoodLimit {
+    /// Limit position weights (sum 1).
+    pub position: Vec<f64>,
+    /// Two tangent weight lists (sum 0); `tangents[0] × tangents[1]` points outwards.
+    pub tangents: [Vec<f64>; 2],
+}
+
 /// Rules that replace the scheme's standard ones around an interior extraordinary
 /// vertex (EV) of valence `n` whose faces are all quads: the seam through which tuned
-/// schemes (issue 3) change the subdivision matrix.
+/// schemes change the local subdivision matrix without touching the refinement code.
 ///
-/// Every stencil is a weight list over the old **1-ring** in the order
-/// `[v, e_0 … e_{n-1}, f_0 … f_{n-1}]` (2n + 1 weights): the EV, the far ends of its
-/// edges, the far corners of its quads, counter-clockwise, `f_i` between `e_i` and
-/// `e_{i+1}`. `None` keeps the standard rule for that group of points.
+/// Every stencil is a weight list over the old neighbourhood in the order of `reach`:
+/// the EV `v`, the far ends `e_i` of its edges and the far corners `f_i` of its quads,
+/// counter-clockwise, `f_i` between `e_i` and `e_{i+1}` (then, for
+/// [`Reach::TwoRing`], the outer points). `None` keeps the standard rule for that group.
+///
+/// Where two EVs would override the same new point (EVs closer than their reach allows),
+/// neither gets these rules at that level; uniform refinement separates them.
 #[derive(Debug, Clone, PartialEq)]
 pub struct NeighbourhoodRules {
     /// Valence of the EV.
     pub valence: usize,
+    /// The old points the stencils weigh.
+    pub reach: Reach,
     /// The new EV point.
     pub vertex: Option<Vec<f64>>,
-    /// The new points on the n spoke edges; entry `i` is the point on edge `i`.
+    /// The new points on the n spoke edges; entry `i` is the point on edge `v e_i`.
     pub spoke_edges: Option<Vec<Vec<f64>>>,
-    /// The new face points of the n quads; entry `i` is the point of face `i`.
+    /// The new face points of the n quads; entry `i` is the point of quad `v e_i f_i e_{i+1}`.
     pub faces: Option<Vec<Vec<f64>>>,
+    /// The new vertex points of the 1-ring: entries `0..n` for `e_i`, `n..2n` for `f_i`.
+    pub ring_vertices: Option<Vec<Vec<f64>>>,
+    /// The new edge points of the 1-ring's outer edges: entry `2i` on `e_i f_i`, entry
+    /// `2i + 1` on `f_i e_{i+1}`.
+    pub ring_edges: Option<Vec<Vec<f64>>>,
+    /// Limit stencils of the EV, when they differ from [`crate::scheme::Scheme::limit_masks`]
+    /// (needed when the rules make the new 1-ring depend on points outside the old one).
+    pub limit: Option<NeighbourhoodLimit>,
 }
 
 impl NeighbourhoodRules {
-    /// Length every stencil must have: 2n + 1.
+    /// Rules of reach `reach` at valence `n` that keep every standard rule.
+    pub fn standard(n: usize, reach: Reach) -> Self {
+        NeighbourhoodRules {
+            valence: n,
+            reach,
+            vertex: None,
+            spoke_edges: None,
+            faces: None,
+            ring_vertices: None,
+            ring_edges: None,
+            limit: None,
+        }
+    }
+
+    /// Length every stencil must have: 2n + 1 or 6n + 1.
     pub fn stencil_len(&self) -> usize {
-        2 * self.valence + 1
+        self.reach.len(self.valence)
     }
 }

@@ -22,7 +22,9 @@ pub use catmull_clark::{
     interior_subdominant as catmull_clark_subdominant, CatmullClark,
 };
 pub use config::{BoundaryInterpolation, VertexConfig, VertexRule};
-pub use mask::{EdgeMask, LimitMask, LimitMasks, NeighbourhoodRules, VertexMask};
+pub use mask::{
+    EdgeMask, LimitMask, LimitMasks, NeighbourhoodLimit, NeighbourhoodRules, Reach, VertexMask,
+};
 
 use crate::Result;
 use std::sync::Arc;
