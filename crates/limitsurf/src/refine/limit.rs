@@ -11,14 +11,15 @@
 //! ([`crate::scheme::NeighbourhoodRules::limit`]) gets those.
 
 use super::config::ConfigCache;
+use super::frame_stencils::{FrameStencils, WeightSet};
 use super::level::{child_topology, ChildLayout};
 use super::override_rules::{has_conflicts, tuned_evs};
 use super::plan::{level_stencils, mesh_of, LevelStencils};
-use super::stencil::{Row, StencilTable};
 use super::RefineOptions;
 use crate::mesh::{PolyMesh, Topology};
 use crate::scheme::{LimitMask, LimitMasks, Scheme, VertexConfig};
 use crate::{Error, Result};
+use rayon::prelude::*;
 use std::collections::HashMap;
 
 /// Most refinement steps a [`LimitPlan`] takes before applying limit masks.
@@ -42,8 +43,7 @@ pub struct LimitFrame {
 pub struct LimitPlan {
     vertex_count: usize,
     pre_steps: Vec<LevelStencils>,
-    position: StencilTable,
-    tangents: [StencilTable; 2],
+    stencils: FrameStencils,
 }
 
 impl LimitPlan {
@@ -69,12 +69,11 @@ impl LimitPlan {
             child = child_topology(level)?;
             level = &child;
         }
-        let [position, t1, t2] = limit_tables(level, &rows, scheme, options)?;
+        let stencils = limit_tables(level, &rows, scheme, options)?;
         Ok(LimitPlan {
             vertex_count: topology.vertex_count(),
             pre_steps,
-            position,
-            tangents: [t1, t2],
+            stencils,
         })
     }
 
@@ -95,21 +94,13 @@ impl LimitPlan {
             stepped = Some(step.apply(stepped.as_deref().unwrap_or(positions)));
         }
         let source = stepped.as_deref().unwrap_or(positions);
-        let n3 = 3 * self.vertex_count;
-        let mut frame = LimitFrame {
-            positions: vec![0.0; n3],
-            tangents1: vec![0.0; n3],
-            tangents2: vec![0.0; n3],
-            normals: vec![0.0; n3],
+        let [positions, tangents1, tangents2, normals] = self.stencils.apply(source);
+        let frame = LimitFrame {
+            positions,
+            tangents1,
+            tangents2,
+            normals,
         };
-        self.position.apply(source, &mut frame.positions);
-        self.tangents[0].apply(source, &mut frame.tangents1);
-        self.tangents[1].apply(source, &mut frame.tangents2);
-        for (k, n) in frame.normals.chunks_exact_mut(3).enumerate() {
-            let t1 = &frame.tangents1[3 * k..3 * k + 3];
-            let t2 = &frame.tangents2[3 * k..3 * k + 3];
-            n.copy_from_slice(&unit_cross(t1, t2));
-        }
         Ok(frame)
     }
 }
@@ -153,32 +144,52 @@ fn limit_tables(
     vertices: &[usize],
     scheme: &dyn Scheme,
     options: &RefineOptions,
-) -> Result<[StencilTable; 3]> {
+) -> Result<FrameStencils> {
     let all_quads = topology.is_all_quads();
-    let table = |which: usize| {
-        StencilTable::build_blocks(vertices.len(), |range| {
+    const BLOCK: usize = 16384;
+    let blocks: Vec<&[usize]> = vertices.chunks(BLOCK).collect();
+    let parts = blocks
+        .into_par_iter()
+        .map(|block| {
             let mut cache = ConfigCache::with_quads(topology, options.boundary, all_quads);
-            let mut table = StencilTable::with_capacity(range.len(), 9);
-            for &v in &vertices[range] {
-                let masks = cache.get(v, |config| {
+            let mut table = FrameStencils::new();
+            let mut neighbours = Vec::with_capacity(32);
+            for &v in block {
+                let set = *cache.get(v, |config| {
                     let masks = scheme.limit_masks(config)?;
                     check_limit_masks(&masks, config, &scheme.name())?;
-                    Ok(masks)
+                    Ok(table.add_set(weight_set(&masks)))
                 })?;
-                let mask = [&masks.position, &masks.tangents[0], &masks.tangents[1]][which];
-                push_limit_row(&mut table, topology, v, mask);
+                ring_points(topology, v, &mut neighbours);
+                table.push_row(&neighbours, set);
             }
             Ok(table)
         })
+        .collect::<Result<Vec<_>>>()?;
+    let mut table = FrameStencils::concatenate(parts);
+    apply_neighbourhood_limits(&mut table, topology, vertices, scheme, options)?;
+    Ok(table)
+}
+
+/// Masks flattened in the order of [`ring_points`].
+fn weight_set(masks: &LimitMasks) -> WeightSet {
+    let flat = |m: &LimitMask| {
+        let mut w = Vec::with_capacity(1 + m.edges.len() + m.faces.len());
+        w.push(m.vertex);
+        w.extend(&m.edges);
+        w.extend(&m.faces);
+        w
     };
-    let mut tables = [table(0)?, table(1)?, table(2)?];
-    apply_neighbourhood_limits(&mut tables, topology, vertices, scheme, options)?;
-    Ok(tables)
+    [
+        flat(&masks.position),
+        flat(&masks.tangents[0]),
+        flat(&masks.tangents[1]),
+    ]
 }
 
 /// Replace the rows of tuned EVs whose rules bring their own limit stencils.
 fn apply_neighbourhood_limits(
-    tables: &mut [StencilTable; 3],
+    table: &mut FrameStencils,
     topology: &Topology,
     vertices: &[usize],
     scheme: &dyn Scheme,
@@ -189,35 +200,35 @@ fn apply_neighbourhood_limits(
         return Ok(());
     }
     let row_of: HashMap<usize, usize> = vertices.iter().enumerate().map(|(r, &v)| (v, r)).collect();
-    let mut replacements: [Vec<Row>; 3] = Default::default();
+    let mut replacements = Vec::new();
     for (hood, rules) in &tuned {
-        let (Some(limit), Some(&row)) = (&rules.limit, row_of.get(&(hood.points[0] as usize)))
-        else {
-            continue;
-        };
-        let stencils = [&limit.position, &limit.tangents[0], &limit.tangents[1]];
-        for (k, w) in stencils.iter().enumerate() {
-            let entries = hood.points.iter().copied().zip(w.iter().copied()).collect();
-            replacements[k].push((row, entries));
+        if let (Some(limit), Some(&row)) = (&rules.limit, row_of.get(&(hood.points[0] as usize))) {
+            let set = [
+                limit.position.clone(),
+                limit.tangents[0].clone(),
+                limit.tangents[1].clone(),
+            ];
+            replacements.push((row, hood.points.clone(), set));
         }
     }
-    for (table, rows) in tables.iter_mut().zip(&replacements) {
-        table.replace_rows(rows);
-    }
+    table.replace_rows(replacements);
     Ok(())
 }
 
-fn push_limit_row(table: &mut StencilTable, topology: &Topology, v: usize, mask: &LimitMask) {
+/// The vertex, the far ends of its edges, then the far corners of its faces.
+fn ring_points(topology: &Topology, v: usize, out: &mut Vec<u32>) {
+    out.clear();
     let ring = topology.ring(v);
-    table.push(v as u32, mask.vertex);
-    for (&e, &w) in ring.edges.iter().zip(&mask.edges) {
-        table.push(topology.other_end(e as usize, v as u32), w);
-    }
-    for ((&f, &c), &w) in ring.faces.iter().zip(ring.corners).zip(&mask.faces) {
+    out.push(v as u32);
+    out.extend(
+        ring.edges
+            .iter()
+            .map(|&e| topology.other_end(e as usize, v as u32)),
+    );
+    out.extend(ring.faces.iter().zip(ring.corners).map(|(&f, &c)| {
         let face = topology.face(f as usize);
-        table.push(face[(c as usize + 2) % face.len()], w);
-    }
-    table.end_row();
+        face[(c as usize + 2) % face.len()]
+    }));
 }
 
 fn check_limit_masks(masks: &LimitMasks, config: &VertexConfig, scheme: &str) -> Result<()> {

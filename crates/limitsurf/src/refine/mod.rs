@@ -11,6 +11,7 @@
 //! numbering (and hence the order of the edge points) may differ from OpenSubdiv's.
 
 mod config;
+mod frame_stencils;
 mod level;
 mod level_rings;
 mod limit;
@@ -23,8 +24,8 @@ pub use config::vertex_config;
 pub use level::{child_topology, ChildLayout};
 pub use limit::{limit_points, LimitFrame, LimitPlan};
 pub use neighbourhood::{gather, Neighbourhood};
-pub use plan::RefinementPlan;
-pub use stencil::StencilTable;
+pub use plan::{RefineBuffers, RefinementPlan};
+pub use stencil::{Source, StencilTable};
 
 use crate::mesh::{PolyMesh, Topology};
 use crate::scheme::{BoundaryInterpolation, Scheme};

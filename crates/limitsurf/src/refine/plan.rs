@@ -4,7 +4,7 @@
 use super::config::ConfigCache;
 use super::level::{child_topology, ChildLayout};
 use super::override_rules::neighbourhood_overrides;
-use super::stencil::StencilTable;
+use super::stencil::{Source, StencilTable};
 use super::RefineOptions;
 use crate::mesh::{PolyMesh, Topology};
 use crate::scheme::{Scheme, VertexConfig, VertexMask};
@@ -23,17 +23,25 @@ pub(crate) struct LevelStencils {
 impl LevelStencils {
     /// Positions of the child level from the parent's.
     pub(crate) fn apply(&self, parent: &[f64]) -> Vec<f64> {
-        let l = &self.layout;
-        let mut source = Vec::with_capacity(parent.len() + 3 * l.faces);
-        source.extend_from_slice(parent);
-        source.resize(parent.len() + 3 * l.faces, 0.0);
-        self.face_points.apply(parent, &mut source[parent.len()..]);
-        let mut out = vec![0.0; 3 * l.total()];
-        out[..3 * l.faces].copy_from_slice(&source[parent.len()..]);
-        let (edge_out, vertex_out) = out[3 * l.faces..].split_at_mut(3 * l.edges);
-        self.edge_points.apply(&source, edge_out);
-        self.vertex_points.apply(&source, vertex_out);
+        let mut out = vec![0.0; 3 * self.layout.total()];
+        self.apply_into(parent, &mut out);
         out
+    }
+
+    /// As [`LevelStencils::apply`], into `out` (3 values per child vertex). The face
+    /// points are written first, into the head of `out`, and the edge and vertex points
+    /// read them from there: no copy of the parent is made.
+    pub(crate) fn apply_into(&self, parent: &[f64], out: &mut [f64]) {
+        let l = &self.layout;
+        let (face_out, rest) = out.split_at_mut(3 * l.faces);
+        self.face_points.apply(parent, face_out);
+        let (edge_out, vertex_out) = rest.split_at_mut(3 * l.edges);
+        let source = Source::Split {
+            first: parent,
+            second: face_out,
+        };
+        self.edge_points.apply_from(&source, edge_out);
+        self.vertex_points.apply_from(&source, vertex_out);
     }
 }
 
@@ -118,12 +126,34 @@ impl RefinementPlan {
 
     /// Positions of the last level, from the base positions.
     pub fn refine_positions(&self, base: &[f64]) -> Result<Vec<f64>> {
+        let mut buffers = RefineBuffers::default();
+        self.refine_into(base, &mut buffers)?;
+        Ok(buffers.take_last())
+    }
+
+    /// As [`RefinementPlan::refine_positions`], reusing `buffers` from a previous call:
+    /// the way to re-apply a plan every frame without allocating. Returns the positions
+    /// of the last level (3 values per vertex).
+    pub fn refine_into<'a>(
+        &self,
+        base: &[f64],
+        buffers: &'a mut RefineBuffers,
+    ) -> Result<&'a [f64]> {
         self.check_base(base)?;
-        let mut current = base.to_vec();
-        for level in &self.stencils {
-            current = level.apply(&current);
+        buffers.levels.resize_with(self.levels().max(1), Vec::new);
+        if self.levels() == 0 {
+            buffers.levels[0].clear();
+            buffers.levels[0].extend_from_slice(base);
+            return Ok(&buffers.levels[0]);
         }
-        Ok(current)
+        for (k, level) in self.stencils.iter().enumerate() {
+            let (done, todo) = buffers.levels.split_at_mut(k);
+            let parent: &[f64] = if k == 0 { base } else { &done[k - 1] };
+            let out = &mut todo[0];
+            out.resize(3 * level.layout.total(), 0.0);
+            level.apply_into(parent, out);
+        }
+        Ok(&buffers.levels[self.levels() - 1])
     }
 
     /// The refined mesh of the last level, from the base positions.
@@ -150,6 +180,18 @@ impl RefinementPlan {
             ));
         }
         Ok(())
+    }
+}
+
+/// Reusable position buffers for [`RefinementPlan::refine_into`], one per level.
+#[derive(Debug, Clone, Default)]
+pub struct RefineBuffers {
+    levels: Vec<Vec<f64>>,
+}
+
+impl RefineBuffers {
+    fn take_last(mut self) -> Vec<f64> {
+        self.levels.pop().unwrap_or_default()
     }
 }
 
@@ -212,21 +254,19 @@ pub(crate) fn level_stencils(
 
 fn face_stencils(parent: &Topology, scheme: &dyn Scheme) -> Result<StencilTable> {
     StencilTable::build_blocks(parent.face_count(), |range| {
-        let mut masks: Vec<(usize, Vec<f64>)> = Vec::new();
-        let mut table = StencilTable::with_capacity(range.len(), 4);
+        let mut sets: Vec<(usize, u32)> = Vec::new();
+        let mut table = StencilTable::new();
         for f in range {
             let face = parent.face(f);
-            let at = match masks.iter().position(|(k, _)| *k == face.len()) {
-                Some(i) => i,
+            let set = match sets.iter().find(|(k, _)| *k == face.len()) {
+                Some(&(_, id)) => id,
                 None => {
-                    masks.push((face.len(), scheme.face_mask(face.len())));
-                    masks.len() - 1
+                    let id = table.add_set(&scheme.face_mask(face.len()));
+                    sets.push((face.len(), id));
+                    id
                 }
             };
-            for (&v, &w) in face.iter().zip(masks[at].1.iter()) {
-                table.push(v, w);
-            }
-            table.end_row();
+            table.push_row(set, face);
         }
         Ok(table)
     })
@@ -234,26 +274,19 @@ fn face_stencils(parent: &Topology, scheme: &dyn Scheme) -> Result<StencilTable>
 
 fn edge_stencils(parent: &Topology, scheme: &dyn Scheme) -> Result<StencilTable> {
     let nv = parent.vertex_count() as u32;
-    let interior = scheme.edge_mask(false);
-    let boundary = scheme.edge_mask(true);
+    let flat = |m: crate::scheme::EdgeMask| [m.ends[0], m.ends[1], m.faces[0], m.faces[1]];
+    let (interior, boundary) = (flat(scheme.edge_mask(false)), flat(scheme.edge_mask(true)));
     StencilTable::build_blocks(parent.edge_count(), |range| {
-        let mut table = StencilTable::with_capacity(range.len(), 4);
+        let mut table = StencilTable::new();
+        let sets = [table.add_set(&interior), table.add_set(&boundary[..2])];
         for e in range {
             let [a, b] = parent.edge(e);
-            let faces = parent.edge_faces(e);
-            let mask = if parent.is_boundary_edge(e) {
-                &boundary
+            let [f0, f1] = parent.edge_faces(e);
+            if parent.is_boundary_edge(e) {
+                table.push_row(sets[1], &[a, b]);
             } else {
-                &interior
-            };
-            table.push(a, mask.ends[0]);
-            table.push(b, mask.ends[1]);
-            for (&f, &w) in faces.iter().zip(&mask.faces) {
-                if f != crate::mesh::INVALID {
-                    table.push(nv + f, w);
-                }
+                table.push_row(sets[0], &[a, b, nv + f0, nv + f1]);
             }
-            table.end_row();
         }
         Ok(table)
     })
@@ -267,20 +300,28 @@ fn vertex_stencils(
     let nv = parent.vertex_count() as u32;
     let all_quads = parent.is_all_quads();
     StencilTable::build_blocks(parent.vertex_count(), |range| {
-        let mut masks: ConfigCache<VertexMask> =
+        let mut sets: ConfigCache<u32> =
             ConfigCache::with_quads(parent, options.boundary, all_quads);
-        let mut table = StencilTable::with_capacity(range.len(), 9);
+        let mut table = StencilTable::new();
+        let mut points = Vec::with_capacity(32);
         for v in range {
-            let mask = masks.get(v, |config| checked_vertex_mask(scheme, config))?;
+            let set = *sets.get(v, |config| {
+                let mask = checked_vertex_mask(scheme, config)?;
+                let mut flat = vec![mask.vertex];
+                flat.extend(&mask.edges);
+                flat.extend(&mask.faces);
+                Ok(table.add_set(&flat))
+            })?;
             let ring = parent.ring(v);
-            table.push(v as u32, mask.vertex);
-            for (&e, &w) in ring.edges.iter().zip(&mask.edges) {
-                table.push(parent.other_end(e as usize, v as u32), w);
-            }
-            for (&f, &w) in ring.faces.iter().zip(&mask.faces) {
-                table.push(nv + f, w);
-            }
-            table.end_row();
+            points.clear();
+            points.push(v as u32);
+            points.extend(
+                ring.edges
+                    .iter()
+                    .map(|&e| parent.other_end(e as usize, v as u32)),
+            );
+            points.extend(ring.faces.iter().map(|&f| nv + f));
+            table.push_row(set, &points);
         }
         Ok(table)
     })
