@@ -157,3 +157,99 @@ fn levels_that_would_overflow_indices_are_refused() {
     let e = RefinementPlan::new(&t, &CatmullClark, 16, &roomy).unwrap_err();
     has_all(&e.to_string(), &["32 bits", "fewer levels"]);
 }
+
+use proptest::prelude::*;
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(400))]
+    /// Arbitrary face lists (sizes 0–6, indices partly out of range, repeated, flipped)
+    /// never panic: validation either refuses them with a user error or accepts them,
+    /// and an accepted mesh refines and goes to the limit.
+    #[test]
+    fn arbitrary_meshes_never_panic(
+        vertex_count in 0usize..12,
+        faces in prop::collection::vec(prop::collection::vec(0u32..14, 0..7), 0..10),
+        poison in prop::option::of(0usize..40),
+    ) {
+        let mut positions: Vec<[f64; 3]> = (0..vertex_count)
+            .map(|i| [(i % 3) as f64, (i / 3) as f64, ((i * 7) % 5) as f64 * 0.1])
+            .collect();
+        if let (Some(p), false) = (poison, positions.is_empty()) {
+            let n = positions.len();
+            positions[p % n][p % 3] = f64::NAN;
+        }
+        let mesh = PolyMesh::from_faces(&positions, &faces);
+        match Topology::new(&mesh) {
+            Err(e) => prop_assert!(e.is_user_error(), "{e}"),
+            Ok(t) => {
+                let plan = RefinementPlan::new(&t, &CatmullClark, 2, &RefineOptions::default());
+                let plan = plan.expect("a valid mesh refines");
+                let refined = plan.refine_positions(&mesh.positions).expect("positions");
+                let limit = limitsurf::refine::LimitPlan::new(plan.topology(2), &CatmullClark, &RefineOptions::default())
+                    .expect("limit plan");
+                let frame = limit.apply(&refined).expect("limit");
+                prop_assert!(frame.positions.iter().all(|x| x.is_finite()));
+            }
+        }
+    }
+}
+
+/// One random edit of a valid mesh.
+#[derive(Debug, Clone)]
+enum Edit {
+    Reverse(usize),
+    Remove(usize),
+    Duplicate(usize),
+    Reindex(usize, usize, u32),
+    Add(Vec<u32>),
+}
+
+fn edit_strategy() -> impl Strategy<Value = Edit> {
+    prop_oneof![
+        (0usize..1000).prop_map(Edit::Reverse),
+        (0usize..1000).prop_map(Edit::Remove),
+        (0usize..1000).prop_map(Edit::Duplicate),
+        (0usize..1000, 0usize..8, 0u32..300).prop_map(|(f, c, v)| Edit::Reindex(f, c, v)),
+        prop::collection::vec(0u32..300, 3..6).prop_map(Edit::Add),
+    ]
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(200))]
+    /// Edited asset meshes (faces flipped, removed, duplicated, re-indexed, added) are
+    /// either refused with a user error or refine and go to the limit; nothing panics.
+    #[test]
+    fn edited_meshes_never_panic(which in 0usize..30, edits in prop::collection::vec(edit_strategy(), 1..4)) {
+        let suite = limitsurf::shapes::asset_suite();
+        let mesh = &suite[which % suite.len()].1;
+        let mut faces: Vec<Vec<u32>> = mesh.faces().map(|f| f.to_vec()).collect();
+        let positions: Vec<[f64; 3]> = (0..mesh.vertex_count()).map(|v| mesh.position(v)).collect();
+        for edit in edits {
+            let n = faces.len().max(1);
+            match edit {
+                Edit::Reverse(f) if !faces.is_empty() => faces[f % n].reverse(),
+                Edit::Remove(f) if !faces.is_empty() => { faces.remove(f % n); }
+                Edit::Duplicate(f) if !faces.is_empty() => { let g = faces[f % n].clone(); faces.push(g); }
+                Edit::Reindex(f, c, v) if !faces.is_empty() => {
+                    let face = &mut faces[f % n];
+                    let k = face.len();
+                    face[c % k] = v % (positions.len() as u32 + 2);
+                }
+                Edit::Add(face) => faces.push(face.iter().map(|v| v % positions.len() as u32).collect()),
+                _ => {}
+            }
+        }
+        let edited = PolyMesh::from_faces(&positions, &faces);
+        match Topology::new(&edited) {
+            Err(e) => prop_assert!(e.is_user_error(), "{e}"),
+            Ok(t) => {
+                let options = RefineOptions::default();
+                let plan = RefinementPlan::new(&t, &CatmullClark, 1, &options).expect("plan");
+                let refined = plan.refine_positions(&edited.positions).expect("positions");
+                let limit = limitsurf::refine::LimitPlan::new(plan.topology(1), &CatmullClark, &options)
+                    .expect("limit plan");
+                prop_assert!(limit.apply(&refined).expect("limit").positions.iter().all(|x| x.is_finite()));
+            }
+        }
+    }
+}

@@ -479,3 +479,41 @@ fn tuned_rules_apply_only_where_evs_are_isolated() {
         assert_eq!(moved, touches_ev, "edge {e}");
     }
 }
+
+/// On a base mesh with triangles and n-gons the limit plan takes one step first; the
+/// result equals the limit of each vertex's child point (which OpenSubdiv checks at
+/// level 1 in `osd_refine.rs`).
+#[test]
+fn base_level_limits_of_non_quad_meshes_equal_their_children() {
+    for name in ["tetrahedron", "octahedron", "prism-5", "pyramid-7"] {
+        let mesh = asset_suite()
+            .into_iter()
+            .find(|(n, _)| n == name)
+            .unwrap()
+            .1;
+        let options = RefineOptions::default();
+        let base = Topology::new(&mesh).unwrap();
+        let direct = LimitPlan::new(&base, &CatmullClark, &options)
+            .unwrap()
+            .apply(&mesh.positions)
+            .unwrap();
+        let plan = RefinementPlan::new(&base, &CatmullClark, 1, &options).unwrap();
+        let level1 = plan.refine_positions(&mesh.positions).unwrap();
+        let child = LimitPlan::new(plan.topology(1), &CatmullClark, &options)
+            .unwrap()
+            .apply(&level1)
+            .unwrap();
+        let layout = ChildLayout::of(&base);
+        for v in 0..base.vertex_count() {
+            let c = layout.vertex_point(v) as usize;
+            let a = &direct.positions[3 * v..3 * v + 3];
+            let b = &child.positions[3 * c..3 * c + 3];
+            assert!(max_abs_diff(a, b) < 1e-15, "{name} vertex {v}");
+            let (na, nb) = (
+                &direct.normals[3 * v..3 * v + 3],
+                &child.normals[3 * c..3 * c + 3],
+            );
+            assert!(max_abs_diff(na, nb) < 1e-15, "{name} vertex {v} normal");
+        }
+    }
+}
