@@ -20,8 +20,9 @@
 //! sampling, ten samples): a plan takes most of a second or more to build there.
 
 use criterion::{criterion_group, criterion_main, BatchSize, Criterion, SamplingMode, Throughput};
+use limitsurf::limit::LimitPlan;
 use limitsurf::mesh::{PolyMesh, Topology};
-use limitsurf::refine::{LimitPlan, RefineBuffers, RefineOptions, RefinementPlan};
+use limitsurf::refine::{RefineBuffers, RefineOptions, RefinementPlan};
 use limitsurf::scheme::CatmullClark;
 use limitsurf::shapes::{cube, octagon_torus, torus};
 use std::cell::OnceCell;

@@ -23,8 +23,9 @@
 #[path = "../tests/common/oracle.rs"]
 mod oracle;
 
+use limitsurf::limit::LimitPlan;
 use limitsurf::mesh::{PolyMesh, Topology};
-use limitsurf::refine::{LimitPlan, RefineBuffers, RefineOptions, RefinementPlan};
+use limitsurf::refine::{RefineBuffers, RefineOptions, RefinementPlan};
 use limitsurf::scheme::CatmullClark;
 use limitsurf::shapes::{octagon_torus, torus};
 use serde_json::{json, Value};

@@ -9,7 +9,7 @@
 //! ```text
 //! file ─io→ PolyMesh ─Topology::new (validate)→ Topology ─┐
 //!                                                        ├─ refine (Scheme) → PolyMesh (level n)
-//!                                  Scheme (trait) ───────┘   └─ limit → limit points and normals
+//!                                  Scheme (trait) ───────┘      └─ limit → limit points and normals
 //! ```
 //!
 //! Every weight the refinement applies comes from a [`scheme::Scheme`]; standard
@@ -27,12 +27,13 @@
 //! let plan = refine::RefinementPlan::new(&topology, &CatmullClark, 2, &options).unwrap();
 //! let refined = plan.refine(&cube.positions).unwrap();
 //! assert_eq!(refined.vertex_count(), 98);
-//! let limit = refine::limit_points(&refined, &CatmullClark, &options).unwrap();
+//! let limit = limitsurf::limit::limit_points(&refined, &CatmullClark, &options).unwrap();
 //! assert_eq!(limit.positions.len(), 98 * 3);
 //! ```
 
 pub mod error;
 pub mod io;
+pub mod limit;
 pub mod mesh;
 pub mod refine;
 pub mod scheme;

@@ -185,7 +185,7 @@ proptest! {
                 let plan = RefinementPlan::new(&t, &CatmullClark, 2, &RefineOptions::default());
                 let plan = plan.expect("a valid mesh refines");
                 let refined = plan.refine_positions(&mesh.positions).expect("positions");
-                let limit = limitsurf::refine::LimitPlan::new(plan.topology(2), &CatmullClark, &RefineOptions::default())
+                let limit = limitsurf::limit::LimitPlan::new(plan.topology(2), &CatmullClark, &RefineOptions::default())
                     .expect("limit plan");
                 let frame = limit.apply(&refined).expect("limit");
                 prop_assert!(frame.positions.iter().all(|x| x.is_finite()));
@@ -246,7 +246,7 @@ proptest! {
                 let options = RefineOptions::default();
                 let plan = RefinementPlan::new(&t, &CatmullClark, 1, &options).expect("plan");
                 let refined = plan.refine_positions(&edited.positions).expect("positions");
-                let limit = limitsurf::refine::LimitPlan::new(plan.topology(1), &CatmullClark, &options)
+                let limit = limitsurf::limit::LimitPlan::new(plan.topology(1), &CatmullClark, &options)
                     .expect("limit plan");
                 prop_assert!(limit.apply(&refined).expect("limit").positions.iter().all(|x| x.is_finite()));
             }

@@ -7,8 +7,9 @@
 mod common;
 
 use common::oracle::{match_points, max_rel_diff, oracle_refine, require_oracle, same_faces};
+use limitsurf::limit::LimitPlan;
 use limitsurf::mesh::{PolyMesh, Topology};
-use limitsurf::refine::{LimitPlan, RefineOptions, RefinementPlan};
+use limitsurf::refine::{RefineOptions, RefinementPlan};
 use limitsurf::scheme::{BoundaryInterpolation, CatmullClark};
 
 const TOL: f64 = 1e-12;

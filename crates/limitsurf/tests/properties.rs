@@ -3,8 +3,9 @@
 //! are left eigenvectors, and the scheme seam reproduces Catmull-Clark when a scheme
 //! writes its rules out explicitly.
 
+use limitsurf::limit::LimitPlan;
 use limitsurf::mesh::{PolyMesh, Topology};
-use limitsurf::refine::{child_topology, ChildLayout, LimitPlan, RefineOptions, RefinementPlan};
+use limitsurf::refine::{child_topology, ChildLayout, RefineOptions, RefinementPlan};
 use limitsurf::scheme::{
     BoundaryInterpolation, CatmullClark, EdgeMask, LimitMasks, NeighbourhoodLimit,
     NeighbourhoodRules, Reach, Scheme, VertexConfig, VertexMask,

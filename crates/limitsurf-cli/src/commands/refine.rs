@@ -3,8 +3,9 @@
 use crate::scheme_arg::{parse_boundary, parse_scheme};
 use anyhow::{Context, Result};
 use clap::Args;
+use limitsurf::limit::LimitPlan;
 use limitsurf::mesh::Topology;
-use limitsurf::refine::{LimitPlan, RefineOptions, RefinementPlan};
+use limitsurf::refine::{RefineOptions, RefinementPlan};
 use std::path::PathBuf;
 
 /// Arguments of `refine`.

@@ -1,20 +1,19 @@
-//! Uniform refinement with any [`Scheme`], and limit points of the refined vertices.
+//! Uniform refinement with any [`Scheme`].
 //!
-//! Two shapes, as everywhere in limitsurf: a one-shot function ([`refine`],
-//! [`limit_points`]) and a reusable plan ([`RefinementPlan`], [`LimitPlan`]) whose
-//! topology and stencils are computed once and re-applied to new positions.
+//! Two shapes, as everywhere in limitsurf: a one-shot function ([`refine`]) and a
+//! reusable plan ([`RefinementPlan`]) whose topology and stencils are computed once and
+//! re-applied to new positions ([`RefinementPlan::refine_into`] without allocating).
+//! Limit points of the refined vertices live one layer up, in [`crate::limit`].
 //!
 //! Exactness: for [`crate::scheme::CatmullClark`] the refined positions are those of
 //! OpenSubdiv 3.5 `SCHEME_CATMARK` to rounding (the tests check 1e-12 relative against
-//! OpenSubdiv itself on the asset suite), and so are the limit positions. Vertex order
+//! OpenSubdiv itself on the asset suite). Vertex order
 //! follows OpenSubdiv's: face points, then edge points, then vertex points; the edge
 //! numbering (and hence the order of the edge points) may differ from OpenSubdiv's.
 
 mod config;
-mod frame_stencils;
 mod level;
 mod level_rings;
-mod limit;
 mod neighbourhood;
 mod override_rules;
 mod plan;
@@ -22,10 +21,16 @@ mod stencil;
 
 pub use config::vertex_config;
 pub use level::{child_topology, ChildLayout};
-pub use limit::{limit_points, LimitFrame, LimitPlan};
 pub use neighbourhood::{gather, Neighbourhood};
 pub use plan::{RefineBuffers, RefinementPlan};
 pub use stencil::{Source, StencilTable};
+
+/// What the limit layer needs of a refinement step (crate-internal).
+pub(crate) mod internal {
+    pub(crate) use super::config::ConfigCache;
+    pub(crate) use super::override_rules::{has_conflicts, tuned_evs};
+    pub(crate) use super::plan::{level_stencils, mesh_of, LevelStencils};
+}
 
 use crate::mesh::{PolyMesh, Topology};
 use crate::scheme::{BoundaryInterpolation, Scheme};

@@ -1,5 +1,3 @@
-//! Limit positions, tangents and normals of the vertices of a level.
-//!
 //! Exact: the masks are the left eigenvectors of the scheme's local subdivision matrix
 //! (closed forms for Catmull-Clark, see [`crate::scheme::CatmullClark`]), so the results
 //! are the limit surface's points and tangent planes at the vertices, to rounding.
@@ -10,13 +8,12 @@
 //! whose limit is the same point. A tuned EV whose rules carry their own limit stencils
 //! ([`crate::scheme::NeighbourhoodRules::limit`]) gets those.
 
-use super::config::ConfigCache;
 use super::frame_stencils::{FrameStencils, WeightSet};
-use super::level::{child_topology, ChildLayout};
-use super::override_rules::{has_conflicts, tuned_evs};
-use super::plan::{level_stencils, mesh_of, LevelStencils};
-use super::RefineOptions;
 use crate::mesh::{PolyMesh, Topology};
+use crate::refine::internal::{
+    has_conflicts, level_stencils, mesh_of, tuned_evs, ConfigCache, LevelStencils,
+};
+use crate::refine::{child_topology, ChildLayout, RefineOptions};
 use crate::scheme::{LimitMask, LimitMasks, Scheme, VertexConfig};
 use crate::{Error, Result};
 use rayon::prelude::*;

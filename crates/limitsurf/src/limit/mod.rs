@@ -1,0 +1,16 @@
+//! Limit positions, tangents and normals of the vertices of a level.
+//!
+//! Exact: the masks are the left eigenvectors of the scheme's local subdivision matrix
+//! (closed forms for Catmull-Clark, see [`crate::scheme::CatmullClark`]), so the results
+//! are the limit surface's points and tangent planes at the vertices, to rounding.
+//! Limit masks need quads around a vertex; where a level still has other faces (a base
+//! mesh with triangles or n-gons), or where a tuned scheme's EVs are not yet isolated
+//! enough for its rules to apply, the plan takes refinement steps first (at most
+//! [`MAX_PRE_STEPS`]) and applies the masks to each vertex's descendant vertex point,
+//! whose limit is the same point. A tuned EV whose rules carry their own limit stencils
+//! ([`crate::scheme::NeighbourhoodRules::limit`]) gets those.
+
+mod frame_stencils;
+mod plan;
+
+pub use plan::{limit_points, LimitFrame, LimitPlan, MAX_PRE_STEPS};
