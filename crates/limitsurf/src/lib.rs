@@ -31,6 +31,7 @@
 //! assert_eq!(limit.positions.len(), 98 * 3);
 //! ```
 
+pub mod analysis;
 pub mod error;
 pub mod io;
 pub mod limit;

@@ -1,0 +1,69 @@
+//! Eigen-analysis of a scheme at an extraordinary vertex: the local subdivision
+//! matrix (1-ring, 2n + 1 points, or 2-ring, 6n + 1 points), its full complex spectrum
+//! with left and right eigenvectors (faer's general eigendecomposition), and the limit
+//! and tangent stencils derived from them.
+//!
+//! Exactness: the matrix is exact (assembled from the scheme's own rules by the
+//! refinement code); eigenpairs are accurate to about 1e-13 for the well-conditioned
+//! spectra of Catmull-Clark and the bounded family (the tests compare them with the
+//! closed forms to 1e-12). Results are cached per (scheme name, valence, reach).
+
+mod local_matrix;
+mod spectrum;
+mod stencils;
+
+pub use local_matrix::{local_matrix, LocalMatrix};
+pub use spectrum::{spectrum, Eigenvalue, Spectrum};
+pub use stencils::{eigen_stencils, EigenStencils};
+
+use crate::scheme::{Reach, Scheme};
+use crate::Result;
+use std::collections::HashMap;
+use std::sync::{Arc, Mutex, OnceLock};
+
+/// Everything the analysis knows about a scheme at one valence.
+#[derive(Debug, Clone)]
+pub struct Analysis {
+    /// Valence of the EV.
+    pub valence: usize,
+    /// The neighbourhood analysed.
+    pub reach: Reach,
+    /// The local subdivision matrix.
+    pub matrix: LocalMatrix,
+    /// Its spectrum.
+    pub spectrum: Spectrum,
+    /// Subdominant eigenvalue (modulus of the second eigenvalue).
+    pub lambda: f64,
+    /// Subsubdominant eigenvalue (modulus of the largest eigenvalue after the λ pair).
+    pub mu: f64,
+    /// Limit and tangent stencils.
+    pub stencils: EigenStencils,
+}
+
+type Cache = Mutex<HashMap<(String, usize, Reach), Arc<Analysis>>>;
+
+/// Analyse `scheme` at valence `n` over `reach` (cached per scheme name).
+pub fn analyze(scheme: &dyn Scheme, n: usize, reach: Reach) -> Result<Arc<Analysis>> {
+    static CACHE: OnceLock<Cache> = OnceLock::new();
+    let key = (scheme.name(), n, reach);
+    let cache = CACHE.get_or_init(|| Mutex::new(HashMap::new()));
+    if let Some(a) = cache.lock().ok().and_then(|c| c.get(&key).cloned()) {
+        return Ok(a);
+    }
+    let matrix = local_matrix(scheme, n, reach)?;
+    let spectrum = spectrum(&matrix)?;
+    let stencils = eigen_stencils(&spectrum, n, reach)?;
+    let analysis = Arc::new(Analysis {
+        valence: n,
+        reach,
+        lambda: spectrum.values[1].modulus(),
+        mu: spectrum.values[3].modulus(),
+        matrix,
+        spectrum,
+        stencils,
+    });
+    if let Ok(mut c) = cache.lock() {
+        c.insert(key, analysis.clone());
+    }
+    Ok(analysis)
+}

@@ -1,0 +1,100 @@
+//! The full spectrum of a local subdivision matrix, with right and left eigenvectors,
+//! from faer's general (non-symmetric) eigendecomposition.
+
+use super::LocalMatrix;
+use crate::{Error, Result};
+use faer::Mat;
+
+/// A complex eigenvalue.
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
+pub struct Eigenvalue {
+    /// Real part.
+    pub re: f64,
+    /// Imaginary part.
+    pub im: f64,
+}
+
+impl Eigenvalue {
+    /// |z|.
+    pub fn modulus(&self) -> f64 {
+        self.re.hypot(self.im)
+    }
+}
+
+/// Eigenvalues sorted by modulus (descending; ties by real part, then imaginary part),
+/// with their right eigenvectors (columns, `S r = z r`) and left eigenvectors
+/// (`l S = z l`), both complex, in the same order.
+#[derive(Debug, Clone)]
+pub struct Spectrum {
+    /// The eigenvalues.
+    pub values: Vec<Eigenvalue>,
+    /// Right eigenvectors: `right[k]` belongs to `values[k]`, as (re, im) pairs.
+    pub right: Vec<Vec<(f64, f64)>>,
+    /// Left eigenvectors: `left[k]` belongs to `values[k]`, as (re, im) pairs.
+    pub left: Vec<Vec<(f64, f64)>>,
+}
+
+/// Eigendecomposition of `m` (right vectors from `m`, left vectors from `mᵀ`).
+pub fn spectrum(m: &LocalMatrix) -> Result<Spectrum> {
+    let a = Mat::<f64>::from_fn(m.size, m.size, |i, j| m.get(i, j));
+    let at = Mat::<f64>::from_fn(m.size, m.size, |i, j| m.get(j, i));
+    let (values, right) = decompose(&a)?;
+    let (values_t, left) = decompose(&at)?;
+    let order = sorted_order(&values);
+    let mut out = Spectrum {
+        values: order.iter().map(|&k| values[k]).collect(),
+        right: order.iter().map(|&k| right[k].clone()).collect(),
+        left: Vec::with_capacity(m.size),
+    };
+    // Pair every eigenvalue with the closest unused eigenvalue of the transpose.
+    let mut used = vec![false; values_t.len()];
+    for z in &out.values {
+        let best = (0..values_t.len())
+            .filter(|&k| !used[k])
+            .min_by(|&a, &b| distance(z, &values_t[a]).total_cmp(&distance(z, &values_t[b])))
+            .ok_or_else(|| Error::Internal("eigenvalue pairing ran out".into()))?;
+        used[best] = true;
+        out.left.push(left[best].clone());
+    }
+    Ok(out)
+}
+
+fn distance(a: &Eigenvalue, b: &Eigenvalue) -> f64 {
+    (a.re - b.re).hypot(a.im - b.im)
+}
+
+fn sorted_order(values: &[Eigenvalue]) -> Vec<usize> {
+    let mut order: Vec<usize> = (0..values.len()).collect();
+    order.sort_by(|&a, &b| {
+        let (x, y) = (values[a], values[b]);
+        // Moduli equal to rounding count as ties, so that conjugate pairs and repeated
+        // eigenvalues come out in a stable order.
+        let (mx, my) = (x.modulus(), y.modulus());
+        if (mx - my).abs() > 1e-12 * mx.max(my).max(1.0) {
+            return my.total_cmp(&mx);
+        }
+        y.re.total_cmp(&x.re).then(y.im.total_cmp(&x.im))
+    });
+    order
+}
+
+type Decomposition = (Vec<Eigenvalue>, Vec<Vec<(f64, f64)>>);
+
+fn decompose(a: &Mat<f64>) -> Result<Decomposition> {
+    let evd = a
+        .eigen()
+        .map_err(|e| Error::Internal(format!("eigendecomposition failed: {e:?}")))?;
+    let s = evd.S();
+    let u = evd.U();
+    let n = a.nrows();
+    let values = (0..n)
+        .map(|k| {
+            let z = s.column_vector()[k];
+            Eigenvalue { re: z.re, im: z.im }
+        })
+        .collect();
+    let vectors = (0..n)
+        .map(|k| (0..n).map(|i| (u[(i, k)].re, u[(i, k)].im)).collect())
+        .collect();
+    Ok((values, vectors))
+}

@@ -1,0 +1,119 @@
+//! Limit and tangent stencils from left eigenvectors.
+//!
+//! The limit stencil is the left eigenvector of eigenvalue 1, scaled to sum 1. The two
+//! tangent stencils span the (real) left eigenspace of the subdominant eigenvalue λ;
+//! of all bases of that plane we return the one whose edge weights best follow
+//! cos(iθ) and sin(iθ) (θ = 2π/n), scaled so that the cosine amplitude is 1, so that
+//! `t1 × t2` points outwards as for the closed forms.
+
+use super::Spectrum;
+use crate::scheme::Reach;
+use crate::{Error, Result};
+use std::f64::consts::PI;
+
+/// Limit stencil and tangent stencils over the neighbourhood of a [`Reach`].
+#[derive(Debug, Clone, PartialEq)]
+pub struct EigenStencils {
+    /// Limit position weights (sum 1).
+    pub limit: Vec<f64>,
+    /// Tangent weights (each sums to 0).
+    pub tangents: [Vec<f64>; 2],
+}
+
+/// Derive the stencils; `spectrum` must have 1 first and the λ pair next.
+pub fn eigen_stencils(spectrum: &Spectrum, n: usize, reach: Reach) -> Result<EigenStencils> {
+    let size = reach.len(n);
+    if spectrum.values.len() != size || size < 3 {
+        return Err(Error::Internal(
+            "spectrum does not match the neighbourhood".into(),
+        ));
+    }
+    let one = spectrum.values[0];
+    if (one.re - 1.0).abs() > 1e-9 || one.im.abs() > 1e-9 {
+        return Err(Error::Unsupported(format!(
+            "the dominant eigenvalue is {} {:+}i, not 1: the scheme is not affine invariant \
+             or not convergent",
+            one.re, one.im
+        )));
+    }
+    let limit = normalised_limit(&spectrum.left[0])?;
+    let plane = real_plane(&spectrum.left[1], &spectrum.left[2])?;
+    let tangents = oriented_basis(&plane, n);
+    Ok(EigenStencils { limit, tangents })
+}
+
+fn normalised_limit(v: &[(f64, f64)]) -> Result<Vec<f64>> {
+    // The eigenvector is complex up to a phase; rotate it onto the real axis.
+    let (sr, si) = v.iter().fold((0.0, 0.0), |(a, b), &(r, i)| (a + r, b + i));
+    let norm = sr * sr + si * si;
+    if norm < 1e-300 {
+        return Err(Error::Unsupported(
+            "the limit eigenvector sums to zero; the scheme has no limit stencil".into(),
+        ));
+    }
+    // (r + i·im) / (sr + i·si), real part.
+    Ok(v.iter().map(|&(r, i)| (r * sr + i * si) / norm).collect())
+}
+
+/// An orthonormal real basis of the span of the real and imaginary parts of two
+/// complex vectors (the λ eigenspace).
+fn real_plane(a: &[(f64, f64)], b: &[(f64, f64)]) -> Result<[Vec<f64>; 2]> {
+    let candidates: Vec<Vec<f64>> = vec![
+        a.iter().map(|x| x.0).collect(),
+        a.iter().map(|x| x.1).collect(),
+        b.iter().map(|x| x.0).collect(),
+        b.iter().map(|x| x.1).collect(),
+    ];
+    let mut basis: Vec<Vec<f64>> = Vec::new();
+    for mut c in candidates {
+        for q in &basis {
+            let d = dot(&c, q);
+            c.iter_mut().zip(q).for_each(|(x, y)| *x -= d * y);
+        }
+        let len = dot(&c, &c).sqrt();
+        if len > 1e-8 {
+            c.iter_mut().for_each(|x| *x /= len);
+            basis.push(c);
+        }
+        if basis.len() == 2 {
+            let second = basis.pop().expect("two vectors");
+            let first = basis.pop().expect("two vectors");
+            return Ok([first, second]);
+        }
+    }
+    Err(Error::Unsupported(
+        "the subdominant eigenspace is one-dimensional: no tangent plane at the EV".into(),
+    ))
+}
+
+fn dot(a: &[f64], b: &[f64]) -> f64 {
+    a.iter().zip(b).map(|(x, y)| x * y).sum()
+}
+
+/// The basis of `plane` whose edge weights follow cos(iθ) and sin(iθ).
+fn oriented_basis(plane: &[Vec<f64>; 2], n: usize) -> [Vec<f64>; 2] {
+    let theta = 2.0 * PI / n as f64;
+    // Project the edge parts onto the cosine and the sine mode.
+    let modes = |v: &Vec<f64>| {
+        let c: f64 = (0..n).map(|i| v[1 + i] * (i as f64 * theta).cos()).sum();
+        let s: f64 = (0..n).map(|i| v[1 + i] * (i as f64 * theta).sin()).sum();
+        [c, s]
+    };
+    let (p, q) = (modes(&plane[0]), modes(&plane[1]));
+    // Solve [p q] x = target for the combinations reaching (n/2, 0) and (0, n/2).
+    let det = p[0] * q[1] - q[0] * p[1];
+    let half = n as f64 / 2.0;
+    let combine = |x: f64, y: f64| -> Vec<f64> {
+        plane[0]
+            .iter()
+            .zip(&plane[1])
+            .map(|(a, b)| x * a + y * b)
+            .collect()
+    };
+    if det.abs() < 1e-12 {
+        return [plane[0].clone(), plane[1].clone()];
+    }
+    let t1 = combine(half * q[1] / det, -half * p[1] / det);
+    let t2 = combine(-half * q[0] / det, half * p[0] / det);
+    [t1, t2]
+}

@@ -1,0 +1,115 @@
+//! Eigen-analysis of Catmull-Clark against its closed forms, n = 3…64.
+
+use limitsurf::analysis::{analyze, local_matrix};
+use limitsurf::scheme::{CatmullClark, Reach, Scheme, VertexConfig};
+use std::f64::consts::PI;
+
+/// Every eigenvalue of Catmull-Clark's 1-ring matrix at valence n, by frequency.
+fn closed_form_spectrum(n: usize) -> Vec<f64> {
+    let nf = n as f64;
+    let b = (3.0 * nf - 7.0) / (4.0 * nf);
+    let c = (nf - 3.0) / (16.0 * nf);
+    let disc = (b * b - 4.0 * c).sqrt();
+    let mut out = vec![1.0, (b + disc) / 2.0, (b - disc) / 2.0];
+    for k in 1..n {
+        let t = 2.0 * PI * k as f64 / nf;
+        if 2 * k == n {
+            out.extend([0.25, 0.25]);
+            continue;
+        }
+        let r = ((1.0 + t.cos()) * (9.0 + t.cos())).sqrt();
+        out.push((5.0 + t.cos() + r) / 16.0);
+        out.push((5.0 + t.cos() - r) / 16.0);
+    }
+    out.sort_by(|a, b| b.total_cmp(a));
+    out
+}
+
+#[test]
+fn catmull_clark_spectra_match_the_closed_forms() {
+    for n in (3..=16).chain([20, 32, 48, 64]) {
+        let a = analyze(&CatmullClark, n, Reach::OneRing).unwrap();
+        let expected = closed_form_spectrum(n);
+        assert_eq!(a.spectrum.values.len(), expected.len());
+        for (z, e) in a.spectrum.values.iter().zip(&expected) {
+            assert!(z.im.abs() < 1e-12, "n = {n}: complex eigenvalue {z:?}");
+            assert!((z.re - e).abs() < 1e-12, "n = {n}: {} vs {e}", z.re);
+        }
+        let theta = 2.0 * PI / n as f64;
+        let lambda =
+            (5.0 + theta.cos() + (theta / 2.0).cos() * (2.0 * (9.0 + theta.cos())).sqrt()) / 16.0;
+        assert!((a.lambda - lambda).abs() < 1e-12, "n = {n}");
+    }
+}
+
+#[test]
+fn two_ring_spectrum_adds_the_regular_eigenvalues() {
+    for n in [3, 5, 8] {
+        let one = analyze(&CatmullClark, n, Reach::OneRing).unwrap();
+        let two = analyze(&CatmullClark, n, Reach::TwoRing).unwrap();
+        assert_eq!(two.spectrum.values.len(), 6 * n + 1);
+        // The outer block contributes 1/8, 1/16, 1/32, 1/64, n times each.
+        let mut extra: Vec<f64> = two.spectrum.values.iter().map(|z| z.re).collect();
+        for z in &one.spectrum.values {
+            let k = extra
+                .iter()
+                .position(|x| (x - z.re).abs() < 1e-9)
+                .expect("1-ring eigenvalue");
+            extra.remove(k);
+        }
+        extra.sort_by(|a, b| b.total_cmp(a));
+        let mut expected: Vec<f64> = [0.125, 0.0625, 0.03125, 0.015625]
+            .iter()
+            .flat_map(|&x| vec![x; n])
+            .collect();
+        expected.sort_by(|a, b| b.total_cmp(a));
+        for (x, e) in extra.iter().zip(&expected) {
+            assert!((x - e).abs() < 1e-10, "n = {n}: {x} vs {e}");
+        }
+        assert!((one.lambda - two.lambda).abs() < 1e-12);
+    }
+}
+
+#[test]
+fn limit_and_tangent_stencils_match_the_closed_forms() {
+    for n in (3..=16).chain([24, 64]) {
+        let a = analyze(&CatmullClark, n, Reach::OneRing).unwrap();
+        let masks = CatmullClark
+            .limit_masks(&VertexConfig::interior(n))
+            .unwrap();
+        let flat = |m: &limitsurf::scheme::LimitMask| {
+            let mut w = vec![m.vertex];
+            w.extend(&m.edges);
+            w.extend(&m.faces);
+            w
+        };
+        let limit = flat(&masks.position);
+        for (x, y) in a.stencils.limit.iter().zip(&limit) {
+            assert!((x - y).abs() < 1e-12, "n = {n}: limit {x} vs {y}");
+        }
+        // The closed-form tangents carry 4 cos(iθ) on the edges; ours carry cos(iθ).
+        for k in 0..2 {
+            let closed = flat(&masks.tangents[k]);
+            for (x, y) in a.stencils.tangents[k].iter().zip(&closed) {
+                assert!(
+                    (4.0 * x - y).abs() < 1e-11,
+                    "n = {n} tangent {k}: {x} vs {y}"
+                );
+            }
+        }
+    }
+}
+
+#[test]
+fn local_matrices_are_affine_and_the_regular_case_is_bicubic() {
+    let m = local_matrix(&CatmullClark, 4, Reach::OneRing).unwrap();
+    for i in 0..m.size {
+        let sum: f64 = (0..m.size).map(|j| m.get(i, j)).sum();
+        assert!((sum - 1.0).abs() < 1e-15);
+    }
+    // Regular vertex rule: 9/16, 3/32 per edge neighbour, 1/64 per face neighbour.
+    assert!((m.get(0, 0) - 9.0 / 16.0).abs() < 1e-15);
+    assert!((m.get(0, 1) - 3.0 / 32.0).abs() < 1e-15);
+    assert!((m.get(0, 5) - 1.0 / 64.0).abs() < 1e-15);
+    assert!(local_matrix(&CatmullClark, 2, Reach::OneRing).is_err());
+}
