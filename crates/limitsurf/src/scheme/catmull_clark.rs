@@ -53,6 +53,14 @@ pub fn boundary_subdominant(k: usize) -> f64 {
     subdominant_eigenvalue(PI / k as f64)
 }
 
+/// Both eigenvalues (larger, smaller) of the Catmull-Clark frequency block with angle
+/// `theta`: [5 + cos θ ± √((1 + cos θ)(9 + cos θ))]/16.
+pub(crate) fn frequency_pair(theta: f64) -> (f64, f64) {
+    let c = theta.cos();
+    let r = ((1.0 + c) * (9.0 + c)).max(0.0).sqrt();
+    ((5.0 + c + r) / 16.0, (5.0 + c - r) / 16.0)
+}
+
 /// The larger eigenvalue of a Catmull-Clark frequency block with angle `theta`:
 /// (5 + cos θ + cos(θ/2) √(2 (9 + cos θ))) / 16.
 fn subdominant_eigenvalue(theta: f64) -> f64 {

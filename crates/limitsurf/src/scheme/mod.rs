@@ -13,10 +13,12 @@
 //! [`CatmullClark`] reproduces OpenSubdiv 3.5's `SCHEME_CATMARK` (`CREASE_UNIFORM`,
 //! `TRI_SUB_CATMARK`) exactly, up to floating-point rounding.
 
+pub mod bounded;
 mod catmull_clark;
 mod config;
 pub mod mask;
 
+pub use bounded::Bounded;
 pub use catmull_clark::{
     boundary_subdominant as catmull_clark_boundary_subdominant,
     interior_subdominant as catmull_clark_subdominant, CatmullClark,

@@ -1,0 +1,172 @@
+//! The bounded-curvature family: designed spectra, limit masks, refinement behaviour.
+
+use limitsurf::analysis::analyze;
+use limitsurf::limit::LimitPlan;
+use limitsurf::mesh::Topology;
+use limitsurf::refine::{RefineOptions, RefinementPlan};
+use limitsurf::scheme::{Bounded, Reach, Scheme, VertexConfig};
+
+const LAMBDAS: [f64; 5] = [0.55, 0.7, 0.8, 0.9, 0.95];
+
+#[test]
+fn spectra_are_exactly_as_designed() {
+    for lambda in LAMBDAS {
+        let scheme = Bounded::new(lambda).unwrap();
+        let mu = lambda * lambda;
+        for n in (3..=16).chain([20, 24, 32, 48, 64]).filter(|&n| n != 4) {
+            let a = analyze(&scheme, n, Reach::OneRing).unwrap();
+            let v = &a.spectrum.values;
+            let top = [1.0, lambda, lambda, mu, mu, mu];
+            for (k, (z, t)) in v.iter().zip(top).enumerate() {
+                assert!(
+                    (z.re - t).abs() < 1e-10 && z.im.abs() < 1e-10,
+                    "lambda {lambda}, n {n}: eigenvalue {k} is {z:?}, designed {t}"
+                );
+            }
+            let rest = v[6].modulus();
+            assert!(
+                rest < mu * (1.0 - 1e-6),
+                "lambda {lambda}, n {n}: {rest} reaches mu {mu}"
+            );
+            // The 2-ring adds only the regular eigenvalues, all below mu.
+            if n <= 12 {
+                let two = analyze(&scheme, n, Reach::TwoRing).unwrap();
+                assert!((two.lambda - lambda).abs() < 1e-10);
+                assert!(two.spectrum.values[6].modulus() < mu * (1.0 - 1e-6));
+            }
+        }
+    }
+}
+
+#[test]
+fn closed_form_limit_masks_equal_the_eigenvectors() {
+    for lambda in LAMBDAS {
+        let scheme = Bounded::new(lambda).unwrap();
+        for n in [3, 5, 6, 8, 12, 24] {
+            let a = analyze(&scheme, n, Reach::OneRing).unwrap();
+            let masks = scheme.limit_masks(&VertexConfig::interior(n)).unwrap();
+            let flat = |m: &limitsurf::scheme::LimitMask| {
+                let mut w = vec![m.vertex];
+                w.extend(&m.edges);
+                w.extend(&m.faces);
+                w
+            };
+            for (x, y) in a.stencils.limit.iter().zip(flat(&masks.position)) {
+                assert!(
+                    (x - y).abs() < 1e-10,
+                    "lambda {lambda} n {n}: limit {x} vs {y}"
+                );
+            }
+            for k in 0..2 {
+                for (x, y) in a.stencils.tangents[k].iter().zip(flat(&masks.tangents[k])) {
+                    assert!(
+                        (x - y).abs() < 1e-9,
+                        "lambda {lambda} n {n} t{k}: {x} vs {y}"
+                    );
+                }
+            }
+        }
+    }
+}
+
+#[test]
+fn unreachable_targets_are_refused_with_the_reason() {
+    for bad in [0.3, 0.35, 1.0, 1.2, f64::NAN, -0.5] {
+        let e = Bounded::new(bad).unwrap_err().to_string();
+        assert!(e.contains("out of range"), "{e}");
+    }
+    // Even valences carry the face rule's 1/4 at frequency n/2: lambda must exceed 1/2.
+    let scheme = Bounded::new(0.45).unwrap();
+    assert!(scheme.check_valence(5).is_ok());
+    let e = scheme.check_valence(6).unwrap_err().to_string();
+    assert!(
+        e.contains("valence 6") && e.contains("frequency 3") && e.contains("lambda > 0.5"),
+        "{e}"
+    );
+}
+
+fn spoke_lengths(levels: &[Vec<f64>], plan: &RefinementPlan, ev: usize) -> Vec<f64> {
+    // The EV keeps its index chain: vertex points come last at each level.
+    let mut v = ev;
+    let mut out = Vec::new();
+    for (level, positions) in levels.iter().enumerate() {
+        let t = plan.topology(level);
+        let ring = t.ring(v);
+        let p = |i: usize| [positions[3 * i], positions[3 * i + 1], positions[3 * i + 2]];
+        let c = p(v);
+        let longest = ring
+            .edges
+            .iter()
+            .map(|&e| {
+                let q = p(t.other_end(e as usize, v as u32) as usize);
+                ((q[0] - c[0]).powi(2) + (q[1] - c[1]).powi(2) + (q[2] - c[2]).powi(2)).sqrt()
+            })
+            .fold(0.0, f64::max);
+        out.push(longest);
+        if level < plan.levels() {
+            v = limitsurf::refine::ChildLayout::of(t).vertex_point(v) as usize;
+        }
+    }
+    out
+}
+
+#[test]
+fn spokes_shrink_by_lambda_per_level() {
+    let mesh = limitsurf::shapes::fan(8, 4);
+    let topology = Topology::new(&mesh).unwrap();
+    for lambda in [0.7, 0.9] {
+        let scheme = Bounded::new(lambda).unwrap();
+        let plan = RefinementPlan::new(&topology, &scheme, 7, &RefineOptions::default()).unwrap();
+        let levels = plan.refine_all(&mesh.positions).unwrap();
+        let spokes = spoke_lengths(&levels, &plan, 0);
+        // The ratio approaches lambda like (mu/lambda)^k = lambda^k: 0.8976 at level 7
+        // for lambda = 0.9.
+        let ratio = spokes[7] / spokes[6];
+        assert!(
+            (ratio - lambda).abs() < 5e-3,
+            "lambda {lambda}: spokes {spokes:?}"
+        );
+    }
+}
+
+#[test]
+fn the_limit_stencil_is_where_deep_refinement_converges() {
+    let mesh = limitsurf::shapes::pole(5, 1);
+    let topology = Topology::new(&mesh).unwrap();
+    let lambda = 0.8;
+    let scheme = Bounded::new(lambda).unwrap();
+    let options = RefineOptions::default();
+    let levels_n = 8;
+    let plan = RefinementPlan::new(&topology, &scheme, levels_n, &options).unwrap();
+    let levels = plan.refine_all(&mesh.positions).unwrap();
+    let ev0 = (0..topology.vertex_count())
+        .find(|&i| topology.valence(i) == 5)
+        .unwrap();
+    // The EV's index at every level, and its limit computed at levels 1 and 7.
+    let mut index = vec![ev0];
+    for level in 0..levels_n {
+        let next =
+            limitsurf::refine::ChildLayout::of(plan.topology(level)).vertex_point(index[level]);
+        index.push(next as usize);
+    }
+    let at = |level: usize, p: &[f64]| {
+        let i = index[level];
+        [p[3 * i], p[3 * i + 1], p[3 * i + 2]]
+    };
+    let limit_at = |level: usize| {
+        let frame = LimitPlan::new(plan.topology(level), &scheme, &options)
+            .unwrap()
+            .apply(&levels[level])
+            .unwrap();
+        at(level, &frame.positions)
+    };
+    let (l1, l7) = (limit_at(1), limit_at(7));
+    let d = |a: [f64; 3], b: [f64; 3]| {
+        ((a[0] - b[0]).powi(2) + (a[1] - b[1]).powi(2) + (a[2] - b[2]).powi(2)).sqrt()
+    };
+    assert!(d(l1, l7) < 1e-12, "limit moved by {}", d(l1, l7));
+    // The EV itself approaches that point like mu^k (its lambda modes vanish there).
+    let dist: Vec<f64> = (1..=levels_n).map(|k| d(at(k, &levels[k]), l1)).collect();
+    let ratio = dist[levels_n - 1] / dist[levels_n - 2];
+    assert!((ratio - lambda * lambda).abs() < 2e-2, "distances {dist:?}");
+}
