@@ -28,6 +28,8 @@ enum Command {
     Refine(commands::refine::RefineArgs),
     /// Write one of the built-in procedural test meshes.
     Shape(commands::shape::ShapeArgs),
+    /// Analyse a subdivision scheme at an extraordinary vertex.
+    Scheme(commands::scheme::SchemeArgs),
 }
 
 fn main() -> ExitCode {
@@ -40,6 +42,7 @@ fn main() -> ExitCode {
         Command::Info(args) => commands::info::run(&args),
         Command::Refine(args) => commands::refine::run(&args),
         Command::Shape(args) => commands::shape::run(&args),
+        Command::Scheme(args) => commands::scheme::run(&args),
     };
     exit::report(result)
 }

@@ -1,18 +1,24 @@
 //! Parsing `--scheme` and `--boundary` (DESIGN.md §7).
 
 use anyhow::{bail, Result};
-use limitsurf::scheme::{BoundaryInterpolation, CatmullClark, Scheme};
+use limitsurf::scheme::{BoundaryInterpolation, Bounded, CatmullClark, Scheme};
 
 /// The scheme named on the command line.
 pub fn parse_scheme(text: &str) -> Result<Box<dyn Scheme>> {
     match text {
         "catmull-clark" | "cc" => Ok(Box::new(CatmullClark)),
-        t if t == "bounded" || t.starts_with("bounded:") || t.starts_with("file:") => {
-            Err(limitsurf::Error::Unsupported(format!(
-                "scheme '{t}' is not available in this version; available: catmull-clark (cc)"
-            ))
-            .into())
-        }
+        "bounded" => Err(limitsurf::Error::Unsupported(
+            "scheme 'bounded' uses the tuner's built-in lambda table, which this version \
+             does not have yet; give lambda explicitly: bounded:lambda=0.9"
+                .into(),
+        )
+        .into()),
+        t if t.starts_with("bounded:") => Ok(Box::new(parse_bounded(&t["bounded:".len()..])?)),
+        t if t.starts_with("file:") => Err(limitsurf::Error::Unsupported(format!(
+            "scheme '{t}': custom stencil files are not available in this version; \
+             available: catmull-clark (cc), bounded:lambda=X"
+        ))
+        .into()),
         t => bail!(limitsurf::Error::invalid(
             "--scheme",
             format!(
@@ -21,6 +27,21 @@ pub fn parse_scheme(text: &str) -> Result<Box<dyn Scheme>> {
             )
         )),
     }
+}
+
+/// `lambda=X` (the only parameter of the bounded family for now).
+fn parse_bounded(params: &str) -> Result<Bounded> {
+    let bad = |why: String| limitsurf::Error::invalid("--scheme", why);
+    let Some(value) = params.strip_prefix("lambda=") else {
+        return Err(bad(format!(
+            "unknown bounded-scheme parameter '{params}'; expected bounded:lambda=X"
+        ))
+        .into());
+    };
+    let lambda: f64 = value
+        .parse()
+        .map_err(|_| bad(format!("lambda '{value}' is not a number")))?;
+    Ok(Bounded::new(lambda)?)
 }
 
 /// The boundary rule named on the command line.

@@ -215,7 +215,7 @@ fn bad_options_exit_2_with_one_line() {
         &["unknown scheme 'loop'"],
     );
     assert_bad_input(
-        &refine(&["--levels", "1", "--scheme", "bounded:lambda=0.9"]),
+        &refine(&["--levels", "1", "--scheme", "file:x.toml"]),
         &["unsupported", "catmull-clark"],
     );
     assert_bad_input(
@@ -264,4 +264,128 @@ fn bundled_assets_are_regenerable() {
         checked += 1;
     }
     assert!(checked >= 5);
+}
+
+#[test]
+fn scheme_analyze_prints_the_spectrum() {
+    let o = limitsurf(&[
+        "scheme",
+        "analyze",
+        "--valence",
+        "8",
+        "--scheme",
+        "bounded:lambda=0.9",
+        "--json",
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let v: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+    assert_eq!(v["valence"], 8);
+    assert!((v["lambda"].as_f64().unwrap() - 0.9).abs() < 1e-10);
+    assert!((v["mu"].as_f64().unwrap() - 0.81).abs() < 1e-10);
+    let eigenvalues = v["eigenvalues"].as_array().unwrap();
+    assert_eq!(eigenvalues.len(), 17);
+    let moduli: Vec<f64> = eigenvalues
+        .iter()
+        .map(|z| z["re"].as_f64().unwrap().hypot(z["im"].as_f64().unwrap()))
+        .collect();
+    assert!(
+        moduli.windows(2).all(|w| w[0] >= w[1] - 1e-12),
+        "{moduli:?}"
+    );
+    let limit = &v["limit_stencil"];
+    assert_eq!(limit["edge"].as_array().unwrap().len(), 8);
+    let sum = limit["center"].as_f64().unwrap()
+        + limit["edge"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .chain(limit["face"].as_array().unwrap())
+            .map(|x| x.as_f64().unwrap())
+            .sum::<f64>();
+    assert!((sum - 1.0).abs() < 1e-12);
+    let text = limitsurf(&["scheme", "analyze", "--valence", "5", "--reach", "two-ring"]);
+    assert!(String::from_utf8_lossy(&text.stdout).contains("31 points"));
+    assert_bad_input(
+        &limitsurf(&["scheme", "analyze", "--valence", "2"]),
+        &["valence 2"],
+    );
+    assert_bad_input(
+        &limitsurf(&[
+            "scheme",
+            "analyze",
+            "--valence",
+            "6",
+            "--scheme",
+            "bounded:lambda=0.45",
+        ]),
+        &["valence 6", "lambda > 0.5"],
+    );
+    assert_bad_input(
+        &limitsurf(&["scheme", "analyze", "--valence", "6", "--reach", "three"]),
+        &["three"],
+    );
+}
+
+#[test]
+fn refine_with_the_bounded_scheme() {
+    let dir = scratch("bounded");
+    let fan = dir.join("fan.obj");
+    assert!(limitsurf(&["shape", "fan-8", "-o", s(&fan)])
+        .status
+        .success());
+    let out = dir.join("fan-bounded.obj");
+    let o = limitsurf(&[
+        "refine",
+        s(&fan),
+        "--levels",
+        "2",
+        "--scheme",
+        "bounded:lambda=0.9",
+        "--limit",
+        "-o",
+        s(&out),
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert!(stderr(&o).contains("bounded:lambda=0.9"));
+    let pole = dir.join("pole.obj");
+    assert!(limitsurf(&["shape", "pole-8", "-o", s(&pole)])
+        .status
+        .success());
+    let o = limitsurf(&[
+        "refine",
+        s(&pole),
+        "--levels",
+        "1",
+        "--scheme",
+        "bounded:lambda=0.45",
+        "-o",
+        s(&out),
+    ]);
+    assert_bad_input(&o, &["valence 8", "lambda > 0.5"]);
+    assert_bad_input(
+        &limitsurf(&[
+            "refine",
+            s(&pole),
+            "--levels",
+            "1",
+            "--scheme",
+            "bounded",
+            "-o",
+            s(&out),
+        ]),
+        &["bounded:lambda="],
+    );
+    assert_bad_input(
+        &limitsurf(&[
+            "refine",
+            s(&pole),
+            "--levels",
+            "1",
+            "--scheme",
+            "bounded:mu=3",
+            "-o",
+            s(&out),
+        ]),
+        &["mu=3"],
+    );
 }

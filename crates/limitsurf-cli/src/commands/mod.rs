@@ -2,4 +2,5 @@
 
 pub mod info;
 pub mod refine;
+pub mod scheme;
 pub mod shape;

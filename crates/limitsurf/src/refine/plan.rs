@@ -73,6 +73,9 @@ impl RefinementPlan {
             )));
         }
         check_output_size(topology, levels, options.max_faces)?;
+        if levels > 0 {
+            check_valences(topology, scheme)?;
+        }
         let mut topologies = vec![topology.clone()];
         let mut stencils = Vec::with_capacity(levels);
         for _ in 0..levels {
@@ -204,6 +207,24 @@ pub(crate) fn mesh_of(topology: &Topology, positions: Vec<f64>) -> PolyMesh {
         face_vertices: topology.face_vertices().to_vec(),
         normals: None,
     }
+}
+
+/// Ask the scheme for its rules at every EV valence the refinement will meet (the
+/// interior valences of the base mesh and the sizes of its non-quad faces, whose face
+/// points become EVs), so that a scheme that cannot serve one fails before any work.
+fn check_valences(topology: &Topology, scheme: &dyn Scheme) -> Result<()> {
+    let mut valences: Vec<usize> = (0..topology.vertex_count())
+        .filter(|&v| !topology.is_boundary_vertex(v))
+        .map(|v| topology.valence(v))
+        .chain((0..topology.face_count()).map(|f| topology.face(f).len()))
+        .filter(|&n| n >= 3 && n != 4)
+        .collect();
+    valences.sort_unstable();
+    valences.dedup();
+    for n in valences {
+        scheme.neighbourhood_rules(n)?;
+    }
+    Ok(())
 }
 
 /// Refuse a plan whose last level would exceed `max_faces` faces: after the first step

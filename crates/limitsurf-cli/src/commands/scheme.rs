@@ -1,0 +1,141 @@
+//! `limitsurf scheme analyze --valence N [--scheme S] [--reach one-ring|two-ring] [--json]`.
+
+use crate::scheme_arg::parse_scheme;
+use anyhow::Result;
+use clap::{Args, Subcommand};
+use limitsurf::analysis::{analyze, Analysis};
+use limitsurf::scheme::Reach;
+use serde_json::{json, Value};
+
+/// Arguments of `scheme`.
+#[derive(Debug, Args)]
+pub struct SchemeArgs {
+    #[command(subcommand)]
+    pub command: SchemeCommand,
+}
+
+/// Sub-commands of `scheme`.
+#[derive(Debug, Subcommand)]
+pub enum SchemeCommand {
+    /// Spectrum, limit and tangent stencils of a scheme at one valence.
+    Analyze(AnalyzeArgs),
+}
+
+/// Arguments of `scheme analyze`.
+#[derive(Debug, Args)]
+pub struct AnalyzeArgs {
+    /// Valence of the extraordinary vertex (3 or more).
+    #[arg(long)]
+    pub valence: usize,
+    /// Subdivision scheme: catmull-clark (cc) or bounded:lambda=X.
+    #[arg(long, default_value = "catmull-clark")]
+    pub scheme: String,
+    /// Neighbourhood of the local subdivision matrix: one-ring (2n+1) or two-ring (6n+1).
+    #[arg(long, default_value = "one-ring")]
+    pub reach: String,
+    /// Print one JSON object instead of text.
+    #[arg(long)]
+    pub json: bool,
+}
+
+/// Run `scheme ...`.
+pub fn run(args: &SchemeArgs) -> Result<()> {
+    match &args.command {
+        SchemeCommand::Analyze(a) => analyze_command(a),
+    }
+}
+
+fn analyze_command(args: &AnalyzeArgs) -> Result<()> {
+    let scheme = parse_scheme(&args.scheme)?;
+    let reach = match args.reach.as_str() {
+        "one-ring" => Reach::OneRing,
+        "two-ring" => Reach::TwoRing,
+        other => {
+            return Err(limitsurf::Error::invalid(
+                "--reach",
+                format!("unknown reach '{other}'; expected one-ring or two-ring"),
+            )
+            .into())
+        }
+    };
+    if !(3..=limitsurf::mesh::TopologyOptions::DEFAULT_MAX_VALENCE).contains(&args.valence) {
+        return Err(limitsurf::Error::invalid(
+            "--valence",
+            format!(
+                "valence {} is out of range; analysis covers 3 to {}",
+                args.valence,
+                limitsurf::mesh::TopologyOptions::DEFAULT_MAX_VALENCE
+            ),
+        )
+        .into());
+    }
+    let a = analyze(scheme.as_ref(), args.valence, reach)?;
+    if args.json {
+        println!("{}", serde_json::to_string(&to_json(&a, &scheme.name()))?);
+    } else {
+        print!("{}", text(&a, &scheme.name()));
+    }
+    Ok(())
+}
+
+/// A stencil split into the EV's own weight, edge and face neighbours (and the outer
+/// 2-ring points, four per sector, for the 2-ring).
+fn stencil_json(w: &[f64], n: usize) -> Value {
+    let mut out = json!({
+        "center": w[0],
+        "edge": &w[1..=n],
+        "face": &w[n + 1..2 * n + 1],
+    });
+    if w.len() > 2 * n + 1 {
+        out["outer"] = json!(&w[2 * n + 1..]);
+    }
+    out
+}
+
+fn to_json(a: &Analysis, scheme: &str) -> Value {
+    let n = a.valence;
+    json!({
+        "scheme": scheme,
+        "valence": n,
+        "reach": if a.reach == Reach::OneRing { "one-ring" } else { "two-ring" },
+        "eigenvalues": a.spectrum.values,
+        "lambda": a.lambda,
+        "mu": a.mu,
+        "mu_over_lambda_squared": a.mu / (a.lambda * a.lambda),
+        "limit_stencil": stencil_json(&a.stencils.limit, n),
+        "tangent_stencils": [
+            stencil_json(&a.stencils.tangents[0], n),
+            stencil_json(&a.stencils.tangents[1], n),
+        ],
+    })
+}
+
+fn text(a: &Analysis, scheme: &str) -> String {
+    let n = a.valence;
+    let top: Vec<String> = a
+        .spectrum
+        .values
+        .iter()
+        .take(10)
+        .map(|z| {
+            if z.im.abs() < 1e-12 {
+                format!("{:.6}", z.re)
+            } else {
+                format!("{:.6}{:+.6}i", z.re, z.im)
+            }
+        })
+        .collect();
+    let l = &a.stencils.limit;
+    format!(
+        "{scheme} at valence {n} ({} points)\n  lambda {:.12}  mu {:.12}  mu/lambda^2 {:.6}\n  \
+         largest eigenvalues  {}\n  limit stencil        center {:.9}, edge {:.9}, face {:.9}\n",
+        a.matrix.size,
+        a.lambda,
+        a.mu,
+        a.mu / (a.lambda * a.lambda),
+        top.join(", "),
+        l[0],
+        l[1],
+        l[n + 1],
+    )
+}
