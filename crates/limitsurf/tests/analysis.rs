@@ -113,3 +113,45 @@ fn local_matrices_are_affine_and_the_regular_case_is_bicubic() {
     assert!((m.get(0, 5) - 1.0 / 64.0).abs() < 1e-15);
     assert!(local_matrix(&CatmullClark, 2, Reach::OneRing).is_err());
 }
+
+#[test]
+fn catmull_clark_characteristic_maps_are_regular_and_injective() {
+    use limitsurf::analysis::characteristic;
+    for n in 3..=16 {
+        let c = characteristic(&CatmullClark, n).unwrap();
+        assert!(
+            c.regular && c.injective && c.winding.abs() == 1,
+            "n = {n}: {c:?}"
+        );
+        // Catmull-Clark's cup is convex and its saddles hyperbolic over the ring.
+        assert!(
+            c.cup.one_sign && c.cup.k_min > 0.0,
+            "n = {n}: cup {:?}",
+            c.cup
+        );
+        for s in c.saddles {
+            assert!(s.one_sign && s.k_max < 0.0, "n = {n}: saddle {s:?}");
+        }
+    }
+}
+
+#[test]
+fn bounded_family_characteristic_maps_match_the_literature() {
+    use limitsurf::analysis::characteristic;
+    use limitsurf::scheme::Bounded;
+    // literature.md §2.3: regular up to lambda 0.9 for every tested valence; the cup
+    // stops being convex above about 0.63–0.71, and changes sign at 0.9.
+    for n in [3, 5, 6, 8, 10, 12, 16] {
+        for lambda in [0.6, 0.7, 0.8, 0.9] {
+            let c = characteristic(&Bounded::new(lambda).unwrap(), n).unwrap();
+            assert!(
+                c.regular && c.injective,
+                "n = {n}, lambda = {lambda}: {c:?}"
+            );
+        }
+        let c = characteristic(&Bounded::new(0.9).unwrap(), n).unwrap();
+        assert!(!c.cup.one_sign, "n = {n}: cup at 0.9 {:?}", c.cup);
+    }
+    let c = characteristic(&Bounded::new(0.6).unwrap(), 8).unwrap();
+    assert!(c.cup.one_sign && c.cup.ratio < 1.5, "{:?}", c.cup);
+}

@@ -3,7 +3,7 @@
 use crate::scheme_arg::parse_scheme;
 use anyhow::Result;
 use clap::{Args, Subcommand};
-use limitsurf::analysis::{analyze, Analysis};
+use limitsurf::analysis::{analyze, characteristic, Analysis, Characteristic, Curvature};
 use limitsurf::scheme::Reach;
 use serde_json::{json, Value};
 
@@ -70,10 +70,20 @@ fn analyze_command(args: &AnalyzeArgs) -> Result<()> {
         .into());
     }
     let a = analyze(scheme.as_ref(), args.valence, reach)?;
+    let c = characteristic(scheme.as_ref(), args.valence)?;
     if args.json {
-        println!("{}", serde_json::to_string(&to_json(&a, &scheme.name()))?);
+        let mut v = to_json(&a, &scheme.name());
+        v["characteristic_map"] = json!({
+            "regular": c.regular,
+            "injective": c.injective,
+            "winding": c.winding,
+            "jacobian_range": c.jacobian_range,
+            "samples_per_patch_side": limitsurf::analysis::SAMPLES,
+        });
+        v["curvature"] = json!({ "cup": c.cup, "saddles": c.saddles });
+        println!("{}", serde_json::to_string(&v)?);
     } else {
-        print!("{}", text(&a, &scheme.name()));
+        print!("{}{}", text(&a, &scheme.name()), characteristic_text(&c));
     }
     Ok(())
 }
@@ -137,5 +147,31 @@ fn text(a: &Analysis, scheme: &str) -> String {
         l[0],
         l[1],
         l[n + 1],
+    )
+}
+
+fn curvature_text(c: &Curvature) -> String {
+    if c.one_sign {
+        format!(
+            "K in [{:.4e}, {:.4e}], one sign, max/min {:.4}",
+            c.k_min, c.k_max, c.ratio
+        )
+    } else {
+        format!("K in [{:.4e}, {:.4e}], changes sign", c.k_min, c.k_max)
+    }
+}
+
+fn characteristic_text(c: &Characteristic) -> String {
+    format!(
+        "  characteristic map   {}, {} (winding {}, Jacobian from {:.4} to {:.4} of its largest)\n  \
+         cup curvature        {}\n  saddle curvature     {}\n                       {}\n",
+        if c.regular { "regular" } else { "NOT regular" },
+        if c.injective { "injective" } else { "NOT injective" },
+        c.winding,
+        c.jacobian_range[0],
+        c.jacobian_range[1],
+        curvature_text(&c.cup),
+        curvature_text(&c.saddles[0]),
+        curvature_text(&c.saddles[1]),
     )
 }

@@ -8,10 +8,13 @@
 //! spectra of Catmull-Clark and the bounded family (the tests compare them with the
 //! closed forms to 1e-12). Results are cached per (scheme name, valence, reach).
 
+mod characteristic;
 mod local_matrix;
+mod patch;
 mod spectrum;
 mod stencils;
 
+pub use characteristic::{characteristic, Characteristic, Curvature, SAMPLES};
 pub use local_matrix::{local_matrix, LocalMatrix};
 pub use spectrum::{spectrum, Eigenvalue, Spectrum};
 pub use stencils::{eigen_stencils, EigenStencils};
