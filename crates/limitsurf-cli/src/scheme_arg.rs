@@ -7,12 +7,7 @@ use limitsurf::scheme::{BoundaryInterpolation, Bounded, CatmullClark, Scheme};
 pub fn parse_scheme(text: &str) -> Result<Box<dyn Scheme>> {
     match text {
         "catmull-clark" | "cc" => Ok(Box::new(CatmullClark)),
-        "bounded" => Err(limitsurf::Error::Unsupported(
-            "scheme 'bounded' uses the tuner's built-in lambda table, which this version \
-             does not have yet; give lambda explicitly: bounded:lambda=0.9"
-                .into(),
-        )
-        .into()),
+        "bounded" => Ok(Box::new(Bounded::tuned())),
         t if t.starts_with("bounded:") => Ok(Box::new(parse_bounded(&t["bounded:".len()..])?)),
         t if t.starts_with("file:") => Err(limitsurf::Error::Unsupported(format!(
             "scheme '{t}': custom stencil files are not available in this version; \

@@ -362,19 +362,32 @@ fn refine_with_the_bounded_scheme() {
         s(&out),
     ]);
     assert_bad_input(&o, &["valence 8", "lambda > 0.5"]);
-    assert_bad_input(
-        &limitsurf(&[
-            "refine",
-            s(&pole),
-            "--levels",
-            "1",
-            "--scheme",
-            "bounded",
-            "-o",
-            s(&out),
-        ]),
-        &["bounded:lambda="],
-    );
+    let o = limitsurf(&[
+        "refine",
+        s(&pole),
+        "--levels",
+        "1",
+        "--scheme",
+        "bounded",
+        "-o",
+        s(&out),
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let big = dir.join("pole64.obj");
+    assert!(limitsurf(&["shape", "pole-64", "-o", s(&big)])
+        .status
+        .success());
+    let o = limitsurf(&[
+        "refine",
+        s(&big),
+        "--levels",
+        "1",
+        "--scheme",
+        "bounded",
+        "-o",
+        s(&out),
+    ]);
+    assert_bad_input(&o, &["not 64", "bounded:lambda="]);
     assert_bad_input(
         &limitsurf(&[
             "refine",

@@ -170,3 +170,25 @@ fn the_limit_stencil_is_where_deep_refinement_converges() {
     let ratio = dist[levels_n - 1] / dist[levels_n - 2];
     assert!((ratio - lambda * lambda).abs() < 2e-2, "distances {dist:?}");
 }
+
+#[test]
+fn the_built_in_table_is_the_tuners_result() {
+    use limitsurf::scheme::bounded::TUNED_LAMBDA;
+    for &(n, lambda) in TUNED_LAMBDA
+        .iter()
+        .filter(|(n, _)| [3, 5, 8, 16].contains(n))
+    {
+        let t = limitsurf::analysis::tune(n).unwrap();
+        assert!(
+            (t.lambda - lambda).abs() < 1e-5,
+            "valence {n}: tuner {} vs table {lambda}",
+            t.lambda
+        );
+        assert!(t.cup_ratio.is_finite() && t.regular);
+    }
+    let scheme = Bounded::tuned();
+    assert_eq!(scheme.name(), "bounded");
+    assert!((scheme.lambda_at(8).unwrap() - 0.603291).abs() < 1e-12);
+    let e = scheme.lambda_at(20).unwrap_err().to_string();
+    assert!(e.contains("not 20") && e.contains("bounded:lambda="), "{e}");
+}

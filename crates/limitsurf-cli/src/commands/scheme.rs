@@ -3,7 +3,7 @@
 use crate::scheme_arg::parse_scheme;
 use anyhow::Result;
 use clap::{Args, Subcommand};
-use limitsurf::analysis::{analyze, characteristic, Analysis, Characteristic, Curvature};
+use limitsurf::analysis::{analyze, characteristic, tune, Analysis, Characteristic, Curvature};
 use limitsurf::scheme::Reach;
 use serde_json::{json, Value};
 
@@ -19,6 +19,19 @@ pub struct SchemeArgs {
 pub enum SchemeCommand {
     /// Spectrum, limit and tangent stencils of a scheme at one valence.
     Analyze(AnalyzeArgs),
+    /// Tune the bounded family's lambda per valence (minimal cup-curvature variation).
+    Tune(TuneArgs),
+}
+
+/// Arguments of `scheme tune`.
+#[derive(Debug, Args)]
+pub struct TuneArgs {
+    /// Valences to tune: a range like 3-16, or a comma list like 3,5,8.
+    #[arg(long, default_value = "3-16")]
+    pub valences: String,
+    /// Print one JSON object instead of a table.
+    #[arg(long)]
+    pub json: bool,
 }
 
 /// Arguments of `scheme analyze`.
@@ -42,6 +55,7 @@ pub struct AnalyzeArgs {
 pub fn run(args: &SchemeArgs) -> Result<()> {
     match &args.command {
         SchemeCommand::Analyze(a) => analyze_command(a),
+        SchemeCommand::Tune(t) => tune_command(t),
     }
 }
 
@@ -174,4 +188,87 @@ fn characteristic_text(c: &Characteristic) -> String {
         curvature_text(&c.saddles[0]),
         curvature_text(&c.saddles[1]),
     )
+}
+
+/// Parse `3-16` or `3,5,8` (valence 4 is skipped: it is regular).
+fn parse_valences(text: &str) -> Result<Vec<usize>> {
+    let bad = || {
+        limitsurf::Error::invalid(
+            "--valences",
+            format!(
+                "'{text}' is not a valence range like 3-16 or a list like 3,5,8 (each 3 to 64)"
+            ),
+        )
+    };
+    let mut out = Vec::new();
+    for part in text.split(',') {
+        let (a, b) = match part.split_once('-') {
+            Some((a, b)) => (a.trim().parse::<usize>(), b.trim().parse::<usize>()),
+            None => (part.trim().parse::<usize>(), part.trim().parse::<usize>()),
+        };
+        let (a, b) = (a.map_err(|_| bad())?, b.map_err(|_| bad())?);
+        if a < 3 || b > 64 || a > b {
+            return Err(bad().into());
+        }
+        out.extend((a..=b).filter(|&n| n != 4));
+    }
+    Ok(out)
+}
+
+fn tune_command(args: &TuneArgs) -> Result<()> {
+    let valences = parse_valences(&args.valences)?;
+    let results = valences
+        .iter()
+        .map(|&n| tune(n))
+        .collect::<Result<Vec<_>, _>>()?;
+    if args.json {
+        let finite = |x: f64| if x.is_finite() { json!(x) } else { Value::Null };
+        let rows: Vec<Value> = results
+            .iter()
+            .map(|t| {
+                json!({
+                    "valence": t.valence,
+                    "lambda": t.lambda,
+                    "cup_ratio": finite(t.cup_ratio),
+                    "cup_convex": t.cup_ratio.is_finite(),
+                    "saddle_ratios": [finite(t.saddle_ratios[0]), finite(t.saddle_ratios[1])],
+                    "regular": t.regular,
+                    "largest_convex_lambda": t.largest_convex_lambda,
+                })
+            })
+            .collect();
+        println!(
+            "{}",
+            serde_json::to_string(
+                &json!({ "scheme": "bounded", "objective": "cup max|K|/min|K| over the characteristic ring", "valences": rows })
+            )?
+        );
+        return Ok(());
+    }
+    let ratio = |x: f64| {
+        if x.is_finite() {
+            format!("{x:.4}")
+        } else {
+            "changes sign".into()
+        }
+    };
+    println!("| valence | tuned λ | cup max/min K | saddle max/min K | characteristic map | largest λ with convex cup |");
+    println!("|---:|---:|---:|---:|---|---:|");
+    for t in &results {
+        println!(
+            "| {} | {:.4} | {} | {} | {} | {} |",
+            t.valence,
+            t.lambda,
+            ratio(t.cup_ratio),
+            ratio(t.saddle_ratios[0].max(t.saddle_ratios[1])),
+            if t.regular {
+                "regular, injective"
+            } else {
+                "NOT regular"
+            },
+            t.largest_convex_lambda
+                .map_or("none".into(), |l| format!("{l:.2}")),
+        );
+    }
+    Ok(())
 }

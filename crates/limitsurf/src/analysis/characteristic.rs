@@ -19,6 +19,7 @@
 //!   ring (level) chosen.
 
 use super::patch::{control_grid, evaluate};
+use super::stencils::rotate;
 use super::{analyze, Analysis};
 use crate::mesh::Topology;
 use crate::refine::{gather, RefineOptions, RefinementPlan};
@@ -63,8 +64,13 @@ pub struct Characteristic {
 
 /// Analyse the characteristic map of `scheme` at valence `n`.
 pub fn characteristic(scheme: &dyn Scheme, n: usize) -> Result<Characteristic> {
-    let a = analyze(scheme, n, Reach::TwoRing)?;
-    let modes = Modes::of(&a)?;
+    characteristic_of(scheme, &*analyze(scheme, n, Reach::TwoRing)?)
+}
+
+/// As [`characteristic`], from an analysis of `scheme` over the 2-ring already made.
+pub fn characteristic_of(scheme: &dyn Scheme, a: &Analysis) -> Result<Characteristic> {
+    let n = a.valence;
+    let modes = Modes::of(a)?;
     let fields = [
         modes.x,
         modes.y,
@@ -120,19 +126,6 @@ fn missing(what: &str) -> Error {
         "no {what} eigenvector among the leading eigenvalues: the scheme's spectrum does not \
          have the shape the characteristic-map analysis assumes"
     ))
-}
-
-/// Index of 2-ring point `p` rotated by one sector.
-fn rotate(p: usize, n: usize) -> usize {
-    match p {
-        0 => 0,
-        p if p <= n => 1 + p % n,
-        p if p <= 2 * n => 1 + n + (p - n) % n,
-        p => {
-            let (i, k) = ((p - 1 - 2 * n) / 4, (p - 1 - 2 * n) % 4);
-            1 + 2 * n + 4 * ((i + 1) % n) + k
-        }
-    }
 }
 
 /// The cosine and sine projections onto frequency `m` of the best vector of `space`.

@@ -13,11 +13,13 @@ mod local_matrix;
 mod patch;
 mod spectrum;
 mod stencils;
+mod tuner;
 
-pub use characteristic::{characteristic, Characteristic, Curvature, SAMPLES};
+pub use characteristic::{characteristic, characteristic_of, Characteristic, Curvature, SAMPLES};
 pub use local_matrix::{local_matrix, LocalMatrix};
 pub use spectrum::{spectrum, Eigenvalue, Spectrum};
 pub use stencils::{eigen_stencils, EigenStencils};
+pub use tuner::{tune, Tuned, TUNE_RANGE};
 
 use crate::scheme::{Reach, Scheme};
 use crate::Result;
@@ -53,10 +55,19 @@ pub fn analyze(scheme: &dyn Scheme, n: usize, reach: Reach) -> Result<Arc<Analys
     if let Some(a) = cache.lock().ok().and_then(|c| c.get(&key).cloned()) {
         return Ok(a);
     }
+    let analysis = Arc::new(analyze_uncached(scheme, n, reach)?);
+    if let Ok(mut c) = cache.lock() {
+        c.insert(key, analysis.clone());
+    }
+    Ok(analysis)
+}
+
+/// As [`analyze`], without the cache (for searches over many scheme parameters).
+pub fn analyze_uncached(scheme: &dyn Scheme, n: usize, reach: Reach) -> Result<Analysis> {
     let matrix = local_matrix(scheme, n, reach)?;
     let spectrum = spectrum(&matrix)?;
-    let stencils = eigen_stencils(&spectrum, n, reach)?;
-    let analysis = Arc::new(Analysis {
+    let stencils = eigen_stencils(&spectrum, &matrix, n, reach)?;
+    Ok(Analysis {
         valence: n,
         reach,
         lambda: spectrum.values[1].modulus(),
@@ -64,9 +75,5 @@ pub fn analyze(scheme: &dyn Scheme, n: usize, reach: Reach) -> Result<Arc<Analys
         matrix,
         spectrum,
         stencils,
-    });
-    if let Ok(mut c) = cache.lock() {
-        c.insert(key, analysis.clone());
-    }
-    Ok(analysis)
+    })
 }

@@ -6,7 +6,7 @@
 //! cos(iθ) and sin(iθ) (θ = 2π/n), scaled so that the cosine amplitude is 1, so that
 //! `t1 × t2` points outwards as for the closed forms.
 
-use super::Spectrum;
+use super::{LocalMatrix, Spectrum};
 use crate::scheme::Reach;
 use crate::{Error, Result};
 use std::f64::consts::PI;
@@ -20,8 +20,14 @@ pub struct EigenStencils {
     pub tangents: [Vec<f64>; 2],
 }
 
-/// Derive the stencils; `spectrum` must have 1 first and the λ pair next.
-pub fn eigen_stencils(spectrum: &Spectrum, n: usize, reach: Reach) -> Result<EigenStencils> {
+/// Derive the stencils of `matrix`; `spectrum` (its spectrum) must have 1 first and the
+/// λ pair next.
+pub fn eigen_stencils(
+    spectrum: &Spectrum,
+    matrix: &LocalMatrix,
+    n: usize,
+    reach: Reach,
+) -> Result<EigenStencils> {
     let size = reach.len(n);
     if spectrum.values.len() != size || size < 3 {
         return Err(Error::Internal(
@@ -37,7 +43,8 @@ pub fn eigen_stencils(spectrum: &Spectrum, n: usize, reach: Reach) -> Result<Eig
         )));
     }
     let limit = normalised_limit(&spectrum.left[0])?;
-    let plane = real_plane(&spectrum.left[1], &spectrum.left[2])?;
+    let plane = real_plane(&spectrum.left[1], &spectrum.left[2])
+        .or_else(|_| null_plane(matrix, spectrum.values[1].re))?;
     let tangents = oriented_basis(&plane, n);
     Ok(EigenStencils { limit, tangents })
 }
@@ -84,6 +91,43 @@ fn real_plane(a: &[(f64, f64)], b: &[(f64, f64)]) -> Result<[Vec<f64>; 2]> {
     Err(Error::Unsupported(
         "the subdominant eigenspace is one-dimensional: no tangent plane at the EV".into(),
     ))
+}
+
+/// When the eigensolver returns (numerically) parallel vectors for the double
+/// eigenvalue λ: the left eigenspace is the null space of Sᵀ − λI, read off the two
+/// smallest singular values of an SVD.
+fn null_plane(matrix: &LocalMatrix, lambda: f64) -> Result<[Vec<f64>; 2]> {
+    let m = matrix.size;
+    let a = faer::Mat::<f64>::from_fn(m, m, |i, j| {
+        matrix.get(j, i) - if i == j { lambda } else { 0.0 }
+    });
+    let svd = a
+        .svd()
+        .map_err(|e| Error::Internal(format!("SVD failed: {e:?}")))?;
+    let (s, v) = (svd.S().column_vector(), svd.V());
+    let scale = s[0].max(1.0);
+    if s[m - 2] > 1e-8 * scale {
+        return Err(Error::Unsupported(
+            "the subdominant eigenvalue is not a double, semisimple eigenvalue: no tangent \
+             plane at the EV"
+                .into(),
+        ));
+    }
+    let column = |k: usize| (0..m).map(|i| v[(i, k)]).collect::<Vec<f64>>();
+    Ok([column(m - 1), column(m - 2)])
+}
+
+/// Index of neighbourhood point `p` (either reach) rotated by one sector.
+pub(crate) fn rotate(p: usize, n: usize) -> usize {
+    match p {
+        0 => 0,
+        p if p <= n => 1 + p % n,
+        p if p <= 2 * n => 1 + n + (p - n) % n,
+        p => {
+            let (i, k) = ((p - 1 - 2 * n) / 4, (p - 1 - 2 * n) % 4);
+            1 + 2 * n + 4 * ((i + 1) % n) + k
+        }
+    }
 }
 
 fn dot(a: &[f64], b: &[f64]) -> f64 {

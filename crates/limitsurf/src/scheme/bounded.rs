@@ -44,10 +44,36 @@ use std::sync::{Arc, Mutex};
 /// Upper bound of the eigenvalues that are neither 1, λ nor μ, as a fraction of μ.
 pub const CAP: f64 = 0.8;
 
-/// The bounded-curvature scheme with one λ at every EV.
+/// The built-in λ table of `--scheme bounded`: the tuner's result
+/// (`limitsurf scheme tune --valences 3-16`, see [`crate::analysis::tune`]); a test
+/// re-runs the tuner and checks these values.
+pub const TUNED_LAMBDA: [(usize, f64); 13] = [
+    (3, 0.422330),
+    (5, 0.546231),
+    (6, 0.574769),
+    (7, 0.593081),
+    (8, 0.603291),
+    (9, 0.611440),
+    (10, 0.617757),
+    (11, 0.622492),
+    (12, 0.626154),
+    (13, 0.629048),
+    (14, 0.631364),
+    (15, 0.633243),
+    (16, 0.634808),
+];
+
+/// Which λ each valence gets.
+#[derive(Debug, Clone, Copy, PartialEq)]
+enum Lambda {
+    Fixed(f64),
+    Table,
+}
+
+/// The bounded-curvature scheme: one λ at every EV, or the tuned table.
 #[derive(Debug)]
 pub struct Bounded {
-    lambda: f64,
+    lambda: Lambda,
     by_valence: Mutex<HashMap<usize, Arc<BoundedValence>>>,
 }
 
@@ -76,14 +102,35 @@ impl Bounded {
             ));
         }
         Ok(Bounded {
-            lambda,
+            lambda: Lambda::Fixed(lambda),
             by_valence: Mutex::new(HashMap::new()),
         })
     }
 
-    /// The target λ.
-    pub fn lambda(&self) -> f64 {
-        self.lambda
+    /// The family with the tuned λ of [`TUNED_LAMBDA`] at each valence.
+    pub fn tuned() -> Self {
+        Bounded {
+            lambda: Lambda::Table,
+            by_valence: Mutex::new(HashMap::new()),
+        }
+    }
+
+    /// The λ used at valence `n`.
+    pub fn lambda_at(&self, n: usize) -> Result<f64> {
+        match self.lambda {
+            Lambda::Fixed(l) => Ok(l),
+            Lambda::Table => TUNED_LAMBDA
+                .iter()
+                .find(|(v, _)| *v == n)
+                .map(|(_, l)| *l)
+                .ok_or_else(|| {
+                    Error::Unsupported(format!(
+                        "scheme 'bounded': the tuned lambda table covers valences 3 and 5-16, \
+                         not {n}; give lambda explicitly (bounded:lambda=X) or tune that \
+                         valence with `limitsurf scheme tune --valences {n}`"
+                    ))
+                }),
+        }
     }
 
     /// The construction at valence `n`, or the reason it cannot be built.
@@ -91,7 +138,7 @@ impl Bounded {
         if let Some(v) = self.by_valence.lock().ok().and_then(|m| m.get(&n).cloned()) {
             return Ok(v);
         }
-        let built = Arc::new(build(n, self.lambda)?);
+        let built = Arc::new(build(n, self.lambda_at(n)?)?);
         if let Ok(mut m) = self.by_valence.lock() {
             m.insert(n, built.clone());
         }
@@ -109,7 +156,10 @@ impl Bounded {
 
 impl Scheme for Bounded {
     fn name(&self) -> String {
-        format!("bounded:lambda={}", self.lambda)
+        match self.lambda {
+            Lambda::Fixed(l) => format!("bounded:lambda={l}"),
+            Lambda::Table => "bounded".into(),
+        }
     }
     fn face_mask(&self, size: usize) -> Vec<f64> {
         CatmullClark.face_mask(size)
