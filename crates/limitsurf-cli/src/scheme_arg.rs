@@ -9,11 +9,20 @@ pub fn parse_scheme(text: &str) -> Result<Box<dyn Scheme>> {
         "catmull-clark" | "cc" => Ok(Box::new(CatmullClark)),
         "bounded" => Ok(Box::new(Bounded::tuned())),
         t if t.starts_with("bounded:") => Ok(Box::new(parse_bounded(&t["bounded:".len()..])?)),
-        t if t.starts_with("file:") => Err(limitsurf::Error::Unsupported(format!(
-            "scheme '{t}': custom stencil files are not available in this version; \
-             available: catmull-clark (cc), bounded:lambda=X"
-        ))
-        .into()),
+        t if t.starts_with("file:") => {
+            let path = std::path::Path::new(&t["file:".len()..]);
+            let (scheme, reports) = limitsurf::analysis::load_scheme(path)?;
+            for r in &reports {
+                eprintln!(
+                    "limitsurf: {}: valence {}: lambda {:.9}, mu {:.9}",
+                    scheme.name(),
+                    r.valence,
+                    r.lambda,
+                    r.mu
+                );
+            }
+            Ok(Box::new(scheme))
+        }
         t => bail!(limitsurf::Error::invalid(
             "--scheme",
             format!(

@@ -216,7 +216,7 @@ fn bad_options_exit_2_with_one_line() {
     );
     assert_bad_input(
         &refine(&["--levels", "1", "--scheme", "file:x.toml"]),
-        &["unsupported", "catmull-clark"],
+        &["x.toml"],
     );
     assert_bad_input(
         &refine(&["--levels", "1", "--boundary", "none"]),
@@ -401,4 +401,96 @@ fn refine_with_the_bounded_scheme() {
         ]),
         &["mu=3"],
     );
+}
+
+#[test]
+fn scheme_files_load_export_and_refuse() {
+    let dir = scratch("files");
+    let shipped = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../schemes/bounded-0.8.toml");
+    let pole = dir.join("pole.obj");
+    assert!(limitsurf(&["shape", "pole-5", "-o", s(&pole)])
+        .status
+        .success());
+    let a = dir.join("a.obj");
+    let b = dir.join("b.obj");
+    let scheme = format!("file:{}", s(&shipped));
+    let o = limitsurf(&[
+        "refine",
+        s(&pole),
+        "--levels",
+        "2",
+        "--scheme",
+        &scheme,
+        "-o",
+        s(&a),
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert!(
+        stderr(&o).contains("valence 5: lambda 0.8"),
+        "{}",
+        stderr(&o)
+    );
+    let o = limitsurf(&[
+        "refine",
+        s(&pole),
+        "--levels",
+        "2",
+        "--scheme",
+        "bounded:lambda=0.8",
+        "-o",
+        s(&b),
+    ]);
+    assert!(o.status.success());
+    assert_eq!(std::fs::read(&a).unwrap(), std::fs::read(&b).unwrap());
+    let out = dir.join("exported.json");
+    let o = limitsurf(&[
+        "scheme",
+        "export",
+        "--scheme",
+        "bounded:lambda=0.9",
+        "--valences",
+        "3,5",
+        "-o",
+        s(&out),
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let o = limitsurf(&[
+        "scheme",
+        "analyze",
+        "--valence",
+        "5",
+        "--scheme",
+        &format!("file:{}", s(&out)),
+        "--json",
+    ]);
+    let v: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+    assert!((v["lambda"].as_f64().unwrap() - 0.9).abs() < 1e-10);
+    let broken = dir.join("broken.toml");
+    std::fs::write(
+        &broken,
+        "name = \"x\"\n[[valence]]\nn = 3\nvertex = [1, 1, 0, 0, 0, 0, 0]\n",
+    )
+    .unwrap();
+    let o = limitsurf(&[
+        "refine",
+        s(&pole),
+        "--levels",
+        "1",
+        "--scheme",
+        &format!("file:{}", s(&broken)),
+        "-o",
+        s(&a),
+    ]);
+    assert_bad_input(&o, &["broken.toml", "valence 3", "sum to 2"]);
+    let o = limitsurf(&[
+        "refine",
+        s(&pole),
+        "--levels",
+        "1",
+        "--scheme",
+        "file:/nonexistent.toml",
+        "-o",
+        s(&a),
+    ]);
+    assert_bad_input(&o, &["nonexistent.toml"]);
 }

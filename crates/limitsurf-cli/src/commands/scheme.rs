@@ -21,6 +21,28 @@ pub enum SchemeCommand {
     Analyze(AnalyzeArgs),
     /// Tune the bounded family's lambda per valence (minimal cup-curvature variation).
     Tune(TuneArgs),
+    /// Write a scheme's rules at some valences as a scheme file (.toml or .json).
+    Export(ExportArgs),
+}
+
+/// Arguments of `scheme export`.
+#[derive(Debug, Args)]
+pub struct ExportArgs {
+    /// The scheme to write out.
+    #[arg(long, default_value = "catmull-clark")]
+    pub scheme: String,
+    /// Valences: a range like 3-8 or a list like 3,5,8 (4 is skipped).
+    #[arg(long, default_value = "3-8")]
+    pub valences: String,
+    /// Neighbourhood of the stencils: one-ring or two-ring.
+    #[arg(long, default_value = "one-ring")]
+    pub reach: String,
+    /// Name written into the file (default: the scheme's name).
+    #[arg(long)]
+    pub name: Option<String>,
+    /// Output file (.toml or .json).
+    #[arg(long, short = 'o')]
+    pub output: std::path::PathBuf,
 }
 
 /// Arguments of `scheme tune`.
@@ -56,22 +78,13 @@ pub fn run(args: &SchemeArgs) -> Result<()> {
     match &args.command {
         SchemeCommand::Analyze(a) => analyze_command(a),
         SchemeCommand::Tune(t) => tune_command(t),
+        SchemeCommand::Export(e) => export_command(e),
     }
 }
 
 fn analyze_command(args: &AnalyzeArgs) -> Result<()> {
     let scheme = parse_scheme(&args.scheme)?;
-    let reach = match args.reach.as_str() {
-        "one-ring" => Reach::OneRing,
-        "two-ring" => Reach::TwoRing,
-        other => {
-            return Err(limitsurf::Error::invalid(
-                "--reach",
-                format!("unknown reach '{other}'; expected one-ring or two-ring"),
-            )
-            .into())
-        }
-    };
+    let reach = parse_reach(&args.reach)?;
     if !(3..=limitsurf::mesh::TopologyOptions::DEFAULT_MAX_VALENCE).contains(&args.valence) {
         return Err(limitsurf::Error::invalid(
             "--valence",
@@ -270,5 +283,33 @@ fn tune_command(args: &TuneArgs) -> Result<()> {
                 .map_or("none".into(), |l| format!("{l:.2}")),
         );
     }
+    Ok(())
+}
+
+fn parse_reach(text: &str) -> Result<Reach> {
+    match text {
+        "one-ring" => Ok(Reach::OneRing),
+        "two-ring" => Ok(Reach::TwoRing),
+        other => Err(limitsurf::Error::invalid(
+            "--reach",
+            format!("unknown reach '{other}'; expected one-ring or two-ring"),
+        )
+        .into()),
+    }
+}
+
+fn export_command(args: &ExportArgs) -> Result<()> {
+    let scheme = parse_scheme(&args.scheme)?;
+    let reach = parse_reach(&args.reach)?;
+    let valences = parse_valences(&args.valences)?;
+    let name = args.name.clone().unwrap_or_else(|| scheme.name());
+    let file = limitsurf::analysis::export_scheme(scheme.as_ref(), &name, &valences, reach)?;
+    limitsurf::analysis::write_scheme_file(&file, &args.output)?;
+    eprintln!(
+        "limitsurf: wrote {} ({}, valences {:?})",
+        args.output.display(),
+        name,
+        file.valence.iter().map(|v| v.n).collect::<Vec<_>>()
+    );
     Ok(())
 }

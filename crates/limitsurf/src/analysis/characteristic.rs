@@ -19,7 +19,6 @@
 //!   ring (level) chosen.
 
 use super::patch::{control_grid, evaluate};
-use super::stencils::rotate;
 use super::{analyze, Analysis};
 use crate::mesh::Topology;
 use crate::refine::{gather, RefineOptions, RefinementPlan};
@@ -145,7 +144,7 @@ fn frequency(space: &[Vec<f64>], n: usize, m: usize) -> Option<(Vec<f64>, Vec<f6
             }
             let mut next = vec![0.0; len];
             for p in 0..len {
-                next[rotate(p, n)] = rotated[p];
+                next[Reach::rotate(p, n)] = rotated[p];
             }
             rotated = next;
         }

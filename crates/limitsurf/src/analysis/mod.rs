@@ -11,12 +11,16 @@
 mod characteristic;
 mod local_matrix;
 mod patch;
+mod scheme_file;
 mod spectrum;
 mod stencils;
 mod tuner;
 
 pub use characteristic::{characteristic, characteristic_of, Characteristic, Curvature, SAMPLES};
 pub use local_matrix::{local_matrix, LocalMatrix};
+pub use scheme_file::{
+    export_scheme, load_scheme, parse_scheme_file, write_scheme_file, FileFormat, ValenceReport,
+};
 pub use spectrum::{spectrum, Eigenvalue, Spectrum};
 pub use stencils::{eigen_stencils, EigenStencils};
 pub use tuner::{tune, Tuned, TUNE_RANGE};

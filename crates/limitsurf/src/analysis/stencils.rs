@@ -117,19 +117,6 @@ fn null_plane(matrix: &LocalMatrix, lambda: f64) -> Result<[Vec<f64>; 2]> {
     Ok([column(m - 1), column(m - 2)])
 }
 
-/// Index of neighbourhood point `p` (either reach) rotated by one sector.
-pub(crate) fn rotate(p: usize, n: usize) -> usize {
-    match p {
-        0 => 0,
-        p if p <= n => 1 + p % n,
-        p if p <= 2 * n => 1 + n + (p - n) % n,
-        p => {
-            let (i, k) = ((p - 1 - 2 * n) / 4, (p - 1 - 2 * n) % 4);
-            1 + 2 * n + 4 * ((i + 1) % n) + k
-        }
-    }
-}
-
 fn dot(a: &[f64], b: &[f64]) -> f64 {
     a.iter().zip(b).map(|(x, y)| x * y).sum()
 }

@@ -94,6 +94,20 @@ impl Reach {
             Reach::TwoRing => 6 * n + 1,
         }
     }
+
+    /// Index of neighbourhood point `p` (either ordering) after rotating by one sector
+    /// counter-clockwise: `e_i → e_{i+1}`, `f_i → f_{i+1}`, `r_{i,k} → r_{i+1,k}`.
+    pub fn rotate(p: usize, n: usize) -> usize {
+        match p {
+            0 => 0,
+            p if p <= n => 1 + p % n,
+            p if p <= 2 * n => 1 + n + (p - n) % n,
+            p => {
+                let (i, k) = ((p - 1 - 2 * n) / 4, (p - 1 - 2 * n) % 4);
+                1 + 2 * n + 4 * ((i + 1) % n) + k
+            }
+        }
+    }
 }
 
 /// Limit stencils of an EV over its neighbourhood (in the order of a [`Reach`]).

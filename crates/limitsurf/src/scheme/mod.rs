@@ -16,6 +16,7 @@
 pub mod bounded;
 mod catmull_clark;
 mod config;
+pub mod custom;
 pub mod mask;
 
 pub use bounded::Bounded;
@@ -24,6 +25,7 @@ pub use catmull_clark::{
     interior_subdominant as catmull_clark_subdominant, CatmullClark,
 };
 pub use config::{BoundaryInterpolation, VertexConfig, VertexRule};
+pub use custom::{CustomScheme, SchemeFile, ValenceRules};
 pub use mask::{
     EdgeMask, LimitMask, LimitMasks, NeighbourhoodLimit, NeighbourhoodRules, Reach, VertexMask,
 };
