@@ -192,3 +192,38 @@ fn the_built_in_table_is_the_tuners_result() {
     let e = scheme.lambda_at(20).unwrap_err().to_string();
     assert!(e.contains("not 20") && e.contains("bounded:lambda="), "{e}");
 }
+
+#[test]
+fn two_ring_rules_keep_the_spectrum_and_the_search_does_not_get_worse() {
+    use limitsurf::analysis::{bounded_ring, characteristic, tune_ring};
+    let n = 6;
+    let lambda = 0.8;
+    let scheme = bounded_ring(lambda, [0.1, -0.2, 0.05, 0.1], n).unwrap();
+    let a = analyze(&scheme, n, Reach::TwoRing).unwrap();
+    let top = [
+        1.0,
+        lambda,
+        lambda,
+        lambda * lambda,
+        lambda * lambda,
+        lambda * lambda,
+    ];
+    for (z, t) in a.spectrum.values.iter().zip(top) {
+        assert!((z.re - t).abs() < 1e-9, "{z:?} vs {t}");
+    }
+    // The 1-ring limit masks are still Bounded's: the 1-ring block did not change.
+    let plain = analyze(&Bounded::new(lambda).unwrap(), n, Reach::OneRing).unwrap();
+    for (x, y) in a.stencils.limit.iter().zip(&plain.stencils.limit) {
+        assert!((x - y).abs() < 1e-10);
+    }
+    assert!(characteristic(&scheme, n).unwrap().regular);
+    let t = tune_ring(n, lambda).unwrap();
+    let one_ring = characteristic(&Bounded::new(lambda).unwrap(), n)
+        .unwrap()
+        .cup;
+    let one_ring_negative = -one_ring.k_min / one_ring.k_max;
+    assert!(
+        t.objective <= 1e3 + one_ring_negative + 1e-12,
+        "{t:?} vs {one_ring_negative}"
+    );
+}

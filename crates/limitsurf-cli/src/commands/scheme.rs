@@ -54,6 +54,12 @@ pub struct TuneArgs {
     /// Print one JSON object instead of a table.
     #[arg(long)]
     pub json: bool,
+    /// Instead of choosing lambda, keep --lambda fixed and tune the 2-ring rules.
+    #[arg(long, requires = "lambda")]
+    pub two_ring: bool,
+    /// The fixed lambda of --two-ring.
+    #[arg(long)]
+    pub lambda: Option<f64>,
 }
 
 /// Arguments of `scheme analyze`.
@@ -230,6 +236,9 @@ fn parse_valences(text: &str) -> Result<Vec<usize>> {
 
 fn tune_command(args: &TuneArgs) -> Result<()> {
     let valences = parse_valences(&args.valences)?;
+    if let (true, Some(lambda)) = (args.two_ring, args.lambda) {
+        return tune_ring_command(&valences, lambda, args.json);
+    }
     let results = valences
         .iter()
         .map(|&n| tune(n))
@@ -311,5 +320,56 @@ fn export_command(args: &ExportArgs) -> Result<()> {
         name,
         file.valence.iter().map(|v| v.n).collect::<Vec<_>>()
     );
+    Ok(())
+}
+
+fn tune_ring_command(valences: &[usize], lambda: f64, as_json: bool) -> Result<()> {
+    let results = valences
+        .iter()
+        .map(|&n| limitsurf::analysis::tune_ring(n, lambda))
+        .collect::<Result<Vec<_>, _>>()?;
+    if as_json {
+        let finite = |x: f64| if x.is_finite() { json!(x) } else { Value::Null };
+        let rows: Vec<Value> = results
+            .iter()
+            .map(|t| {
+                json!({
+                    "valence": t.valence, "lambda": t.lambda, "params": t.params,
+                    "cup_ratio": finite(t.cup_ratio), "objective": finite(t.objective),
+                    "objective_one_ring": finite(t.objective_one_ring),
+                    "largest_other_eigenvalue": t.largest_other,
+                })
+            })
+            .collect();
+        println!("{}", serde_json::to_string(&json!({ "valences": rows }))?);
+        return Ok(());
+    }
+    println!("| valence | λ | 2-ring parameters | cup max/min K | −K_min/K_max, tuned | −K_min/K_max, 1-ring family | largest other eigenvalue |");
+    println!("|---:|---:|---|---:|---:|---:|---:|");
+    for t in &results {
+        let cup = if t.cup_ratio.is_finite() {
+            format!("{:.4}", t.cup_ratio)
+        } else {
+            "changes sign".into()
+        };
+        let negative = |o: f64| {
+            if o >= 1e3 {
+                format!("{:.4}", o - 1e3)
+            } else {
+                "0 (convex)".into()
+            }
+        };
+        let p: Vec<String> = t.params.iter().map(|x| format!("{x:.4}")).collect();
+        println!(
+            "| {} | {} | {} | {} | {} | {} | {:.4} |",
+            t.valence,
+            t.lambda,
+            p.join(", "),
+            cup,
+            negative(t.objective),
+            negative(t.objective_one_ring),
+            t.largest_other
+        );
+    }
     Ok(())
 }

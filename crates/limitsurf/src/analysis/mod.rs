@@ -11,6 +11,7 @@
 mod characteristic;
 mod local_matrix;
 mod patch;
+mod ring_tuner;
 mod scheme_file;
 mod spectrum;
 mod stencils;
@@ -18,6 +19,7 @@ mod tuner;
 
 pub use characteristic::{characteristic, characteristic_of, Characteristic, Curvature, SAMPLES};
 pub use local_matrix::{local_matrix, LocalMatrix};
+pub use ring_tuner::{bounded_ring, standard_ring_vertices, tune_ring, RingTuned, MAX_EVALUATIONS};
 pub use scheme_file::{
     export_scheme, load_scheme, parse_scheme_file, write_scheme_file, FileFormat, ValenceReport,
 };

@@ -14,12 +14,14 @@
 //! `TRI_SUB_CATMARK`) exactly, up to floating-point rounding.
 
 pub mod bounded;
+pub mod bounded_ring;
 mod catmull_clark;
 mod config;
 pub mod custom;
 pub mod mask;
 
 pub use bounded::Bounded;
+pub use bounded_ring::BoundedRing;
 pub use catmull_clark::{
     boundary_subdominant as catmull_clark_boundary_subdominant,
     interior_subdominant as catmull_clark_subdominant, CatmullClark,

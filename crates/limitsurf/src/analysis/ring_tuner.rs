@@ -1,0 +1,175 @@
+//! Tuning the 2-ring: for a fixed λ, the parameters of [`BoundedRing`] that make the
+//! cup eigenfunction's Gaussian curvature as uniform as possible over the
+//! characteristic ring, by Nelder–Mead from [`Bounded`]'s rules (all parameters 0).
+//!
+//! Objective: max |K| / min |K| of the cup when K keeps one sign; otherwise
+//! 10³ + (−K_min / K_max), which rewards shrinking the negative part and ranks every
+//! non-convex cup behind every convex one. A candidate whose characteristic map is not
+//! regular and injective, whose Jacobian varies by more than 1/[`MIN_JACOBIAN_RATIO`]
+//! over the ring (a nearly singular map makes K blow up and would game the objective),
+//! or whose 2-ring block would bring an eigenvalue up to μ, scores infinity. The search stops after [`MAX_EVALUATIONS`] evaluations.
+
+use super::{analyze_uncached, characteristic_of, local_matrix};
+use crate::scheme::bounded_ring::RING_PARAMETERS;
+use crate::scheme::{Bounded, BoundedRing, CatmullClark, Reach};
+use crate::Result;
+use std::collections::HashMap;
+
+/// Evaluation budget of one search.
+pub const MAX_EVALUATIONS: usize = 400;
+
+/// Smallest accepted min/max of the characteristic map's Jacobian over the ring.
+pub const MIN_JACOBIAN_RATIO: f64 = 0.05;
+
+/// The best 2-ring parameters found at one (valence, λ).
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
+pub struct RingTuned {
+    /// Valence.
+    pub valence: usize,
+    /// The fixed λ.
+    pub lambda: f64,
+    /// The best parameters (see [`crate::scheme::bounded_ring`]).
+    pub params: [f64; RING_PARAMETERS],
+    /// Cup max/min |K| there (infinite when the cup is not convex).
+    pub cup_ratio: f64,
+    /// The objective of the 1-ring family (all parameters 0), for comparison.
+    pub objective_one_ring: f64,
+    /// The objective value reached.
+    pub objective: f64,
+    /// Largest eigenvalue modulus after 1, λ, λ, μ, μ, μ.
+    pub largest_other: f64,
+}
+
+/// Catmull-Clark's stencils of the neighbours' new vertex points over the 2-ring.
+pub fn standard_ring_vertices(n: usize) -> Result<Vec<Vec<f64>>> {
+    let m = local_matrix(&CatmullClark, n, Reach::TwoRing)?;
+    let row = |i: usize| (0..m.size).map(|j| m.get(i, j)).collect::<Vec<f64>>();
+    let mut out: Vec<Vec<f64>> = (0..n).map(|i| row(1 + 2 * n + 4 * i)).collect();
+    out.extend((0..n).map(|i| row(1 + 2 * n + 4 * i + 2)));
+    Ok(out)
+}
+
+/// The [`BoundedRing`] scheme at valence `n` (other valences: [`Bounded`]).
+pub fn bounded_ring(lambda: f64, params: [f64; RING_PARAMETERS], n: usize) -> Result<BoundedRing> {
+    let mut standard = HashMap::new();
+    standard.insert(n, standard_ring_vertices(n)?);
+    BoundedRing::new(lambda, params, standard)
+}
+
+/// Objective and diagnostics of one candidate.
+fn evaluate(n: usize, lambda: f64, params: [f64; RING_PARAMETERS]) -> Result<(f64, f64, f64)> {
+    let scheme = bounded_ring(lambda, params, n)?;
+    let a = match analyze_uncached(&scheme, n, Reach::TwoRing) {
+        Ok(a) => a,
+        Err(crate::Error::Unsupported(_)) => return Ok((f64::INFINITY, f64::INFINITY, 1.0)),
+        Err(e) => return Err(e),
+    };
+    let mu = lambda * lambda;
+    let other = a.spectrum.values[6].modulus();
+    if other >= mu * (1.0 - 1e-9) {
+        return Ok((f64::INFINITY, f64::INFINITY, other));
+    }
+    let c = match characteristic_of(&scheme, &a) {
+        Ok(c) => c,
+        Err(crate::Error::Unsupported(_)) => return Ok((f64::INFINITY, f64::INFINITY, other)),
+        Err(e) => return Err(e),
+    };
+    // A nearly singular characteristic map makes K blow up somewhere, which would game
+    // the objective: require the Jacobian to stay within a factor 20 over the ring.
+    let [j0, j1] = c.jacobian_range;
+    if !c.injective || j0.abs().min(j1.abs()) < MIN_JACOBIAN_RATIO {
+        return Ok((f64::INFINITY, f64::INFINITY, other));
+    }
+    let cup = c.cup;
+    let objective = if cup.one_sign {
+        cup.ratio
+    } else if cup.k_max > 0.0 {
+        1e3 + (-cup.k_min / cup.k_max)
+    } else {
+        1e3 + (-cup.k_max / cup.k_min)
+    };
+    Ok((objective, cup.ratio, other))
+}
+
+/// Search the 2-ring parameters at valence `n` for a fixed `lambda`.
+pub fn tune_ring(n: usize, lambda: f64) -> Result<RingTuned> {
+    Bounded::new(lambda)?.check_valence(n)?;
+    let f = |p: &[f64; RING_PARAMETERS]| evaluate(n, lambda, *p).map(|r| r.0);
+    let start = [0.0; RING_PARAMETERS];
+    let (params, objective) = nelder_mead(f, start, 0.05, MAX_EVALUATIONS)?;
+    let (_, cup_ratio, largest_other) = evaluate(n, lambda, params)?;
+    let (objective_one_ring, _, _) = evaluate(n, lambda, start)?;
+    Ok(RingTuned {
+        valence: n,
+        lambda,
+        params,
+        cup_ratio,
+        objective_one_ring,
+        objective,
+        largest_other,
+    })
+}
+
+type Point = [f64; RING_PARAMETERS];
+
+/// Minimise `f` from `start` with initial simplex size `step`.
+fn nelder_mead(
+    f: impl Fn(&Point) -> Result<f64>,
+    start: Point,
+    step: f64,
+    budget: usize,
+) -> Result<(Point, f64)> {
+    let mut simplex: Vec<(Point, f64)> = Vec::with_capacity(RING_PARAMETERS + 1);
+    simplex.push((start, f(&start)?));
+    for k in 0..RING_PARAMETERS {
+        let mut p = start;
+        p[k] += step;
+        simplex.push((p, f(&p)?));
+    }
+    let mut evaluations = simplex.len();
+    let combine = |a: &Point, b: &Point, t: f64| -> Point {
+        std::array::from_fn(|i| a[i] + t * (b[i] - a[i]))
+    };
+    while evaluations < budget {
+        simplex.sort_by(|a, b| a.1.total_cmp(&b.1));
+        let worst = simplex[RING_PARAMETERS];
+        let centroid: Point = std::array::from_fn(|i| {
+            simplex[..RING_PARAMETERS]
+                .iter()
+                .map(|s| s.0[i])
+                .sum::<f64>()
+                / RING_PARAMETERS as f64
+        });
+        let reflected = combine(&centroid, &worst.0, -1.0);
+        let fr = f(&reflected)?;
+        evaluations += 1;
+        if fr < simplex[0].1 {
+            let expanded = combine(&centroid, &worst.0, -2.0);
+            let fe = f(&expanded)?;
+            evaluations += 1;
+            simplex[RING_PARAMETERS] = if fe < fr {
+                (expanded, fe)
+            } else {
+                (reflected, fr)
+            };
+        } else if fr < simplex[RING_PARAMETERS - 1].1 {
+            simplex[RING_PARAMETERS] = (reflected, fr);
+        } else {
+            let contracted = combine(&centroid, &worst.0, 0.5);
+            let fc = f(&contracted)?;
+            evaluations += 1;
+            if fc < worst.1 {
+                simplex[RING_PARAMETERS] = (contracted, fc);
+            } else {
+                let best = simplex[0].0;
+                for s in simplex.iter_mut().skip(1) {
+                    s.0 = combine(&best, &s.0, 0.5);
+                    s.1 = f(&s.0)?;
+                    evaluations += 1;
+                }
+            }
+        }
+    }
+    simplex.sort_by(|a, b| a.1.total_cmp(&b.1));
+    Ok(simplex[0])
+}
