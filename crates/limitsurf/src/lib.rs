@@ -4,18 +4,27 @@
 //! polygonizations free of the polar artifact of Augsdörfer, Dodgson and Sabin,
 //! *Removing polar rendering artifacts in subdivision surfaces* (Cambridge TR-689, 2007).
 //!
-//! ## Pipeline
+//! ## Pipeline and layers
 //!
 //! ```text
 //! file ─io→ PolyMesh ─Topology::new (validate)→ Topology ─┐
-//!                                                        ├─ refine (Scheme) → PolyMesh (level n)
-//!                                  Scheme (trait) ───────┘      └─ limit → limit points and normals
+//!                                                        ├─ refine → PolyMesh (level n)
+//!                     Scheme (trait: masks, EV rules) ───┘     │
+//!                                                              ├─ analysis → spectra, stencils,
+//!                                                              │             characteristic map, tuner
+//!                                                              └─ limit → limit points and normals
 //! ```
 //!
-//! Every weight the refinement applies comes from a [`scheme::Scheme`]; standard
-//! Catmull-Clark ([`scheme::CatmullClark`]) reproduces OpenSubdiv 3.5's `SCHEME_CATMARK`
-//! to rounding.
+//! Layers depend only on those before them: `mesh` → `scheme` → `refine` →
+//! `analysis` → `limit`. The analysis comes after refinement (DESIGN.md lists it
+//! before): it assembles local subdivision matrices by running the refinement code on a
+//! canonical neighbourhood, so that what is analysed is exactly what is refined.
 //!
+//! Every weight the refinement applies comes from a [`scheme::Scheme`]. Standard
+//! Catmull-Clark ([`scheme::CatmullClark`]) reproduces OpenSubdiv 3.5's `SCHEME_CATMARK`
+//! to rounding; [`scheme::Bounded`] is the bounded-curvature tuned family;
+//! [`scheme::CustomScheme`] reads stencils from a file.
+
 //! ## Example
 //!
 //! ```
@@ -29,6 +38,11 @@
 //! assert_eq!(refined.vertex_count(), 98);
 //! let limit = limitsurf::limit::limit_points(&refined, &CatmullClark, &options).unwrap();
 //! assert_eq!(limit.positions.len(), 98 * 3);
+//!
+//! // The tuned family of TR-689's example, and its spectrum at valence 8.
+//! let tuned = limitsurf::scheme::Bounded::new(0.9).unwrap();
+//! let a = limitsurf::analysis::analyze(&tuned, 8, limitsurf::scheme::Reach::OneRing).unwrap();
+//! assert!((a.lambda - 0.9).abs() < 1e-10 && (a.mu - 0.81).abs() < 1e-10);
 //! ```
 
 pub mod analysis;
