@@ -27,7 +27,7 @@ fn closed_form_spectrum(n: usize) -> Vec<f64> {
 
 #[test]
 fn catmull_clark_spectra_match_the_closed_forms() {
-    for n in (3..=16).chain([20, 32, 48, 64]) {
+    for n in 3..=64 {
         let a = analyze(&CatmullClark, n, Reach::OneRing).unwrap();
         let expected = closed_form_spectrum(n);
         assert_eq!(a.spectrum.values.len(), expected.len());

@@ -13,7 +13,7 @@ fn spectra_are_exactly_as_designed() {
     for lambda in LAMBDAS {
         let scheme = Bounded::new(lambda).unwrap();
         let mu = lambda * lambda;
-        for n in (3..=16).chain([20, 24, 32, 48, 64]).filter(|&n| n != 4) {
+        for n in (3..=64).filter(|&n| n != 4) {
             let a = analyze(&scheme, n, Reach::OneRing).unwrap();
             let v = &a.spectrum.values;
             let top = [1.0, lambda, lambda, mu, mu, mu];
