@@ -198,7 +198,7 @@ fn two_ring_rules_keep_the_spectrum_and_the_search_does_not_get_worse() {
     use limitsurf::analysis::{bounded_ring, characteristic, tune_ring};
     let n = 6;
     let lambda = 0.8;
-    let scheme = bounded_ring(lambda, [0.1, -0.2, 0.05, 0.1], n).unwrap();
+    let scheme = bounded_ring(lambda, [0.1, -0.2, 0.05, 0.1, 0.05, -0.05], n).unwrap();
     let a = analyze(&scheme, n, Reach::TwoRing).unwrap();
     let top = [
         1.0,

@@ -60,6 +60,9 @@ pub struct TuneArgs {
     /// The fixed lambda of --two-ring.
     #[arg(long)]
     pub lambda: Option<f64>,
+    /// Objective evaluations per valence for --two-ring.
+    #[arg(long, default_value_t = limitsurf::analysis::MAX_EVALUATIONS)]
+    pub evaluations: usize,
 }
 
 /// Arguments of `scheme analyze`.
@@ -237,7 +240,7 @@ fn parse_valences(text: &str) -> Result<Vec<usize>> {
 fn tune_command(args: &TuneArgs) -> Result<()> {
     let valences = parse_valences(&args.valences)?;
     if let (true, Some(lambda)) = (args.two_ring, args.lambda) {
-        return tune_ring_command(&valences, lambda, args.json);
+        return tune_ring_command(&valences, lambda, args.evaluations, args.json);
     }
     let results = valences
         .iter()
@@ -323,10 +326,10 @@ fn export_command(args: &ExportArgs) -> Result<()> {
     Ok(())
 }
 
-fn tune_ring_command(valences: &[usize], lambda: f64, as_json: bool) -> Result<()> {
+fn tune_ring_command(valences: &[usize], lambda: f64, budget: usize, as_json: bool) -> Result<()> {
     let results = valences
         .iter()
-        .map(|&n| limitsurf::analysis::tune_ring(n, lambda))
+        .map(|&n| limitsurf::analysis::tune_ring_with(n, lambda, budget))
         .collect::<Result<Vec<_>, _>>()?;
     if as_json {
         let finite = |x: f64| if x.is_finite() { json!(x) } else { Value::Null };

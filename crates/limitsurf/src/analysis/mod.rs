@@ -19,7 +19,9 @@ mod tuner;
 
 pub use characteristic::{characteristic, characteristic_of, Characteristic, Curvature, SAMPLES};
 pub use local_matrix::{local_matrix, LocalMatrix};
-pub use ring_tuner::{bounded_ring, standard_ring_vertices, tune_ring, RingTuned, MAX_EVALUATIONS};
+pub use ring_tuner::{
+    bounded_ring, standard_ring_stencils, tune_ring, tune_ring_with, RingTuned, MAX_EVALUATIONS,
+};
 pub use scheme_file::{
     export_scheme, load_scheme, parse_scheme_file, write_scheme_file, FileFormat, ValenceReport,
 };

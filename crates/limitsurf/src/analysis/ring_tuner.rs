@@ -10,13 +10,13 @@
 //! or whose 2-ring block would bring an eigenvalue up to μ, scores infinity. The search stops after [`MAX_EVALUATIONS`] evaluations.
 
 use super::{analyze_uncached, characteristic_of, local_matrix};
-use crate::scheme::bounded_ring::RING_PARAMETERS;
+use crate::scheme::bounded_ring::{RingStencils, RING_PARAMETERS};
 use crate::scheme::{Bounded, BoundedRing, CatmullClark, Reach};
 use crate::Result;
 use std::collections::HashMap;
 
-/// Evaluation budget of one search.
-pub const MAX_EVALUATIONS: usize = 400;
+/// Default evaluation budget of one search.
+pub const MAX_EVALUATIONS: usize = 600;
 
 /// Smallest accepted min/max of the characteristic map's Jacobian over the ring.
 pub const MIN_JACOBIAN_RATIO: f64 = 0.05;
@@ -40,19 +40,24 @@ pub struct RingTuned {
     pub largest_other: f64,
 }
 
-/// Catmull-Clark's stencils of the neighbours' new vertex points over the 2-ring.
-pub fn standard_ring_vertices(n: usize) -> Result<Vec<Vec<f64>>> {
+/// Catmull-Clark's stencils over the 2-ring of the neighbours' new vertex points and of
+/// the new points of the 1-ring's outer edges (rows of the 2-ring matrix: the new
+/// r_{i,0} and r_{i,2} are e_i's and f_i's vertex points, r_{i,1} and r_{i,3} the edge
+/// points of e_i f_i and f_i e_{i+1}).
+pub fn standard_ring_stencils(n: usize) -> Result<RingStencils> {
     let m = local_matrix(&CatmullClark, n, Reach::TwoRing)?;
     let row = |i: usize| (0..m.size).map(|j| m.get(i, j)).collect::<Vec<f64>>();
-    let mut out: Vec<Vec<f64>> = (0..n).map(|i| row(1 + 2 * n + 4 * i)).collect();
-    out.extend((0..n).map(|i| row(1 + 2 * n + 4 * i + 2)));
-    Ok(out)
+    let outer = |i: usize, k: usize| row(1 + 2 * n + 4 * i + k);
+    let mut vertices: Vec<Vec<f64>> = (0..n).map(|i| outer(i, 0)).collect();
+    vertices.extend((0..n).map(|i| outer(i, 2)));
+    let edges = (0..n).flat_map(|i| [outer(i, 1), outer(i, 3)]).collect();
+    Ok((vertices, edges))
 }
 
 /// The [`BoundedRing`] scheme at valence `n` (other valences: [`Bounded`]).
 pub fn bounded_ring(lambda: f64, params: [f64; RING_PARAMETERS], n: usize) -> Result<BoundedRing> {
     let mut standard = HashMap::new();
-    standard.insert(n, standard_ring_vertices(n)?);
+    standard.insert(n, standard_ring_stencils(n)?);
     BoundedRing::new(lambda, params, standard)
 }
 
@@ -91,12 +96,18 @@ fn evaluate(n: usize, lambda: f64, params: [f64; RING_PARAMETERS]) -> Result<(f6
     Ok((objective, cup.ratio, other))
 }
 
-/// Search the 2-ring parameters at valence `n` for a fixed `lambda`.
+/// Search the 2-ring parameters at valence `n` for a fixed `lambda`, with the default
+/// budget of [`MAX_EVALUATIONS`] evaluations.
 pub fn tune_ring(n: usize, lambda: f64) -> Result<RingTuned> {
+    tune_ring_with(n, lambda, MAX_EVALUATIONS)
+}
+
+/// As [`tune_ring`], with `budget` objective evaluations.
+pub fn tune_ring_with(n: usize, lambda: f64, budget: usize) -> Result<RingTuned> {
     Bounded::new(lambda)?.check_valence(n)?;
     let f = |p: &[f64; RING_PARAMETERS]| evaluate(n, lambda, *p).map(|r| r.0);
     let start = [0.0; RING_PARAMETERS];
-    let (params, objective) = nelder_mead(f, start, 0.05, MAX_EVALUATIONS)?;
+    let (params, objective) = nelder_mead(f, start, 0.05, budget.max(RING_PARAMETERS + 1))?;
     let (_, cup_ratio, largest_other) = evaluate(n, lambda, params)?;
     let (objective_one_ring, _, _) = evaluate(n, lambda, start)?;
     Ok(RingTuned {

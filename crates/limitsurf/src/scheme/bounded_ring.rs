@@ -12,7 +12,10 @@
 //! * `p[0]`: e_i's new point moves towards the EV: + p₀ (v − e_i);
 //! * `p[1]`: e_i's new point moves towards its face neighbours: + p₁ (f_{i−1} + f_i − 2 e_i)/2;
 //! * `p[2]`: f_i's new point moves towards the EV: + p₂ (v − f_i);
-//! * `p[3]`: f_i's new point moves towards its edge neighbours: + p₃ (e_i + e_{i+1} − 2 f_i)/2.
+//! * `p[3]`: f_i's new point moves towards its edge neighbours: + p₃ (e_i + e_{i+1} − 2 f_i)/2;
+//! * `p[4]`: the new points of the 1-ring's outer edges (e_i f_i and f_i e_{i+1}) move
+//!   towards the EV: + p₄ (v − m), m the edge's midpoint;
+//! * `p[5]`: the same points move towards the far corner r_{i,2} of f_i: + p₅ (r_{i,2} − m).
 
 use super::{
     Bounded, EdgeMask, LimitMasks, NeighbourhoodRules, Reach, Scheme, VertexConfig, VertexMask,
@@ -21,17 +24,21 @@ use crate::Result;
 use std::collections::HashMap;
 use std::sync::{Arc, Mutex};
 
+/// Standard 2-ring stencils: (ring vertices, ring edges).
+pub type RingStencils = (Vec<Vec<f64>>, Vec<Vec<f64>>);
+
 /// Number of 2-ring parameters.
-pub const RING_PARAMETERS: usize = 4;
+pub const RING_PARAMETERS: usize = 6;
 
 /// [`Bounded`] with tuned vertex rules for the EV's 1-ring neighbours.
 #[derive(Debug)]
 pub struct BoundedRing {
     inner: Bounded,
     params: [f64; RING_PARAMETERS],
-    /// The standard 2-ring stencils of the neighbours' vertex points, per valence
-    /// (2n stencils of 6n + 1 weights: e_0..e_{n−1}, then f_0..f_{n−1}).
-    standard: HashMap<usize, Vec<Vec<f64>>>,
+    /// The standard 2-ring stencils per valence: the neighbours' vertex points (2n
+    /// stencils of 6n + 1 weights: e_0..e_{n−1}, then f_0..f_{n−1}) and the outer edges'
+    /// points (2n: e_i f_i at 2i, f_i e_{i+1} at 2i + 1).
+    standard: HashMap<usize, RingStencils>,
     cache: Mutex<HashMap<usize, Arc<NeighbourhoodRules>>>,
 }
 
@@ -44,7 +51,7 @@ impl BoundedRing {
     pub fn new(
         lambda: f64,
         params: [f64; RING_PARAMETERS],
-        standard: HashMap<usize, Vec<Vec<f64>>>,
+        standard: HashMap<usize, RingStencils>,
     ) -> Result<Self> {
         Ok(BoundedRing {
             inner: Bounded::new(lambda)?,
@@ -75,7 +82,7 @@ impl BoundedRing {
             out.resize(len, 0.0);
             out
         };
-        let mut ring = standard.clone();
+        let (mut ring, mut edges) = standard.clone();
         let p = self.params;
         let (e, f) = (|i: usize| 1 + i % n, |i: usize| 1 + n + i % n);
         for i in 0..n {
@@ -89,6 +96,14 @@ impl BoundedRing {
             w[f(i)] -= p[2] + p[3];
             w[e(i)] += p[3] / 2.0;
             w[e(i + 1)] += p[3] / 2.0;
+            let r2 = 1 + 2 * n + 4 * i + 2;
+            for (k, (a, b)) in [(e(i), f(i)), (f(i), e(i + 1))].into_iter().enumerate() {
+                let w = &mut edges[2 * i + k];
+                w[0] += p[4];
+                w[r2] += p[5];
+                w[a] -= (p[4] + p[5]) / 2.0;
+                w[b] -= (p[4] + p[5]) / 2.0;
+            }
         }
         let rules = Arc::new(NeighbourhoodRules {
             vertex: one.vertex.as_ref().map(widen),
@@ -98,6 +113,7 @@ impl BoundedRing {
                 .map(|g| g.iter().map(widen).collect()),
             faces: None,
             ring_vertices: Some(ring),
+            ring_edges: Some(edges),
             ..NeighbourhoodRules::standard(n, Reach::TwoRing)
         });
         if let Ok(mut c) = self.cache.lock() {
