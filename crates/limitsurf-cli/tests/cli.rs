@@ -36,6 +36,12 @@ fn assert_bad_input(o: &Output, parts: &[&str]) {
     }
 }
 
+/// Write a built-in shape with `limitsurf shape`.
+fn shape(name: &str, path: &Path) {
+    let o = limitsurf(&["shape", name, "-o", s(path)]);
+    assert!(o.status.success(), "shape {name}: {}", stderr(&o));
+}
+
 fn info_json(path: &Path) -> serde_json::Value {
     let o = limitsurf(&["info", s(path), "--json"]);
     assert!(o.status.success(), "{}", stderr(&o));
@@ -54,7 +60,7 @@ fn info_and_refine_work_on_every_asset() {
     assert!(names.len() >= 20);
     for name in &names {
         let mesh = dir.join(format!("{name}.obj"));
-        assert!(limitsurf(&["shape", name, "-o", s(&mesh)]).status.success());
+        shape(name, &mesh);
         let info = info_json(&mesh);
         for key in [
             "vertices",
@@ -108,9 +114,7 @@ fn info_and_refine_work_on_every_asset() {
 fn refine_limit_writes_positions_and_normals() {
     let dir = scratch("limit");
     let cube = dir.join("cube.obj");
-    assert!(limitsurf(&["shape", "cube", "-o", s(&cube)])
-        .status
-        .success());
+    shape("cube", &cube);
     let out = dir.join("cube-limit.obj");
     let o = limitsurf(&[
         "refine",
@@ -201,9 +205,7 @@ fn bad_input_exits_2_with_one_line() {
 fn bad_options_exit_2_with_one_line() {
     let dir = scratch("options");
     let cube = dir.join("cube.obj");
-    assert!(limitsurf(&["shape", "cube", "-o", s(&cube)])
-        .status
-        .success());
+    shape("cube", &cube);
     let out = dir.join("out.obj");
     let refine = |extra: &[&str]| {
         let mut args = vec!["refine", s(&cube), "-o", s(&out)];
@@ -330,9 +332,7 @@ fn scheme_analyze_prints_the_spectrum() {
 fn refine_with_the_bounded_scheme() {
     let dir = scratch("bounded");
     let fan = dir.join("fan.obj");
-    assert!(limitsurf(&["shape", "fan-8", "-o", s(&fan)])
-        .status
-        .success());
+    shape("fan-8", &fan);
     let out = dir.join("fan-bounded.obj");
     let o = limitsurf(&[
         "refine",
@@ -348,9 +348,7 @@ fn refine_with_the_bounded_scheme() {
     assert!(o.status.success(), "{}", stderr(&o));
     assert!(stderr(&o).contains("bounded:lambda=0.9"));
     let pole = dir.join("pole.obj");
-    assert!(limitsurf(&["shape", "pole-8", "-o", s(&pole)])
-        .status
-        .success());
+    shape("pole-8", &pole);
     let o = limitsurf(&[
         "refine",
         s(&pole),
@@ -374,9 +372,7 @@ fn refine_with_the_bounded_scheme() {
     ]);
     assert!(o.status.success(), "{}", stderr(&o));
     let big = dir.join("pole64.obj");
-    assert!(limitsurf(&["shape", "pole-64", "-o", s(&big)])
-        .status
-        .success());
+    shape("pole-64", &big);
     let o = limitsurf(&[
         "refine",
         s(&big),
@@ -408,9 +404,7 @@ fn scheme_files_load_export_and_refuse() {
     let dir = scratch("files");
     let shipped = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../schemes/bounded-0.8.toml");
     let pole = dir.join("pole.obj");
-    assert!(limitsurf(&["shape", "pole-5", "-o", s(&pole)])
-        .status
-        .success());
+    shape("pole-5", &pole);
     let a = dir.join("a.obj");
     let b = dir.join("b.obj");
     let scheme = format!("file:{}", s(&shipped));

@@ -77,12 +77,7 @@ fn limit_and_tangent_stencils_match_the_closed_forms() {
         let masks = CatmullClark
             .limit_masks(&VertexConfig::interior(n))
             .unwrap();
-        let flat = |m: &limitsurf::scheme::LimitMask| {
-            let mut w = vec![m.vertex];
-            w.extend(&m.edges);
-            w.extend(&m.faces);
-            w
-        };
+        let flat = |m: &limitsurf::scheme::LimitMask| m.flat();
         let limit = flat(&masks.position);
         for (x, y) in a.stencils.limit.iter().zip(&limit) {
             assert!((x - y).abs() < 1e-12, "n = {n}: limit {x} vs {y}");

@@ -45,12 +45,7 @@ fn closed_form_limit_masks_equal_the_eigenvectors() {
         for n in [3, 5, 6, 8, 12, 24] {
             let a = analyze(&scheme, n, Reach::OneRing).unwrap();
             let masks = scheme.limit_masks(&VertexConfig::interior(n)).unwrap();
-            let flat = |m: &limitsurf::scheme::LimitMask| {
-                let mut w = vec![m.vertex];
-                w.extend(&m.edges);
-                w.extend(&m.faces);
-                w
-            };
+            let flat = |m: &limitsurf::scheme::LimitMask| m.flat();
             for (x, y) in a.stencils.limit.iter().zip(flat(&masks.position)) {
                 assert!(
                     (x - y).abs() < 1e-10,

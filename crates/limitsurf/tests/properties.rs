@@ -7,8 +7,8 @@ use limitsurf::limit::LimitPlan;
 use limitsurf::mesh::{PolyMesh, Topology};
 use limitsurf::refine::{child_topology, ChildLayout, RefineOptions, RefinementPlan};
 use limitsurf::scheme::{
-    BoundaryInterpolation, CatmullClark, EdgeMask, LimitMasks, NeighbourhoodLimit,
-    NeighbourhoodRules, Reach, Scheme, VertexConfig, VertexMask,
+    BoundaryInterpolation, CatmullClark, LimitMasks, NeighbourhoodLimit, NeighbourhoodRules, Reach,
+    Scheme, VertexConfig,
 };
 use limitsurf::shapes::{asset_suite, grid};
 use proptest::prelude::*;
@@ -192,15 +192,6 @@ impl Scheme for WithRules {
     fn name(&self) -> String {
         "test-rules".into()
     }
-    fn face_mask(&self, size: usize) -> Vec<f64> {
-        CatmullClark.face_mask(size)
-    }
-    fn edge_mask(&self, boundary: bool) -> EdgeMask {
-        CatmullClark.edge_mask(boundary)
-    }
-    fn vertex_mask(&self, config: &VertexConfig) -> limitsurf::Result<VertexMask> {
-        CatmullClark.vertex_mask(config)
-    }
     fn limit_masks(&self, config: &VertexConfig) -> limitsurf::Result<LimitMasks> {
         CatmullClark.limit_masks(config)
     }
@@ -317,12 +308,7 @@ fn explicit_catmull_clark_two_ring(n: usize) -> NeighbourhoodRules {
     let masks = CatmullClark
         .limit_masks(&VertexConfig::interior(n))
         .unwrap();
-    let flat = |m: &limitsurf::scheme::LimitMask| {
-        let mut w = vec![m.vertex];
-        w.extend(&m.edges);
-        w.extend(&m.faces);
-        widen(&w)
-    };
+    let flat = |m: &limitsurf::scheme::LimitMask| widen(&m.flat());
     NeighbourhoodRules {
         vertex: one.vertex.as_ref().map(widen),
         spoke_edges: one

@@ -111,11 +111,7 @@ pub fn load_scheme(path: &Path) -> Result<(CustomScheme, Vec<ValenceReport>)> {
 }
 
 fn one_ring_masks(limit: &[f64], tangents: &[Vec<f64>; 2], n: usize) -> LimitMasks {
-    let split = |w: &[f64]| LimitMask {
-        vertex: w[0],
-        edges: w[1..=n].to_vec(),
-        faces: w[n + 1..2 * n + 1].to_vec(),
-    };
+    let split = |w: &[f64]| LimitMask::from_flat(w, n);
     LimitMasks {
         position: split(limit),
         tangents: [split(&tangents[0]), split(&tangents[1])],

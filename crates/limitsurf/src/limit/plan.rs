@@ -14,7 +14,7 @@ use crate::refine::internal::{
     has_conflicts, level_stencils, mesh_of, tuned_evs, ConfigCache, LevelStencils,
 };
 use crate::refine::{child_topology, ChildLayout, RefineOptions};
-use crate::scheme::{LimitMask, LimitMasks, Scheme, VertexConfig};
+use crate::scheme::{LimitMasks, Scheme, VertexConfig};
 use crate::{Error, Result};
 use rayon::prelude::*;
 use std::collections::HashMap;
@@ -170,17 +170,10 @@ fn limit_tables(
 
 /// Masks flattened in the order of [`ring_points`].
 fn weight_set(masks: &LimitMasks) -> WeightSet {
-    let flat = |m: &LimitMask| {
-        let mut w = Vec::with_capacity(1 + m.edges.len() + m.faces.len());
-        w.push(m.vertex);
-        w.extend(&m.edges);
-        w.extend(&m.faces);
-        w
-    };
     [
-        flat(&masks.position),
-        flat(&masks.tangents[0]),
-        flat(&masks.tangents[1]),
+        masks.position.flat(),
+        masks.tangents[0].flat(),
+        masks.tangents[1].flat(),
     ]
 }
 

@@ -32,10 +32,7 @@
 //! the reason, before any refinement.
 
 use super::catmull_clark::{frequency_pair, CatmullClark};
-use super::{
-    EdgeMask, LimitMask, LimitMasks, NeighbourhoodRules, Reach, Scheme, VertexConfig, VertexMask,
-    VertexRule,
-};
+use super::{LimitMask, LimitMasks, NeighbourhoodRules, Reach, Scheme, VertexConfig, VertexRule};
 use crate::{Error, Result};
 use std::collections::HashMap;
 use std::f64::consts::PI;
@@ -160,15 +157,6 @@ impl Scheme for Bounded {
             Lambda::Fixed(l) => format!("bounded:lambda={l}"),
             Lambda::Table => "bounded".into(),
         }
-    }
-    fn face_mask(&self, size: usize) -> Vec<f64> {
-        CatmullClark.face_mask(size)
-    }
-    fn edge_mask(&self, boundary: bool) -> EdgeMask {
-        CatmullClark.edge_mask(boundary)
-    }
-    fn vertex_mask(&self, config: &VertexConfig) -> Result<VertexMask> {
-        CatmullClark.vertex_mask(config)
     }
     fn neighbourhood_rules(&self, valence: usize) -> Result<Option<Arc<NeighbourhoodRules>>> {
         if valence < 3 || valence == 4 {

@@ -17,9 +17,7 @@
 //!   towards the EV: + p₄ (v − m), m the edge's midpoint;
 //! * `p[5]`: the same points move towards the far corner r_{i,2} of f_i: + p₅ (r_{i,2} − m).
 
-use super::{
-    Bounded, EdgeMask, LimitMasks, NeighbourhoodRules, Reach, Scheme, VertexConfig, VertexMask,
-};
+use super::{Bounded, LimitMasks, NeighbourhoodRules, Reach, Scheme, VertexConfig};
 use crate::Result;
 use std::collections::HashMap;
 use std::sync::{Arc, Mutex};
@@ -126,15 +124,6 @@ impl BoundedRing {
 impl Scheme for BoundedRing {
     fn name(&self) -> String {
         format!("{}+ring{:?}", self.inner.name(), self.params)
-    }
-    fn face_mask(&self, size: usize) -> Vec<f64> {
-        self.inner.face_mask(size)
-    }
-    fn edge_mask(&self, boundary: bool) -> EdgeMask {
-        self.inner.edge_mask(boundary)
-    }
-    fn vertex_mask(&self, config: &VertexConfig) -> Result<VertexMask> {
-        self.inner.vertex_mask(config)
     }
     fn neighbourhood_rules(&self, valence: usize) -> Result<Option<Arc<NeighbourhoodRules>>> {
         self.rules(valence)

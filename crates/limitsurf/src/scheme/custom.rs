@@ -27,8 +27,8 @@
 //! eigen-analysis of the file's rules (see [`crate::analysis::load_scheme`]).
 
 use super::{
-    CatmullClark, EdgeMask, LimitMasks, NeighbourhoodLimit, NeighbourhoodRules, Reach, Scheme,
-    VertexConfig, VertexMask, VertexRule,
+    CatmullClark, LimitMasks, NeighbourhoodLimit, NeighbourhoodRules, Reach, Scheme, VertexConfig,
+    VertexRule,
 };
 use crate::{Error, Result};
 use serde::{Deserialize, Serialize};
@@ -250,15 +250,6 @@ impl ValenceRules {
 impl Scheme for CustomScheme {
     fn name(&self) -> String {
         format!("file:{}", self.name)
-    }
-    fn face_mask(&self, size: usize) -> Vec<f64> {
-        CatmullClark.face_mask(size)
-    }
-    fn edge_mask(&self, boundary: bool) -> EdgeMask {
-        CatmullClark.edge_mask(boundary)
-    }
-    fn vertex_mask(&self, config: &VertexConfig) -> Result<VertexMask> {
-        CatmullClark.vertex_mask(config)
     }
     fn neighbourhood_rules(&self, valence: usize) -> Result<Option<Arc<NeighbourhoodRules>>> {
         Ok(self.rules.get(&valence).cloned())

@@ -53,6 +53,25 @@ impl LimitMask {
     pub fn sum(&self) -> f64 {
         self.vertex + self.edges.iter().sum::<f64>() + self.faces.iter().sum::<f64>()
     }
+
+    /// The weights as one list in 1-ring order: `[v, e_0 … e_{n−1}, f_0 … f_{n−1}]`.
+    pub fn flat(&self) -> Vec<f64> {
+        let mut w = Vec::with_capacity(1 + self.edges.len() + self.faces.len());
+        w.push(self.vertex);
+        w.extend(&self.edges);
+        w.extend(&self.faces);
+        w
+    }
+
+    /// The inverse of [`LimitMask::flat`] for an interior vertex of valence `n` (weights
+    /// past the 1-ring are ignored).
+    pub fn from_flat(w: &[f64], n: usize) -> Self {
+        LimitMask {
+            vertex: w[0],
+            edges: w[1..=n].to_vec(),
+            faces: w[n + 1..2 * n + 1].to_vec(),
+        }
+    }
 }
 
 impl VertexMask {

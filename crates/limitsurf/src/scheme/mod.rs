@@ -41,13 +41,22 @@ pub trait Scheme: Send + Sync + std::fmt::Debug {
     fn name(&self) -> String;
 
     /// Weights of a new face point over the face's `size` corners, in face order.
-    fn face_mask(&self, size: usize) -> Vec<f64>;
+    /// Default: Catmull-Clark's (tuned schemes change the rules near EVs only).
+    fn face_mask(&self, size: usize) -> Vec<f64> {
+        CatmullClark.face_mask(size)
+    }
 
     /// Weights of a new edge point; `boundary` when the edge has a single face.
-    fn edge_mask(&self, boundary: bool) -> EdgeMask;
+    /// Default: Catmull-Clark's.
+    fn edge_mask(&self, boundary: bool) -> EdgeMask {
+        CatmullClark.edge_mask(boundary)
+    }
 
     /// Weights of the new vertex point of a vertex in configuration `config`.
-    fn vertex_mask(&self, config: &VertexConfig) -> Result<VertexMask>;
+    /// Default: Catmull-Clark's.
+    fn vertex_mask(&self, config: &VertexConfig) -> Result<VertexMask> {
+        CatmullClark.vertex_mask(config)
+    }
 
     /// Rules replacing the standard ones around an interior vertex of valence `valence`
     /// surrounded by quads, or `None` to keep the standard rules (the default).
