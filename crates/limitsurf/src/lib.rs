@@ -47,6 +47,7 @@
 
 pub mod analysis;
 pub mod error;
+pub mod eval;
 pub mod io;
 pub mod limit;
 pub mod mesh;

@@ -10,7 +10,7 @@
 
 mod characteristic;
 mod local_matrix;
-mod patch;
+pub(crate) mod patch;
 mod ring_tuner;
 mod scheme_file;
 mod spectrum;

@@ -51,7 +51,7 @@ pub fn control_grid(t: &Topology, f: usize) -> Option<[[u32; 4]; 4]> {
 }
 
 /// Uniform cubic B-spline basis at `t` and its first two derivatives.
-fn basis(t: f64) -> [[f64; 4]; 3] {
+pub(crate) fn basis(t: f64) -> [[f64; 4]; 3] {
     let s = 1.0 - t;
     [
         [

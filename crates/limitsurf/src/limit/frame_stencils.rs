@@ -72,6 +72,11 @@ impl FrameStencils {
         self.set_of_row.len()
     }
 
+    /// Points and weights of row `r`.
+    pub(crate) fn row(&self, r: usize) -> (&[u32], &WeightSet) {
+        (self.row_points(r), &self.sets[self.set_of_row[r] as usize])
+    }
+
     fn row_points(&self, r: usize) -> &[u32] {
         &self.points[self.offsets[r] as usize..self.offsets[r + 1] as usize]
     }

@@ -13,4 +13,5 @@
 mod frame_stencils;
 mod plan;
 
+pub(crate) use plan::unit_cross;
 pub use plan::{limit_points, LimitFrame, LimitPlan, MAX_PRE_STEPS};

@@ -9,7 +9,7 @@
 //! ([`crate::scheme::NeighbourhoodRules::limit`]) gets those.
 
 use super::frame_stencils::{FrameStencils, WeightSet};
-use crate::mesh::{PolyMesh, Topology};
+use crate::mesh::{PolyMesh, Region, Topology};
 use crate::refine::internal::{
     has_conflicts, level_stencils, mesh_of, tuned_evs, ConfigCache, LevelStencils,
 };
@@ -72,6 +72,16 @@ impl LimitPlan {
             pre_steps,
             stencils,
         })
+    }
+
+    /// The position and tangent stencils of vertex `v` over the plan's own level, or
+    /// `None` when the plan takes refinement steps first.
+    pub(crate) fn frame_row(&self, v: usize) -> Option<(Vec<u32>, WeightSet)> {
+        if !self.pre_steps.is_empty() || v >= self.stencils.rows() {
+            return None;
+        }
+        let (points, set) = self.stencils.row(v);
+        Some((points.to_vec(), set.clone()))
     }
 
     /// Limit positions, tangents and normals for `positions` (xyz per vertex).
@@ -164,7 +174,9 @@ fn limit_tables(
         })
         .collect::<Result<Vec<_>>>()?;
     let mut table = FrameStencils::concatenate(parts);
-    apply_neighbourhood_limits(&mut table, topology, vertices, scheme, options)?;
+    let tuned = tuned_evs(topology, scheme, options)?;
+    apply_neighbourhood_limits(&mut table, &tuned, vertices)?;
+    apply_tuned_surroundings(&mut table, topology, &tuned, vertices, scheme, options)?;
     Ok(table)
 }
 
@@ -180,18 +192,15 @@ fn weight_set(masks: &LimitMasks) -> WeightSet {
 /// Replace the rows of tuned EVs whose rules bring their own limit stencils.
 fn apply_neighbourhood_limits(
     table: &mut FrameStencils,
-    topology: &Topology,
+    tuned: &[TunedEv],
     vertices: &[usize],
-    scheme: &dyn Scheme,
-    options: &RefineOptions,
 ) -> Result<()> {
-    let tuned = tuned_evs(topology, scheme, options)?;
     if tuned.iter().all(|(_, rules)| rules.limit.is_none()) {
         return Ok(());
     }
     let row_of: HashMap<usize, usize> = vertices.iter().enumerate().map(|(r, &v)| (v, r)).collect();
     let mut replacements = Vec::new();
-    for (hood, rules) in &tuned {
+    for (hood, rules) in tuned {
         if let (Some(limit), Some(&row)) = (&rules.limit, row_of.get(&(hood.points[0] as usize))) {
             let set = [
                 limit.position.clone(),
@@ -204,6 +213,81 @@ fn apply_neighbourhood_limits(
     table.replace_rows(replacements);
     Ok(())
 }
+
+/// Rings around a tuned EV whose vertices get one local step before their masks.
+const TUNED_SURROUNDING: u8 = 2;
+/// Rings of the local mesh that step is taken on (its border's rules are wrong, and two
+/// rings keep them away from the new points the masks read).
+const LOCAL_RINGS: u8 = TUNED_SURROUNDING + 2;
+
+/// The vertices around a tuned EV: their standard masks assume standard rules in their
+/// neighbourhood forever, but the EV's tuned rules (spoke edges, and for 2-ring rules
+/// the 1-ring's vertices and outer edges) change the next level's points there. One
+/// step later the vertices' descendants are clear of the tuned rules, so each gets the
+/// standard mask of its vertex point one level down, composed with that step (taken
+/// on a local mesh of the faces within [`LOCAL_RINGS`] rings of the EV).
+fn apply_tuned_surroundings(
+    table: &mut FrameStencils,
+    topology: &Topology,
+    tuned: &[TunedEv],
+    vertices: &[usize],
+    scheme: &dyn Scheme,
+    options: &RefineOptions,
+) -> Result<()> {
+    if tuned.is_empty() {
+        return Ok(());
+    }
+    let row_of: HashMap<usize, usize> = vertices.iter().enumerate().map(|(r, &v)| (v, r)).collect();
+    let mut replacements = Vec::new();
+    let mut neighbours = Vec::with_capacity(32);
+    for (hood, _) in tuned {
+        let ev = hood.points[0] as usize;
+        let region = Region::around(topology, ev, 0, LOCAL_RINGS).ok_or_else(|| {
+            Error::Internal(format!("tuned EV {ev}: its surroundings are not all quads"))
+        })?;
+        let (mesh, canonical) = region.local_mesh();
+        let local = Topology::new(&mesh)?;
+        let step = level_stencils(&local, scheme, options)?;
+        let child = child_topology(&local)?;
+        let layout = ChildLayout::of(&local);
+        let mut cache = ConfigCache::with_quads(&child, options.boundary, true);
+        for i in 1..region.within(TUNED_SURROUNDING) {
+            let Some(&row) = row_of.get(&(region.vertices[i] as usize)) else {
+                continue;
+            };
+            let w = layout.vertex_point(i) as usize;
+            let masks = cache
+                .get(w, |config| {
+                    let masks = scheme.limit_masks(config)?;
+                    check_limit_masks(&masks, config, &scheme.name())?;
+                    Ok(weight_set(&masks))
+                })?
+                .clone();
+            ring_points(&child, w, &mut neighbours);
+            let mut acc: HashMap<u32, [f64; 3]> = HashMap::new();
+            for (k, &p) in neighbours.iter().enumerate() {
+                for (j, x) in step.child_row(p as usize) {
+                    let source = region.vertices[canonical[j as usize] as usize];
+                    let slot = acc.entry(source).or_insert([0.0; 3]);
+                    (0..3).for_each(|m| slot[m] += masks[m][k] * x);
+                }
+            }
+            let mut entries: Vec<(u32, [f64; 3])> = acc.into_iter().collect();
+            entries.sort_unstable_by_key(|e| e.0);
+            let points = entries.iter().map(|e| e.0).collect();
+            let set = std::array::from_fn(|m| entries.iter().map(|e| e.1[m]).collect());
+            replacements.push((row, points, set));
+        }
+    }
+    table.replace_rows(replacements);
+    Ok(())
+}
+
+/// A tuned EV's neighbourhood and rules.
+type TunedEv = (
+    crate::refine::Neighbourhood,
+    std::sync::Arc<crate::scheme::NeighbourhoodRules>,
+);
 
 /// The vertex, the far ends of its edges, then the far corners of its faces.
 fn ring_points(topology: &Topology, v: usize, out: &mut Vec<u32>) {

@@ -8,6 +8,7 @@
 
 mod info;
 mod polymesh;
+mod region;
 mod ring;
 mod rings;
 mod topology;
@@ -15,6 +16,7 @@ mod validate;
 
 pub use info::MeshInfo;
 pub use polymesh::PolyMesh;
+pub(crate) use region::Region;
 pub use ring::VertexRing;
 pub(crate) use rings::Rings as RingArrays;
 pub use topology::{Topology, TopologyOptions, INVALID};

@@ -21,6 +21,45 @@ pub(crate) struct LevelStencils {
 }
 
 impl LevelStencils {
+    /// The stencil of child vertex `w` over the parent's vertices, face points
+    /// expanded, sorted by parent vertex.
+    pub(crate) fn child_row(&self, w: usize) -> Vec<(u32, f64)> {
+        let layout = &self.layout;
+        let nv = layout.vertices;
+        let mut acc: Vec<(u32, f64)> = Vec::new();
+        let face_point = |acc: &mut Vec<(u32, f64)>, f: usize, scale: f64| {
+            let (idx, wts) = self.face_points.row(f);
+            acc.extend(idx.iter().zip(wts).map(|(&i, &x)| (i, scale * x)));
+        };
+        if w < layout.faces {
+            face_point(&mut acc, w, 1.0);
+        } else {
+            let (table, r) = if w < layout.faces + layout.edges {
+                (&self.edge_points, w - layout.faces)
+            } else {
+                (&self.vertex_points, w - layout.faces - layout.edges)
+            };
+            let (idx, wts) = table.row(r);
+            for (&i, &x) in idx.iter().zip(wts) {
+                if (i as usize) < nv {
+                    acc.push((i, x));
+                } else {
+                    face_point(&mut acc, i as usize - nv, x);
+                }
+            }
+        }
+        acc.sort_unstable_by_key(|e| e.0);
+        let mut row: Vec<(u32, f64)> = Vec::with_capacity(acc.len());
+        for (i, x) in acc {
+            match row.last_mut() {
+                Some(last) if last.0 == i => last.1 += x,
+                _ => row.push((i, x)),
+            }
+        }
+        row.retain(|e| e.1 != 0.0);
+        row
+    }
+
     /// Positions of the child level from the parent's.
     pub(crate) fn apply(&self, parent: &[f64]) -> Vec<f64> {
         let mut out = vec![0.0; 3 * self.layout.total()];

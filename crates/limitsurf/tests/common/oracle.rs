@@ -7,6 +7,7 @@
 #![allow(dead_code)]
 
 use std::collections::HashMap;
+use std::ffi::OsString;
 use std::fmt::Write as _;
 use std::fs;
 use std::io::{BufWriter, Write};
@@ -36,8 +37,13 @@ fn oracle_source() -> PathBuf {
     manifest_dir().join("tests/oracle/osd_oracle.cpp")
 }
 
+/// Directory of the compiled oracle; also holds the harness' scratch files.
+fn oracle_dir() -> PathBuf {
+    manifest_dir().join("../../target/osd-oracle")
+}
+
 fn oracle_output() -> PathBuf {
-    manifest_dir().join("../../target/osd-oracle/osd_oracle")
+    oracle_dir().join("osd_oracle")
 }
 
 /// A name no other thread or process will pick: pid separates test
@@ -139,18 +145,30 @@ pub fn require_oracle() -> Option<PathBuf> {
 
 // ------------------------------------------------------------ running ---
 
-/// Removes the temp mesh however the caller exits (including `?`).
-struct TempObj(PathBuf);
+/// Removes a temp file however the caller exits (including `?`).
+pub struct TempFile(pub PathBuf);
 
-impl Drop for TempObj {
+impl Drop for TempFile {
     fn drop(&mut self) {
         let _ = fs::remove_file(&self.0);
     }
 }
 
-fn write_obj(positions: &[[f64; 3]], faces: &[Vec<u32>]) -> Result<TempObj, String> {
+/// A fresh, unused path `target/osd-oracle/{stem}-{unique}.{ext}` (the
+/// directory is created), removed again when the guard is dropped.  For
+/// files handed to the oracle, e.g. a mesh written with
+/// `limitsurf::io::write_mesh`.
+pub fn scratch_file(stem: &str, ext: &str) -> Result<TempFile, String> {
+    let dir = oracle_dir();
+    fs::create_dir_all(&dir).map_err(|e| format!("cannot create {}: {e}", dir.display()))?;
+    Ok(TempFile(
+        dir.join(format!("{stem}-{}.{ext}", unique_suffix())),
+    ))
+}
+
+fn write_obj(positions: &[[f64; 3]], faces: &[Vec<u32>]) -> Result<TempFile, String> {
     let path = std::env::temp_dir().join(format!("limitsurf-osd-{}.obj", unique_suffix()));
-    let guard = TempObj(path);
+    let guard = TempFile(path);
     let file = fs::File::create(&guard.0)
         .map_err(|e| format!("cannot create {}: {e}", guard.0.display()))?;
     let mut w = BufWriter::new(file);
@@ -173,19 +191,13 @@ fn write_obj(positions: &[[f64; 3]], faces: &[Vec<u32>]) -> Result<TempObj, Stri
     Ok(guard)
 }
 
-fn run_oracle(
-    mode: &str,
-    obj: &Path,
-    levels: u32,
-    boundary: &str,
-    extra: &[String],
-) -> Result<String, String> {
+/// Runs `osd_oracle {mode} {args..}`; a non-zero exit (2 for input the
+/// oracle rejected) becomes an error carrying its stderr.
+fn run_oracle_args(mode: &str, args: &[OsString]) -> Result<String, String> {
     let bin = oracle_binary()?;
     let out = Command::new(&bin)
         .arg(mode)
-        .arg(obj)
-        .args(["--levels", &levels.to_string(), "--boundary", boundary])
-        .args(extra)
+        .args(args)
         .output()
         .map_err(|e| format!("cannot run {}: {e}", bin.display()))?;
     if !out.status.success() {
@@ -196,6 +208,33 @@ fn run_oracle(
         ));
     }
     String::from_utf8(out.stdout).map_err(|e| format!("osd_oracle output is not UTF-8: {e}"))
+}
+
+fn run_oracle(
+    mode: &str,
+    obj: &Path,
+    levels: u32,
+    boundary: &str,
+    extra: &[String],
+) -> Result<String, String> {
+    let mut args: Vec<OsString> = vec![obj.into()];
+    for a in ["--levels", &levels.to_string(), "--boundary", boundary] {
+        args.push(a.into());
+    }
+    args.extend(extra.iter().map(OsString::from));
+    run_oracle_args(mode, &args)
+}
+
+/// The oracle's benchmark modes print exactly one JSON object on one line.
+fn single_json_line(mode: &str, text: &str) -> Result<String, String> {
+    let line = text.trim();
+    if line.starts_with('{') && line.ends_with('}') && !line.contains('\n') {
+        Ok(line.to_string())
+    } else {
+        Err(format!(
+            "osd_oracle {mode} printed unexpected output: {line:?}"
+        ))
+    }
 }
 
 /// Refines with OpenSubdiv; element `k` of the result is level `k + 1`.
@@ -222,14 +261,107 @@ pub fn oracle_bench(
     let obj = write_obj(positions, faces)?;
     let extra = ["--reps".to_string(), reps.to_string()];
     let text = run_oracle("bench", &obj.0, levels, boundary, &extra)?;
-    let line = text.trim();
-    if line.starts_with('{') && line.ends_with('}') && !line.contains('\n') {
-        Ok(line.to_string())
-    } else {
-        Err(format!(
-            "osd_oracle bench printed unexpected output: {line:?}"
-        ))
+    single_json_line("bench", &text)
+}
+
+/// Writes `face u v` lines (shortest round-trip form) for `osd_oracle eval`.
+fn write_points(points: &[(usize, f64, f64)]) -> Result<TempFile, String> {
+    let guard = scratch_file("points", "txt")?;
+    let file = fs::File::create(&guard.0)
+        .map_err(|e| format!("cannot create {}: {e}", guard.0.display()))?;
+    let mut w = BufWriter::new(file);
+    let mut write_all = || -> std::io::Result<()> {
+        for &(f, u, v) in points {
+            writeln!(w, "{f} {u:?} {v:?}")?;
+        }
+        w.flush()
+    };
+    write_all().map_err(|e| format!("cannot write {}: {e}", guard.0.display()))?;
+    Ok(guard)
+}
+
+fn eval_args(
+    mesh_obj: &Path,
+    points_file: &Path,
+    boundary: &str,
+    method: &str,
+    level: Option<u32>,
+) -> Vec<OsString> {
+    let mut args: Vec<OsString> = vec![mesh_obj.into(), "--points".into(), points_file.into()];
+    for a in ["--boundary", boundary, "--method", method] {
+        args.push(a.into());
     }
+    if let Some(l) = level {
+        args.push("--level".into());
+        args.push(l.to_string().into());
+    }
+    args
+}
+
+/// Evaluates OpenSubdiv's limit surface of the mesh in `mesh_obj` (an OBJ
+/// file, e.g. written by `limitsurf::io::write_mesh`) at `points`, each
+/// `(base face, u, v)` in Bfr's parameterization of that face: the unit
+/// square for quads, Bfr's sub-face layout for other sizes (see
+/// [`oracle_param`]).  Row `i` is `[P, dP/du, dP/dv]` (x, y, z each) at
+/// `points[i]`.
+///
+/// `boundary` is `"edge-only"` or `"edge-and-corner"`; `method` is `"bfr"`
+/// (`Bfr::Surface<double>`; `level` sets its smooth and sharp approximation
+/// levels, `None` keeps OpenSubdiv's defaults 2 and 6) or `"patch"` (a
+/// double-precision `Far::PatchTable` with Gregory end caps after adaptive
+/// refinement to isolation `level`, `None` = 10).  Faces out of range and
+/// points outside their face's domain are errors.
+pub fn oracle_eval(
+    mesh_obj: &Path,
+    points: &[(usize, f64, f64)],
+    boundary: &str,
+    method: &str,
+    level: Option<u32>,
+) -> Result<Vec<[f64; 9]>, String> {
+    let file = write_points(points)?;
+    let text = run_oracle_args(
+        "eval",
+        &eval_args(mesh_obj, &file.0, boundary, method, level),
+    )?;
+    parse_eval_output(&text, points.len())
+}
+
+/// Runs `osd_oracle eval --reps reps` over the same inputs as
+/// [`oracle_eval`] and returns its single JSON line verbatim.  Keys:
+/// `setup_s` (median seconds to build the refiner and Bfr factory, or the
+/// adaptively refined patch table with its refined and local points),
+/// `eval_s` (median seconds to evaluate all points; for Bfr including the
+/// creation of each face's surface on first use), for Bfr also
+/// `eval_cached_s` / `points_per_s_cached` (surfaces built beforehand, only
+/// `Surface::Evaluate` timed), and `points`, `points_per_s`, `reps`,
+/// `method`, `approx_level_smooth` / `approx_level_sharp` (Bfr) or
+/// `isolation_level` (patch), `precision`.
+pub fn oracle_eval_bench(
+    mesh_obj: &Path,
+    points: &[(usize, f64, f64)],
+    boundary: &str,
+    method: &str,
+    level: Option<u32>,
+    reps: u32,
+) -> Result<String, String> {
+    if reps == 0 {
+        return Err("oracle_eval_bench needs reps >= 1".to_string());
+    }
+    let file = write_points(points)?;
+    let mut args = eval_args(mesh_obj, &file.0, boundary, method, level);
+    args.push("--reps".into());
+    args.push(reps.to_string().into());
+    let text = run_oracle_args("eval", &args)?;
+    single_json_line("eval", &text)
+}
+
+/// Bfr's parameterization of an `n`-gon under Catmull-Clark: the `(u, v)`
+/// of each corner vertex (`Parameterization::GetVertexCoord`) and of the
+/// face centre (`GetCenterCoord`).  For `n != 4` corner `i` is the origin of
+/// sub-face `i`, the half-unit square whose opposite corner is the centre.
+pub fn oracle_param(n: usize) -> Result<(Vec<[f64; 2]>, [f64; 2]), String> {
+    let text = run_oracle_args("param", &[n.to_string().into()])?;
+    parse_param_output(&text, n)
 }
 
 // ------------------------------------------------------------ parsing ---
@@ -334,6 +466,49 @@ fn parse_refine_output(text: &str, levels: u32) -> Result<Vec<OracleLevel>, Stri
             i + 1
         )),
         None => Ok(result),
+    }
+}
+
+fn parse_eval_output(text: &str, n: usize) -> Result<Vec<[f64; 9]>, String> {
+    let rows = text
+        .lines()
+        .enumerate()
+        .map(|(i, line)| {
+            let fields: Vec<&str> = line.split_ascii_whitespace().collect();
+            let v = parse_nums::<f64>(&fields, 9, i + 1)?;
+            let mut row = [0.0; 9];
+            row.copy_from_slice(&v);
+            Ok(row)
+        })
+        .collect::<Result<Vec<_>, String>>()?;
+    if rows.len() == n {
+        Ok(rows)
+    } else {
+        Err(format!(
+            "osd_oracle eval printed {} rows for {n} points",
+            rows.len()
+        ))
+    }
+}
+
+fn parse_param_output(text: &str, n: usize) -> Result<(Vec<[f64; 2]>, [f64; 2]), String> {
+    let mut lines = Lines {
+        iter: text.lines().enumerate(),
+    };
+    let mut verts = Vec::with_capacity(n);
+    for i in 0..n {
+        let (ln, f) = lines.next_tagged(&i.to_string())?;
+        let uv = parse_nums::<f64>(&f, 2, ln)?;
+        verts.push([uv[0], uv[1]]);
+    }
+    let (ln, f) = lines.next_tagged("center")?;
+    let c = parse_nums::<f64>(&f, 2, ln)?;
+    match lines.iter.next() {
+        Some((i, l)) => Err(format!(
+            "oracle output line {}: unexpected trailing {l:?}",
+            i + 1
+        )),
+        None => Ok((verts, [c[0], c[1]])),
     }
 }
 

@@ -1,0 +1,691 @@
+//! The reusable evaluator: built once per surface, then queried at any (face, u, v).
+
+use super::bspline;
+use super::net::control_net;
+use super::param::{Jacobian, QuadMap, SubFaces};
+use super::template::{Row, Step, Template, RINGS};
+use crate::limit::unit_cross;
+use crate::mesh::{PolyMesh, Region, Topology};
+use crate::refine::{RefineOptions, RefinementPlan};
+use crate::scheme::{BoundaryInterpolation, Scheme};
+use crate::{Error, Result};
+use rayon::prelude::*;
+use std::collections::HashMap;
+use std::sync::Arc;
+
+/// Most uniform steps the evaluator takes to separate irregular vertices.
+pub const MAX_ISOLATION_LEVELS: usize = 6;
+
+/// Deepest level a point is refined to. Below 2⁻¹⁰²⁰ from an irregular vertex the
+/// point is evaluated at the corner of its level-1020 patch: the subnormal range of f64
+/// carries no further parameter information that a position could resolve.
+pub const MAX_DEPTH: u32 = 1100;
+
+/// Most levels [`LimitSample::du`] and `dv` at an irregular vertex are iterated for.
+const EDGE_TANGENT_LEVELS: usize = 4000;
+
+/// Points per parallel task in [`Evaluator::evaluate_many`].
+const CHUNK: usize = 256;
+
+/// Options of an [`Evaluator`].
+#[derive(Debug, Clone, PartialEq)]
+#[non_exhaustive]
+pub struct EvalOptions {
+    /// Boundary rule. Default: [`BoundaryInterpolation::EdgeOnly`].
+    pub boundary: BoundaryInterpolation,
+    /// Most faces the isolating refinement may make. Default:
+    /// [`RefineOptions::DEFAULT_MAX_FACES`].
+    pub max_faces: u64,
+}
+
+impl Default for EvalOptions {
+    fn default() -> Self {
+        EvalOptions {
+            boundary: BoundaryInterpolation::default(),
+            max_faces: RefineOptions::DEFAULT_MAX_FACES,
+        }
+    }
+}
+
+impl EvalOptions {
+    /// These options with boundary rule `boundary`.
+    pub fn with_boundary(mut self, boundary: BoundaryInterpolation) -> Self {
+        self.boundary = boundary;
+        self
+    }
+
+    fn refine_options(&self) -> RefineOptions {
+        RefineOptions::default()
+            .with_boundary(self.boundary)
+            .with_max_faces(self.max_faces)
+    }
+}
+
+/// The limit surface at one point: position, derivatives with respect to the base
+/// face's (u, v), and the unit normal.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct LimitSample {
+    /// Limit position.
+    pub position: [f64; 3],
+    /// ∂P/∂u.
+    pub du: [f64; 3],
+    /// ∂P/∂v.
+    pub dv: [f64; 3],
+    /// ∂²P/∂u².
+    pub duu: [f64; 3],
+    /// ∂²P/∂u∂v.
+    pub duv: [f64; 3],
+    /// ∂²P/∂v².
+    pub dvv: [f64; 3],
+    /// Unit normal, `du × dv` normalised (outward for counter-clockwise faces).
+    pub normal: [f64; 3],
+    /// Subdivision levels below the base mesh the point needed.
+    pub depth: u32,
+    /// True at an irregular vertex itself, where `du` and `dv` are the unit tangents of
+    /// the face's two edges (the derivatives do not exist there unless λ = ½) and the
+    /// second derivatives are zero.
+    pub at_irregular_vertex: bool,
+}
+
+/// How a face of the isolated level is evaluated.
+#[derive(Debug, Clone, Copy, PartialEq)]
+enum FaceKind {
+    /// A bicubic B-spline patch of its own net.
+    Regular,
+    /// Face `face` of the region of irregular vertex `instance`, its canonical first
+    /// corner being its own corner `rot`.
+    Region { instance: u32, face: u32, rot: u8 },
+}
+
+/// One irregular vertex: its template and its points.
+#[derive(Debug, Clone)]
+struct Instance {
+    template: Arc<Template>,
+    limit: [f64; 3],
+    normal: [f64; 3],
+    /// Points within two rings minus the limit point.
+    offsets: Vec<[f64; 3]>,
+    /// Points within three rings.
+    points: Vec<[f64; 3]>,
+}
+
+/// Exact limit evaluation of one surface (mesh, scheme, boundary rule).
+///
+/// Building refines the mesh uniformly until its irregular vertices are far enough
+/// apart that each sees only regular quads within [`RINGS`] rings (one step for
+/// quad meshes with separated EVs, up to [`MAX_ISOLATION_LEVELS`]), and precomputes one
+/// [`Template`] per distinct configuration. Queries never refine anything: regular
+/// faces are B-spline patches, and near an irregular vertex a point at depth k costs k
+/// products with a small sparse matrix.
+#[derive(Debug, Clone)]
+pub struct Evaluator {
+    base_offsets: Vec<u32>,
+    level: usize,
+    topology: Topology,
+    positions: Vec<f64>,
+    kinds: Vec<FaceKind>,
+    instances: Vec<Instance>,
+    boundary: BoundaryInterpolation,
+}
+
+impl Evaluator {
+    /// The evaluator of `mesh` under `scheme`.
+    pub fn new(mesh: &PolyMesh, scheme: &dyn Scheme, options: &EvalOptions) -> Result<Self> {
+        let base = Topology::new(mesh)?;
+        let refine = options.refine_options();
+        for level in 1..=MAX_ISOLATION_LEVELS {
+            let plan = RefinementPlan::new(&base, scheme, level, &refine)?;
+            let positions = plan.refine_positions(&mesh.positions)?;
+            let topology = plan.topology(level);
+            if let Some((kinds, instances)) = isolate(topology, &positions, scheme, &refine)? {
+                return Ok(Evaluator {
+                    base_offsets: base.face_offsets().to_vec(),
+                    level,
+                    topology: topology.clone(),
+                    positions,
+                    kinds,
+                    instances,
+                    boundary: options.boundary,
+                });
+            }
+        }
+        Err(Error::Unsupported(format!(
+            "irregular vertices are still within {RINGS} rings of each other after \
+             {MAX_ISOLATION_LEVELS} uniform steps; exact evaluation needs them apart"
+        )))
+    }
+
+    /// Number of base faces.
+    pub fn face_count(&self) -> usize {
+        self.base_offsets.len() - 1
+    }
+
+    /// Uniform levels taken to isolate irregular vertices.
+    pub fn isolation_level(&self) -> usize {
+        self.level
+    }
+
+    /// Number of irregular vertices at the isolation level.
+    pub fn irregular_vertex_count(&self) -> usize {
+        self.instances.len()
+    }
+
+    /// Number of distinct configurations (templates) among them.
+    pub fn template_count(&self) -> usize {
+        let mut seen: Vec<*const Template> = self
+            .instances
+            .iter()
+            .map(|i| Arc::as_ptr(&i.template))
+            .collect();
+        seen.sort();
+        seen.dedup();
+        seen.len()
+    }
+
+    /// The limit surface at (face, u, v) of the base mesh.
+    pub fn evaluate(&self, face: usize, u: f64, v: f64) -> Result<LimitSample> {
+        match self.descend(face, u, v)? {
+            Descent::Done(sample) => Ok(sample),
+            Descent::Pending(p) => {
+                let inst = &self.instances[p.instance as usize];
+                let (d, e) = iterate(inst, p.steps.saturating_sub(2) as usize);
+                Ok(finish_deep(inst, &p, &d, e))
+            }
+        }
+    }
+
+    /// [`Evaluator::evaluate`] at many points, in parallel; points near the same
+    /// irregular vertex share the subdivision work (sorted by depth, each chunk iterates
+    /// once to its deepest point).
+    pub fn evaluate_many(&self, points: &[(usize, f64, f64)]) -> Vec<Result<LimitSample>> {
+        let descents: Vec<Result<Descent>> = points
+            .par_iter()
+            .map(|&(f, u, v)| self.descend(f, u, v))
+            .collect();
+        let mut out: Vec<Option<Result<LimitSample>>> = Vec::with_capacity(points.len());
+        let mut pending: HashMap<u32, Vec<(usize, Pending)>> = HashMap::new();
+        for (i, d) in descents.into_iter().enumerate() {
+            match d {
+                Ok(Descent::Done(s)) => out.push(Some(Ok(s))),
+                Err(e) => out.push(Some(Err(e))),
+                Ok(Descent::Pending(p)) => {
+                    out.push(None);
+                    pending.entry(p.instance).or_default().push((i, p));
+                }
+            }
+        }
+        let mut chunks: Vec<&mut [(usize, Pending)]> = Vec::new();
+        let mut groups: Vec<Vec<(usize, Pending)>> = pending.into_values().collect();
+        for g in &mut groups {
+            g.sort_by_key(|(_, p)| p.steps);
+            chunks.extend(g.chunks_mut(CHUNK));
+        }
+        let results: Vec<Vec<(usize, LimitSample)>> = chunks
+            .into_par_iter()
+            .map(|chunk| self.finish_chunk(chunk))
+            .collect();
+        for (i, s) in results.into_iter().flatten() {
+            out[i] = Some(Ok(s));
+        }
+        out.into_iter()
+            .map(|s| s.unwrap_or_else(|| Err(Error::Internal("a point was lost".into()))))
+            .collect()
+    }
+
+    /// One iteration chain for points of one instance sorted by depth.
+    fn finish_chunk(&self, chunk: &[(usize, Pending)]) -> Vec<(usize, LimitSample)> {
+        let inst = &self.instances[chunk[0].1.instance as usize];
+        let mut d = inst.offsets.clone();
+        let mut exponent = 0i32;
+        let mut done = 0usize;
+        let mut out = Vec::with_capacity(chunk.len());
+        for (i, p) in chunk {
+            let target = p.steps.saturating_sub(2) as usize;
+            while done < target {
+                exponent += step(inst, &mut d);
+                done += 1;
+            }
+            out.push((*i, finish_deep(inst, p, &d, exponent)));
+        }
+        out
+    }
+
+    /// Locate the point on the isolated level and descend through its region.
+    fn descend(&self, face: usize, u: f64, v: f64) -> Result<Descent> {
+        let (f, s, t, jac) = self.locate(face, u, v)?;
+        match self.kinds[f] {
+            FaceKind::Regular => {
+                let net = control_net(&self.topology, f, 0, self.boundary).ok_or_else(|| {
+                    Error::Internal(format!("face {f} of the isolated level is not regular"))
+                })?;
+                let mut pts = [[0.0; 3]; 16];
+                for (slot, cell) in pts.iter_mut().zip(net.iter().flatten()) {
+                    for (p, w) in cell.entries() {
+                        let q = &self.positions[3 * p as usize..3 * p as usize + 3];
+                        slot.iter_mut().zip(q).for_each(|(a, b)| *a += w * b);
+                    }
+                }
+                let values = bspline::evaluate(&pts, s, t);
+                Ok(Descent::Done(sample_from(
+                    [0.0; 3],
+                    &values,
+                    jac,
+                    0,
+                    self.level as u32,
+                )))
+            }
+            FaceKind::Region {
+                instance,
+                face: phi,
+                rot,
+            } => {
+                let (s, t, jac) = rotate(rot, s, t, jac);
+                Ok(self.descend_region(instance, phi as usize, s, t, jac))
+            }
+        }
+    }
+
+    fn descend_region(
+        &self,
+        instance: u32,
+        mut phi: usize,
+        mut s: f64,
+        mut t: f64,
+        mut jac: Jacobian,
+    ) -> Descent {
+        let inst = &self.instances[instance as usize];
+        let tpl = &inst.template;
+        let mut steps = 0u32;
+        loop {
+            if tpl.face_ring[phi] == 1 && s == 0.0 && t == 0.0 || steps >= MAX_DEPTH {
+                return Descent::Done(vertex_sample(inst, phi, jac, self.level as u32 + steps));
+            }
+            let c = QuadMap::quadrant(s, t) as usize;
+            let (map, next) = match tpl.steps[phi][c] {
+                Step::Next { face, map } => (map, Ok(face as usize)),
+                Step::Exit { exit, map } => (map, Err(exit as usize)),
+            };
+            (s, t) = map.apply(s, t);
+            jac = jac.then(map.matrix());
+            steps += 1;
+            match next {
+                Ok(face) => phi = face,
+                Err(exit) => {
+                    let pending = Pending {
+                        instance,
+                        exit: exit as u32,
+                        steps,
+                        s,
+                        t,
+                        jac,
+                        depth: self.level as u32 + steps,
+                    };
+                    if steps == 1 {
+                        return Descent::Done(finish_shallow(inst, &pending));
+                    }
+                    return Descent::Pending(pending);
+                }
+            }
+        }
+    }
+
+    /// The face of the isolated level holding (face, u, v), the point's parameters
+    /// there, and d(local)/d(base).
+    fn locate(&self, face: usize, u: f64, v: f64) -> Result<(usize, f64, f64, Jacobian)> {
+        let n = self.face_count();
+        if face >= n {
+            return Err(Error::invalid(
+                format!("face {face}"),
+                format!("no such face: the mesh has {n} faces (0-based)"),
+            ));
+        }
+        let size = (self.base_offsets[face + 1] - self.base_offsets[face]) as usize;
+        let (mut f, mut s, mut t, mut jac, mut level) = if size == 4 {
+            if !(0.0..=1.0).contains(&u) || !(0.0..=1.0).contains(&v) {
+                return Err(Error::invalid(
+                    format!("face {face}"),
+                    format!("(u, v) = ({u}, {v}) is outside [0, 1]²"),
+                ));
+            }
+            (face, u, v, Jacobian::IDENTITY, 0)
+        } else {
+            let layout = SubFaces::new(size);
+            let (sub, s, t) = layout.locate(u, v).ok_or_else(|| {
+                Error::invalid(
+                    format!("face {face}"),
+                    format!(
+                        "(u, v) = ({u}, {v}) is outside the {size}-sided face's domain \
+                         (OpenSubdiv's quad sub-faces: [i, i + ½] × [j, j + ½] for sub-face \
+                         {}·j + i)",
+                        layout.dim
+                    ),
+                )
+            })?;
+            // Sub-face coordinates are twice the face's: one level down already.
+            let jac = Jacobian {
+                exponent: 1,
+                matrix: [[1, 0], [0, 1]],
+            };
+            (self.base_offsets[face] as usize + sub, s, t, jac, 1)
+        };
+        while level < self.level {
+            let c = QuadMap::quadrant(s, t);
+            let map = QuadMap::new(c, 0);
+            (s, t) = map.apply(s, t);
+            jac = jac.then(map.matrix());
+            // Child c of a face is numbered after its parent's earlier corners.
+            let first = if level == 0 {
+                self.base_offsets[f] as usize
+            } else {
+                4 * f
+            };
+            f = first + c as usize;
+            level += 1;
+        }
+        Ok((f, s, t, jac))
+    }
+}
+
+/// Separate descents: done, or waiting for the subdivision iteration.
+enum Descent {
+    Done(LimitSample),
+    Pending(Pending),
+}
+
+/// A point whose exit quad is known, waiting for the net `steps − 2` levels down.
+#[derive(Debug, Clone, Copy)]
+struct Pending {
+    instance: u32,
+    exit: u32,
+    steps: u32,
+    s: f64,
+    t: f64,
+    jac: Jacobian,
+    depth: u32,
+}
+
+/// The irregular vertices of `t`, their templates and the faces they claim; `None`
+/// when they are not yet isolated.
+#[allow(clippy::type_complexity)]
+fn isolate(
+    t: &Topology,
+    positions: &[f64],
+    scheme: &dyn Scheme,
+    options: &RefineOptions,
+) -> Result<Option<(Vec<FaceKind>, Vec<Instance>)>> {
+    let irregular: Vec<usize> = (0..t.vertex_count())
+        .filter(|&v| is_irregular(t, v, options.boundary))
+        .collect();
+    let regions: Vec<Region> = irregular
+        .par_iter()
+        .map(|&v| {
+            Region::around(t, v, 0, RINGS).ok_or_else(|| {
+                Error::Internal(format!("vertex {v} of a refined level has non-quads"))
+            })
+        })
+        .collect::<Result<_>>()?;
+    let mut keys: HashMap<Vec<u32>, usize> = HashMap::new();
+    let mut unique: Vec<&Region> = Vec::new();
+    let key_of: Vec<usize> = regions
+        .iter()
+        .map(|r| {
+            *keys.entry(r.key()).or_insert_with(|| {
+                unique.push(r);
+                unique.len() - 1
+            })
+        })
+        .collect();
+    let templates: Vec<Option<Template>> = unique
+        .par_iter()
+        .map(|r| Template::build(r, scheme, options))
+        .collect::<Result<_>>()?;
+    if templates.iter().any(Option::is_none) {
+        return Ok(None);
+    }
+    let templates: Vec<Arc<Template>> = templates.into_iter().flatten().map(Arc::new).collect();
+    let mut kinds = vec![FaceKind::Regular; t.face_count()];
+    let mut instances = Vec::with_capacity(regions.len());
+    for (k, region) in regions.iter().enumerate() {
+        let template = templates[key_of[k]].clone();
+        for phi in 0..template.steps.len() {
+            let f = region.faces[phi] as usize;
+            if kinds[f] != FaceKind::Regular {
+                return Ok(None);
+            }
+            kinds[f] = FaceKind::Region {
+                instance: k as u32,
+                face: phi as u32,
+                rot: region.face_rot[phi],
+            };
+        }
+        instances.push(instance_of(template, region, positions));
+    }
+    Ok(Some((kinds, instances)))
+}
+
+/// A vertex that is not the regular corner of B-spline patches.
+fn is_irregular(t: &Topology, v: usize, boundary: BoundaryInterpolation) -> bool {
+    let ring = t.ring(v);
+    if ring.is_isolated() {
+        return false;
+    }
+    match (ring.boundary, ring.face_count()) {
+        (false, 4) => false,
+        (true, 2) => false,
+        (true, 1) => boundary != BoundaryInterpolation::EdgeAndCorner,
+        _ => true,
+    }
+}
+
+fn instance_of(template: Arc<Template>, region: &Region, positions: &[f64]) -> Instance {
+    let point = |i: usize| -> [f64; 3] {
+        let v = region.vertices[i] as usize;
+        [positions[3 * v], positions[3 * v + 1], positions[3 * v + 2]]
+    };
+    let points: Vec<[f64; 3]> = (0..template.n3).map(point).collect();
+    let apply = |row: &Row| -> [f64; 3] {
+        let mut acc = [0.0; 3];
+        for &(i, w) in row {
+            acc.iter_mut()
+                .zip(&points[i as usize])
+                .for_each(|(a, p)| *a += w * p);
+        }
+        acc
+    };
+    let limit = apply(&template.limit[0]);
+    let normal = unit_cross(&apply(&template.limit[1]), &apply(&template.limit[2]));
+    let offsets = points[..template.n2]
+        .iter()
+        .map(|p| [p[0] - limit[0], p[1] - limit[1], p[2] - limit[2]])
+        .collect();
+    Instance {
+        template,
+        limit,
+        normal,
+        offsets,
+        points,
+    }
+}
+
+/// One renormalised step: `d ← A d`, minus its limit (exactly zero in exact
+/// arithmetic; removing the rounding keeps it from growing relative to the shrinking
+/// offsets), rescaled by a power of two when small. Returns the exponent added.
+fn step(inst: &Instance, d: &mut Vec<[f64; 3]>) -> i32 {
+    let tpl = &inst.template;
+    let mut next: Vec<[f64; 3]> = tpl
+        .a22
+        .iter()
+        .map(|row| {
+            let mut acc = [0.0; 3];
+            for &(j, w) in row {
+                let p = &d[j as usize];
+                acc[0] += w * p[0];
+                acc[1] += w * p[1];
+                acc[2] += w * p[2];
+            }
+            acc
+        })
+        .collect();
+    let mut lim = [0.0; 3];
+    for &(j, w) in &tpl.limit[0] {
+        (0..3).for_each(|k| lim[k] += w * next[j as usize][k]);
+    }
+    let mut largest = 0.0f64;
+    for p in &mut next {
+        (0..3).for_each(|k| {
+            p[k] -= lim[k];
+            largest = largest.max(p[k].abs());
+        });
+    }
+    let mut exponent = 0;
+    const TINY: f64 = 1.0 / (1u64 << 60) as f64;
+    if largest > 0.0 && largest < TINY {
+        let scale = (largest.log2().floor() as i32).min(-1);
+        let factor = 2f64.powi(-scale);
+        next.iter_mut().flatten().for_each(|x| *x *= factor);
+        exponent = -scale;
+    }
+    *d = next;
+    exponent
+}
+
+/// `steps` renormalised steps from the instance's level: offsets and the exponent by
+/// which they were scaled up.
+fn iterate(inst: &Instance, steps: usize) -> (Vec<[f64; 3]>, i32) {
+    let mut d = inst.offsets.clone();
+    let mut exponent = 0;
+    for _ in 0..steps {
+        exponent += step(inst, &mut d);
+    }
+    (d, exponent)
+}
+
+/// A point whose exit quad lies one level below the isolated level: its net straight
+/// from the level's points.
+fn finish_shallow(inst: &Instance, p: &Pending) -> LimitSample {
+    let exit = &inst.template.exits[p.exit as usize];
+    let net = gather(&exit.from3, &inst.points);
+    let values = bspline::evaluate(&net, p.s, p.t);
+    sample_from([0.0; 3], &values, p.jac, 0, p.depth)
+}
+
+/// A deeper point: net offsets from the renormalised iteration, plus the limit point.
+fn finish_deep(inst: &Instance, p: &Pending, d: &[[f64; 3]], exponent: i32) -> LimitSample {
+    let exit = &inst.template.exits[p.exit as usize];
+    let net = gather(&exit.from2, d);
+    let values = bspline::evaluate(&net, p.s, p.t);
+    sample_from(inst.limit, &values, p.jac, exponent, p.depth)
+}
+
+fn gather(rows: &[Row; 16], points: &[[f64; 3]]) -> [[f64; 3]; 16] {
+    std::array::from_fn(|k| {
+        let mut acc = [0.0; 3];
+        for &(i, w) in &rows[k] {
+            let p = &points[i as usize];
+            acc[0] += w * p[0];
+            acc[1] += w * p[1];
+            acc[2] += w * p[2];
+        }
+        acc
+    })
+}
+
+/// Sample from patch values of offsets scaled by 2^exponent, added to `origin`.
+fn sample_from(
+    origin: [f64; 3],
+    values: &[[f64; 3]; 6],
+    jac: Jacobian,
+    exponent: i32,
+    depth: u32,
+) -> LimitSample {
+    let down = 2f64.powi(-exponent);
+    let position = std::array::from_fn(|k| origin[k] + values[0][k] * down);
+    // Derivative scale 2^(levels − exponent), computed in one power so that it
+    // overflows only when the derivative itself exceeds f64.
+    let first = jac.exponent - exponent;
+    let [du, dv] = jac.first(values[1], values[2], 2f64.powi(first));
+    let second = jac.second(
+        [values[3], values[4], values[5]],
+        2f64.powi(2 * jac.exponent - exponent),
+    );
+    // The normal from unscaled derivatives: finite however deep the point.
+    let [nu, nv] = jac.first(values[1], values[2], 1.0);
+    LimitSample {
+        position,
+        du,
+        dv,
+        duu: second[0],
+        duv: second[1],
+        dvv: second[2],
+        normal: unit_cross(&nu, &nv),
+        depth,
+        at_irregular_vertex: false,
+    }
+}
+
+/// The sample at the irregular vertex itself.
+fn vertex_sample(inst: &Instance, phi: usize, jac: Jacobian, depth: u32) -> LimitSample {
+    let corners = inst.template.corners[phi];
+    let (ds, dt) = edge_tangents(inst, corners[1] as usize, corners[3] as usize);
+    let [du, dv] = jac.first(ds, dt, 1.0);
+    LimitSample {
+        position: inst.limit,
+        du,
+        dv,
+        duu: [0.0; 3],
+        duv: [0.0; 3],
+        dvv: [0.0; 3],
+        normal: inst.normal,
+        depth,
+        at_irregular_vertex: true,
+    }
+}
+
+/// Unit tangents at the vertex of the edges to region vertices `a` and `b` (within one
+/// ring): the directions of their offsets from the limit point, which converge to the
+/// subdominant eigen-components like (μ/λ)^k as the iteration goes down (at most
+/// [`EDGE_TANGENT_LEVELS`] levels: slow only where μ ≈ λ, as for Catmull-Clark at high
+/// valence), projected onto the exact tangent plane.
+fn edge_tangents(inst: &Instance, a: usize, b: usize) -> ([f64; 3], [f64; 3]) {
+    let n = inst.normal;
+    let unit = |p: [f64; 3]| {
+        let dot = p[0] * n[0] + p[1] * n[1] + p[2] * n[2];
+        let p = [p[0] - dot * n[0], p[1] - dot * n[1], p[2] - dot * n[2]];
+        let n = (p[0] * p[0] + p[1] * p[1] + p[2] * p[2]).sqrt();
+        if n > 0.0 {
+            [p[0] / n, p[1] / n, p[2] / n]
+        } else {
+            [0.0; 3]
+        }
+    };
+    let mut d = inst.offsets.clone();
+    let (mut ta, mut tb) = (unit(d[a]), unit(d[b]));
+    let mut settled = 0;
+    for _ in 0..EDGE_TANGENT_LEVELS {
+        step(inst, &mut d);
+        let (na, nb) = (unit(d[a]), unit(d[b]));
+        let change = (0..3)
+            .map(|k| (na[k] - ta[k]).abs().max((nb[k] - tb[k]).abs()))
+            .fold(0.0, f64::max);
+        (ta, tb) = (na, nb);
+        settled = if change < 1e-16 { settled + 1 } else { 0 };
+        if settled == 3 {
+            break;
+        }
+    }
+    (ta, tb)
+}
+
+/// Canonical parameters of a region face whose canonical first corner is its own
+/// corner `rot`, and the Jacobian composed with that rotation.
+fn rotate(rot: u8, s: f64, t: f64, jac: Jacobian) -> (f64, f64, Jacobian) {
+    let (p, m): ((f64, f64), [[i8; 2]; 2]) = match rot % 4 {
+        0 => ((s, t), [[1, 0], [0, 1]]),
+        1 => ((t, 1.0 - s), [[0, 1], [-1, 0]]),
+        2 => ((1.0 - s, 1.0 - t), [[-1, 0], [0, -1]]),
+        _ => ((1.0 - t, s), [[0, -1], [1, 0]]),
+    };
+    let mut out = jac.then(m);
+    out.exponent -= 1;
+    (p.0, p.1, out)
+}

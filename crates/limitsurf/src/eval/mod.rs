@@ -1,0 +1,73 @@
+//! Exact evaluation of the limit surface at any (face, u, v), for any scheme.
+//!
+//! Parameters follow DESIGN.md §3: a quad's corners, in its own vertex order, sit at
+//! (0,0), (1,0), (1,1), (0,1); an n-gon (n ≠ 4) uses OpenSubdiv Bfr's quad sub-faces
+//! (sub-face i, the quad at the face's vertex i, is the half-tile [a, a + ½] × [b, b + ½]
+//! of tile (a, b) = (i mod d, i div d), d = 2 for n < 5, 3 for n < 10, 1 + ⌊√(n−1)⌋
+//! beyond). Derivatives are with respect to these (u, v).
+//!
+//! ## How
+//!
+//! [`Evaluator::new`] refines the mesh uniformly with the scheme until its irregular
+//! vertices (interior valence ≠ 4, boundary vertices with other than two faces, and
+//! one-face corners under the edge-only rule) each see nothing but regular quads within
+//! five rings. Every face of that level is then either a bicubic B-spline patch of its
+//! own 4 × 4 net (with phantom points beyond a boundary), or lies within two rings of
+//! one irregular vertex, where a precomputed template (Stam 1998, derived from the
+//! scheme's own refinement code, see [`template`](self)) takes the point down level by
+//! level, k = ⌊min(−log₂ u, −log₂ v)⌋ + O(1) steps of a sparse matrix on the 2-ring net,
+//! until it lands in a regular quad. The iteration runs on offsets from the limit point,
+//! re-centred after every step and rescaled by powers of two, so nothing cancels and
+//! nothing underflows at any depth.
+//!
+//! ## Exactness contract (each sentence is a test in `tests/eval.rs`)
+//!
+//! * **Positions** are the limit surface's to rounding, at every point of every face,
+//!   for every scheme the refinement supports (Catmull-Clark, the bounded family,
+//!   custom stencil files with rules reaching at most two rings), at any depth:
+//!   u, v down to the smallest subnormal and exactly 0. "Exact" means the sequence of
+//!   refinements converges to this point: there is no approximating patch anywhere.
+//!   For Catmull-Clark they agree with OpenSubdiv to 1e-12 wherever OpenSubdiv is exact.
+//! * **At an irregular vertex** (u = v = 0 at its corner) the position is the scheme's
+//!   limit stencil applied to the vertex's neighbourhood, and the normal is the cross
+//!   product of its two tangent stencils. `du` and `dv` are returned there as the unit
+//!   tangents of the face's two edges ([`LimitSample::at_irregular_vertex`] is set),
+//!   because the derivatives themselves vanish (λ < ½) or diverge (λ > ½); second
+//!   derivatives are returned as zero.
+//! * **Normals** near an irregular vertex come from derivatives of the offsets, never
+//!   from differences of nearly equal points: they converge to the tangent-stencil
+//!   normal and stay finite and unit down to u = v = 2⁻¹⁰⁰⁰.
+//! * **Derivatives** are exact everywhere else; near a vertex with λ > ½ their size
+//!   grows like (2λ)^k and becomes infinite only where it exceeds f64's range.
+//! * **Boundaries**: both boundary rules; boundary irregular vertices and corners get
+//!   templates like interior ones, so they are exact too.
+//! * **Cost**: building is one uniform refinement (×4 faces per isolation level) and
+//!   one template per distinct configuration; a query is O(1) on regular faces and
+//!   O(depth) near an irregular vertex, shared between points of the same vertex in
+//!   [`Evaluator::evaluate_many`].
+
+mod bspline;
+mod evaluator;
+mod net;
+mod param;
+mod template;
+
+pub use evaluator::{EvalOptions, Evaluator, LimitSample, MAX_DEPTH, MAX_ISOLATION_LEVELS};
+
+use crate::mesh::PolyMesh;
+use crate::scheme::Scheme;
+use crate::Result;
+
+/// One-shot evaluation: build an [`Evaluator`] for `mesh` and evaluate every
+/// (face, u, v) of `points`; the first bad point is an error.
+pub fn evaluate(
+    mesh: &PolyMesh,
+    scheme: &dyn Scheme,
+    options: &EvalOptions,
+    points: &[(usize, f64, f64)],
+) -> Result<Vec<LimitSample>> {
+    Evaluator::new(mesh, scheme, options)?
+        .evaluate_many(points)
+        .into_iter()
+        .collect()
+}
