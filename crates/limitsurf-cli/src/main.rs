@@ -26,6 +26,8 @@ enum Command {
     Info(commands::info::InfoArgs),
     /// Refine a mesh uniformly, optionally pushing the result to the limit surface.
     Refine(commands::refine::RefineArgs),
+    /// Evaluate the exact limit surface (position, derivatives, normal) at (face, u, v).
+    Eval(commands::eval::EvalArgs),
     /// Write one of the built-in procedural test meshes.
     Shape(commands::shape::ShapeArgs),
     /// Analyse a subdivision scheme at an extraordinary vertex.
@@ -41,6 +43,7 @@ fn main() -> ExitCode {
     let result = match cli.command {
         Command::Info(args) => commands::info::run(&args),
         Command::Refine(args) => commands::refine::run(&args),
+        Command::Eval(args) => commands::eval::run(&args),
         Command::Shape(args) => commands::shape::run(&args),
         Command::Scheme(args) => commands::scheme::run(&args),
     };

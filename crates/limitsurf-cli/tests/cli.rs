@@ -488,3 +488,111 @@ fn scheme_files_load_export_and_refuse() {
     ]);
     assert_bad_input(&o, &["nonexistent.toml"]);
 }
+
+/// `eval`: 9 numbers per point (12 with `--normals`) with 17 significant digits, equal
+/// to the library's evaluation; points from a file or standard input.
+#[test]
+fn eval_prints_positions_derivatives_and_normals() {
+    use limitsurf::eval::{EvalOptions, Evaluator};
+    let dir = scratch("eval");
+    let mesh_path = dir.join("fan-8.obj");
+    shape("fan-8", &mesh_path);
+    let points = dir.join("points.txt");
+    std::fs::write(
+        &points,
+        "# face u v\n0 0 0\n0 1e-30 2.5e-31\n\n5 0.25 0.75 # inside\n",
+    )
+    .unwrap();
+    let o = limitsurf(&[
+        "eval",
+        s(&mesh_path),
+        "--points",
+        s(&points),
+        "--scheme",
+        "bounded:lambda=0.9",
+        "--normals",
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let text = String::from_utf8(o.stdout).unwrap();
+    let rows: Vec<Vec<f64>> = text
+        .lines()
+        .map(|l| l.split(' ').map(|x| x.parse().unwrap()).collect())
+        .collect();
+    assert_eq!(rows.len(), 3);
+    assert!(rows.iter().all(|r| r.len() == 12));
+    let mesh = limitsurf::io::read_mesh(&mesh_path).unwrap();
+    let scheme = limitsurf::scheme::Bounded::new(0.9).unwrap();
+    let eval = Evaluator::new(&mesh, &scheme, &EvalOptions::default()).unwrap();
+    for (row, (f, u, v)) in rows
+        .iter()
+        .zip([(0, 0.0, 0.0), (0, 1e-30, 2.5e-31), (5, 0.25, 0.75)])
+    {
+        let x = eval.evaluate(f, u, v).unwrap();
+        let expected: Vec<f64> = x
+            .position
+            .iter()
+            .chain(&x.du)
+            .chain(&x.dv)
+            .chain(&x.normal)
+            .copied()
+            .collect();
+        assert_eq!(row, &expected, "17 digits round-trip exactly");
+    }
+    // Standard input, without normals.
+    let mut child = Command::new(env!("CARGO_BIN_EXE_limitsurf"))
+        .args(["eval", s(&mesh_path), "--points", "-"])
+        .stdin(std::process::Stdio::piped())
+        .stdout(std::process::Stdio::piped())
+        .spawn()
+        .unwrap();
+    use std::io::Write;
+    child
+        .stdin
+        .take()
+        .unwrap()
+        .write_all(b"1 0.5 0.5\n")
+        .unwrap();
+    let o = child.wait_with_output().unwrap();
+    assert!(o.status.success());
+    let line = String::from_utf8(o.stdout).unwrap();
+    assert_eq!(line.trim_end().split(' ').count(), 9, "{line}");
+}
+
+/// Bad points name their line; exit code 2.
+#[test]
+fn eval_bad_points_name_their_line() {
+    let dir = scratch("eval-bad");
+    let mesh_path = dir.join("cube.obj");
+    shape("cube", &mesh_path);
+    let points = dir.join("points.txt");
+    for (text, parts) in [
+        (
+            "0 0.5 0.5\n6 0.5 0.5\n",
+            vec!["line 2", "face 6", "6 faces"],
+        ),
+        ("0 0.5 1.5\n", vec!["line 1", "outside"]),
+        ("0 0.5\n", vec!["line 1", "face u v"]),
+        ("0 0.5 nan\n", vec!["line 1", "finite"]),
+        ("zero 0 0\n", vec!["line 1", "index"]),
+    ] {
+        std::fs::write(&points, text).unwrap();
+        let o = limitsurf(&["eval", s(&mesh_path), "--points", s(&points)]);
+        assert_bad_input(&o, &parts);
+    }
+    let o = limitsurf(&[
+        "eval",
+        s(&mesh_path),
+        "--points",
+        s(&dir.join("missing.txt")),
+    ]);
+    assert_bad_input(&o, &["missing.txt"]);
+    let o = limitsurf(&[
+        "eval",
+        s(&mesh_path),
+        "--points",
+        s(&points),
+        "--scheme",
+        "bounded:lambda=2",
+    ]);
+    assert_bad_input(&o, &["lambda"]);
+}

@@ -1,5 +1,6 @@
 //! One module per sub-command.
 
+pub mod eval;
 pub mod info;
 pub mod refine;
 pub mod scheme;

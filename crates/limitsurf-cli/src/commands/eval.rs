@@ -1,0 +1,200 @@
+//! `limitsurf eval MESH --points FILE|- [--scheme S] [--boundary B] [--normals] [-o FILE|-]`.
+//!
+//! Input: one point per line, `face u v` (0-based base face; `#` starts a comment, blank
+//! lines are skipped). Output: one line per point, `x y z dux duy duz dvx dvy dvz`
+//! (`nx ny nz` appended with `--normals`), each number with 17 significant digits.
+
+use crate::scheme_arg::{parse_boundary, parse_scheme};
+use anyhow::{Context, Result};
+use clap::Args;
+use limitsurf::eval::{EvalOptions, Evaluator, LimitSample};
+use limitsurf::Error;
+use std::io::{BufWriter, Read, Write};
+use std::path::{Path, PathBuf};
+
+/// Arguments of `eval`.
+#[derive(Debug, Args)]
+pub struct EvalArgs {
+    /// Mesh file (.obj, .ply, .off).
+    pub mesh: PathBuf,
+    /// Points file, `face u v` per line, or `-` for standard input.
+    #[arg(long, short = 'p')]
+    pub points: PathBuf,
+    /// Subdivision scheme: catmull-clark (cc), bounded, bounded:lambda=X, file:PATH.
+    #[arg(long, default_value = "catmull-clark")]
+    pub scheme: String,
+    /// Boundary rule: edge-only or edge-and-corner.
+    #[arg(long, default_value = "edge-only")]
+    pub boundary: String,
+    /// Append the unit normal to each line.
+    #[arg(long)]
+    pub normals: bool,
+    /// Output file, or `-` (the default) for standard output.
+    #[arg(long, short = 'o', default_value = "-")]
+    pub output: PathBuf,
+}
+
+/// Run `eval`.
+pub fn run(args: &EvalArgs) -> Result<()> {
+    let scheme = parse_scheme(&args.scheme)?;
+    let options = EvalOptions::default().with_boundary(parse_boundary(&args.boundary)?);
+    let name = args.points.display().to_string();
+    let text = read_points_text(&args.points)?;
+    let (points, lines) = parse_points(&text, &name)?;
+    let mesh = limitsurf::io::read_mesh(&args.mesh)?;
+    let mesh_name = args.mesh.display().to_string();
+    let evaluator =
+        Evaluator::new(&mesh, scheme.as_ref(), &options).map_err(|e| e.in_file(&mesh_name))?;
+    let samples = evaluator.evaluate_many(&points);
+    let mut out: Box<dyn Write> = if args.output == Path::new("-") {
+        Box::new(BufWriter::new(std::io::stdout().lock()))
+    } else {
+        let file = std::fs::File::create(&args.output)
+            .with_context(|| format!("creating {}", args.output.display()))?;
+        Box::new(BufWriter::new(file))
+    };
+    for (sample, line) in samples.into_iter().zip(&lines) {
+        let s = sample.map_err(|e| e.in_file(&format!("{name}: line {line}")))?;
+        writeln!(out, "{}", format_sample(&s, args.normals))?;
+    }
+    out.flush()?;
+    Ok(())
+}
+
+fn read_points_text(path: &Path) -> Result<String> {
+    let mut text = String::new();
+    if path == Path::new("-") {
+        std::io::stdin()
+            .read_to_string(&mut text)
+            .context("reading points from standard input")?;
+    } else {
+        text = std::fs::read_to_string(path).map_err(|e| {
+            Error::invalid(
+                path.display().to_string(),
+                format!("cannot read points: {e}"),
+            )
+        })?;
+    }
+    Ok(text)
+}
+
+/// Parsed `(face, u, v)` points.
+type Points = Vec<(usize, f64, f64)>;
+
+/// Points and their 1-based line numbers.
+fn parse_points(text: &str, name: &str) -> Result<(Points, Vec<usize>)> {
+    let mut points = Vec::new();
+    let mut lines = Vec::new();
+    for (i, raw) in text.lines().enumerate() {
+        let body = raw.split('#').next().unwrap_or("").trim();
+        if body.is_empty() {
+            continue;
+        }
+        let bad = |msg: String| Error::invalid(format!("{name}: line {}", i + 1), msg);
+        let fields: Vec<&str> = body.split_whitespace().collect();
+        if fields.len() != 3 {
+            return Err(bad(format!(
+                "expected `face u v`, found {} field(s): {body:?}",
+                fields.len()
+            ))
+            .into());
+        }
+        let face: usize = fields[0]
+            .parse()
+            .map_err(|_| bad(format!("face {:?} is not a 0-based index", fields[0])))?;
+        let coord = |s: &str| -> Result<f64, Error> {
+            match s.parse::<f64>() {
+                Ok(x) if x.is_finite() => Ok(x),
+                _ => Err(bad(format!("{s:?} is not a finite number"))),
+            }
+        };
+        points.push((face, coord(fields[1])?, coord(fields[2])?));
+        lines.push(i + 1);
+    }
+    Ok((points, lines))
+}
+
+fn format_sample(s: &LimitSample, normals: bool) -> String {
+    let mut values: Vec<f64> = s
+        .position
+        .iter()
+        .chain(&s.du)
+        .chain(&s.dv)
+        .copied()
+        .collect();
+    if normals {
+        values.extend(s.normal);
+    }
+    values.iter().map(|&x| g17(x)).collect::<Vec<_>>().join(" ")
+}
+
+/// `x` with 17 significant digits in C's `%.17g` style (enough to round-trip).
+fn g17(x: f64) -> String {
+    if !x.is_finite() {
+        return if x.is_nan() {
+            "nan".into()
+        } else if x > 0.0 {
+            "inf".into()
+        } else {
+            "-inf".into()
+        };
+    }
+    let sci = format!("{x:.16e}");
+    let (mantissa, exp) = sci.split_once('e').expect("scientific format");
+    let exp: i32 = exp.parse().expect("exponent");
+    let trim = |s: &str| -> String {
+        if s.contains('.') {
+            s.trim_end_matches('0').trim_end_matches('.').to_string()
+        } else {
+            s.to_string()
+        }
+    };
+    if x == 0.0 {
+        return if x.is_sign_negative() {
+            "-0".into()
+        } else {
+            "0".into()
+        };
+    }
+    if !(-5..17).contains(&exp) {
+        let sign = if exp < 0 { '-' } else { '+' };
+        format!("{}e{sign}{:02}", trim(mantissa), exp.abs())
+    } else {
+        let decimals = (16 - exp).max(0) as usize;
+        trim(&format!("{x:.decimals$}"))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn g17_matches_c() {
+        for (x, s) in [
+            (0.1, "0.10000000000000001"),
+            (1.0, "1"),
+            (-2.5, "-2.5"),
+            (1e-7, "9.9999999999999995e-08"),
+            (123456789012345680.0, "1.2345678901234568e+17"),
+            (0.0, "0"),
+            (1.0 / 3.0, "0.33333333333333331"),
+        ] {
+            assert_eq!(g17(x), s);
+        }
+        for x in [0.1, 1e-300, 5e-324, f64::MAX, -1.0 / 7.0, 12345.678] {
+            assert_eq!(g17(x).parse::<f64>().unwrap(), x);
+        }
+    }
+
+    #[test]
+    fn points_parse_with_comments_and_name_their_line() {
+        let (p, l) = parse_points("# header\n0 0.5 0.25\n\n3 1 0 # corner\n", "pts").unwrap();
+        assert_eq!(p, vec![(0, 0.5, 0.25), (3, 1.0, 0.0)]);
+        assert_eq!(l, vec![2, 4]);
+        for bad in ["0 0.5", "x 0 0", "0 nan 0", "0 0 0 0", "-1 0 0"] {
+            let e = parse_points(bad, "pts").unwrap_err().to_string();
+            assert!(e.contains("pts: line 1"), "{e}");
+        }
+    }
+}
