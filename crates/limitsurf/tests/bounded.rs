@@ -222,3 +222,56 @@ fn two_ring_rules_keep_the_spectrum_and_the_search_does_not_get_worse() {
         "{t:?} vs {one_ring_negative}"
     );
 }
+
+/// Every vertex near a tuned EV has its limit where its refinement converges. Their
+/// standard masks alone would be wrong (they assume standard rules around the vertex
+/// forever, but the EV's spoke rules change the next level there: up to 3e-2 off on the
+/// cube at λ = 0.9), so the limit plan takes one local step for them first.
+#[test]
+fn vertices_around_tuned_evs_converge_to_their_limit_stencils() {
+    use limitsurf::refine::ChildLayout;
+    for (name, mesh) in [
+        ("cube", limitsurf::shapes::cube()),
+        ("fan-5", limitsurf::shapes::fan(5, 3)),
+    ] {
+        for lambda in [0.7, 0.9] {
+            let scheme = Bounded::new(lambda).unwrap();
+            let topology = Topology::new(&mesh).unwrap();
+            let options = RefineOptions::default();
+            let deep = 7;
+            let plan = RefinementPlan::new(&topology, &scheme, deep, &options).unwrap();
+            let levels = plan.refine_all(&mesh.positions).unwrap();
+            let start = 2;
+            let limit = LimitPlan::new(plan.topology(start), &scheme, &options)
+                .unwrap()
+                .apply(&levels[start])
+                .unwrap();
+            // Follow each vertex's vertex points down: regular vertices converge like 4^-k
+            // (the 1/4 eigenvalue of the bicubic spline), so the gaps must shrink by about
+            // 4 per level towards the stencils' values.
+            let gap = |depth: usize| {
+                let mut worst = 0.0f64;
+                for v in 0..plan.topology(start).vertex_count() {
+                    if plan.topology(start).valence(v) != 4 {
+                        continue;
+                    }
+                    let mut w = v;
+                    for level in start..depth {
+                        w = ChildLayout::of(plan.topology(level)).vertex_point(w) as usize;
+                    }
+                    let p = &levels[depth][3 * w..3 * w + 3];
+                    let q = &limit.positions[3 * v..3 * v + 3];
+                    let d = (0..3).map(|k| (p[k] - q[k]).powi(2)).sum::<f64>().sqrt();
+                    worst = worst.max(d);
+                }
+                worst
+            };
+            let (before, last) = (gap(deep - 1), gap(deep));
+            assert!(
+                last < 2e-4 && last < before / 3.0,
+                "{name} λ = {lambda}: limit stencils {last:.2e} from deep refinement \
+                 ({before:.2e} one level up)"
+            );
+        }
+    }
+}

@@ -24,14 +24,22 @@ fn size(mesh: &PolyMesh) -> f64 {
     dist(lo, hi)
 }
 
-/// The vertex of refinement level `k` at dyadic point (a, b)/2^k of base quad `face`,
-/// found by descending the plan's topologies (child c of a face sits at its corner c,
-/// its corner 0 at the parent corner, corner 1 towards the next corner).
-fn dyadic_vertex(plan: &RefinementPlan, face: usize, a: u64, b: u64, k: usize) -> usize {
+/// The vertex at dyadic point (a, b)/2^k of a quad domain that is face `face` of level
+/// `start` (a base quad at level 0, or an n-gon's sub-face at level 1), found by
+/// descending the plan's topologies (child c of a face sits at its corner c, its corner
+/// 0 at the parent corner, corner 1 towards the next corner).
+fn dyadic_vertex(
+    plan: &RefinementPlan,
+    start: usize,
+    face: usize,
+    a: u64,
+    b: u64,
+    k: usize,
+) -> usize {
     // Track the point in integer units of the current face: (x, y) in [0, 2^(k−l)].
     let (mut f, mut x, mut y) = (face, a as i64, b as i64);
-    for level in 0..k {
-        let half = 1i64 << (k - level - 1);
+    for step in 0..k {
+        let half = 1i64 << (k - step - 1);
         let c = match (x >= half, y >= half) {
             (false, false) => 0,
             (true, false) => 1,
@@ -46,11 +54,8 @@ fn dyadic_vertex(plan: &RefinementPlan, face: usize, a: u64, b: u64, k: usize) -
             2 => (full - x, full - y),
             _ => (full - y, x),
         };
-        let t = plan.topology(level);
-        f = t.face_offsets()[f] as usize + c;
-        if x > half || y > half {
-            unreachable!("point left its quadrant");
-        }
+        f = plan.topology(start + step).face_offsets()[f] as usize + c;
+        assert!(x <= half && y <= half, "point left its quadrant");
     }
     let corner = match (x, y) {
         (0, 0) => 0,
@@ -59,26 +64,68 @@ fn dyadic_vertex(plan: &RefinementPlan, face: usize, a: u64, b: u64, k: usize) -
         (0, 1) => 3,
         _ => unreachable!("dyadic point is not a corner: ({x}, {y})"),
     };
-    plan.topology(k).face(f)[corner] as usize
+    plan.topology(start + k).face(f)[corner] as usize
+}
+
+/// The dyadic points of the plan's last level in every quad domain of `mesh` (quads,
+/// and n-gon sub-faces in Bfr's layout), with the vertex that sits at each.
+fn dyadic_points(mesh: &PolyMesh, plan: &RefinementPlan) -> (Vec<(usize, f64, f64)>, Vec<usize>) {
+    let levels = plan.levels();
+    let offsets = plan.topology(0).face_offsets();
+    let mut points = Vec::new();
+    let mut vertices = Vec::new();
+    for (f, face) in mesh.faces().enumerate() {
+        let domains: Vec<(usize, usize, (f64, f64), f64)> = if face.len() == 4 {
+            vec![(0, f, (0.0, 0.0), 1.0)]
+        } else {
+            let dim = (face.len() as f64).sqrt().ceil() as usize;
+            (0..face.len())
+                .map(|i| {
+                    (
+                        1,
+                        offsets[f] as usize + i,
+                        ((i % dim) as f64, (i / dim) as f64),
+                        0.5,
+                    )
+                })
+                .collect()
+        };
+        for (start, g, origin, scale) in domains {
+            let k = levels - start;
+            let n = 1u64 << k;
+            for a in 0..=n {
+                for b in 0..=n {
+                    let (s, t) = (a as f64 / n as f64, b as f64 / n as f64);
+                    points.push((f, origin.0 + scale * s, origin.1 + scale * t));
+                    vertices.push(dyadic_vertex(plan, start, g, a, b, k));
+                }
+            }
+        }
+    }
+    (points, vertices)
 }
 
 /// Evaluation at dyadic (u, v) equals refinement to that level followed by the limit
-/// stencils, on every quad face of the asset suite, for every scheme.
+/// stencils, on every face of the asset suite (n-gons included), for every scheme and
+/// for a scheme read from a file.
 #[test]
 fn dyadic_points_equal_refinement_then_limit_stencils() {
-    let k = 2;
     let mut worst = 0.0f64;
+    let mut all = schemes();
+    let file =
+        std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../schemes/bounded-0.8.toml");
+    let (custom, _) = limitsurf::analysis::load_scheme(&file).unwrap();
+    all.push(("file bounded-0.8", Box::new(custom)));
     for (name, mesh) in shapes::asset_suite() {
         let topology = Topology::new(&mesh).unwrap();
-        if !topology.is_all_quads() {
-            continue;
-        }
-        for (scheme_name, scheme) in schemes() {
+        // Level 2 in every quad domain (an n-gon's sub-faces start one level down).
+        let k = if topology.is_all_quads() { 2 } else { 3 };
+        for (scheme_name, scheme) in &all {
             let options = RefineOptions::default();
             let plan = match RefinementPlan::new(&topology, scheme.as_ref(), k, &options) {
                 Ok(plan) => plan,
                 Err(e) => {
-                    // The tuned table does not cover every valence: both refuse alike.
+                    // A scheme may not cover every valence: both refuse alike.
                     let eval = Evaluator::new(&mesh, scheme.as_ref(), &EvalOptions::default());
                     assert_eq!(eval.unwrap_err().to_string(), e.to_string());
                     continue;
@@ -91,34 +138,26 @@ fn dyadic_points_equal_refinement_then_limit_stencils() {
                 .unwrap();
             let eval = Evaluator::new(&mesh, scheme.as_ref(), &EvalOptions::default()).unwrap();
             let scale = size(&mesh);
-            let n = 1u64 << k;
-            let mut points = Vec::new();
-            let mut vertices = Vec::new();
-            for f in 0..mesh.face_count() {
-                for a in 0..=n {
-                    for b in 0..=n {
-                        points.push((f, a as f64 / n as f64, b as f64 / n as f64));
-                        vertices.push(dyadic_vertex(&plan, f, a, b, k));
-                    }
-                }
-            }
+            let (points, vertices) = dyadic_points(&mesh, &plan);
             let samples: Vec<LimitSample> = eval
                 .evaluate_many(&points)
                 .into_iter()
                 .collect::<Result<_, _>>()
                 .unwrap();
-            for (s, &v) in samples.iter().zip(&vertices) {
-                let expected = [
-                    limit.positions[3 * v],
-                    limit.positions[3 * v + 1],
-                    limit.positions[3 * v + 2],
-                ];
+            for ((s, &v), p) in samples.iter().zip(&vertices).zip(&points) {
+                let expected = std::array::from_fn(|i| limit.positions[3 * v + i]);
                 let d = dist(s.position, expected) / scale;
                 worst = worst.max(d);
                 assert!(
                     d < 1e-12,
-                    "{name} / {scheme_name}: vertex {v}: {:?} vs {expected:?} ({d:.2e})",
+                    "{name} / {scheme_name} at {p:?}: vertex {v}: {:?} vs {expected:?} ({d:.2e})",
                     s.position
+                );
+                let normal = std::array::from_fn(|i| limit.normals[3 * v + i]);
+                let a = angle(s.normal, normal);
+                assert!(
+                    a < 1e-9,
+                    "{name} / {scheme_name} at {p:?}: normal {a:.2e} rad off"
                 );
             }
         }
@@ -508,7 +547,7 @@ fn boundaries_under_both_rules() {
                         for b in 0..=n {
                             let (u, v) = (a as f64 / n as f64, b as f64 / n as f64);
                             let s = eval.evaluate(f, u, v).unwrap();
-                            let w = dyadic_vertex(&plan, f, a, b, k);
+                            let w = dyadic_vertex(&plan, 0, f, a, b, k);
                             let expected = std::array::from_fn(|i| limit.positions[3 * w + i]);
                             let d = dist(s.position, expected) / size(&mesh);
                             assert!(
