@@ -12,11 +12,13 @@
 //!                     Scheme (trait: masks, EV rules) ───┘     │
 //!                                                              ├─ analysis → spectra, stencils,
 //!                                                              │             characteristic map, tuner
-//!                                                              └─ limit → limit points and normals
+//!                                                              ├─ limit → limit points and normals
+//!                                                              └─ eval → the limit surface at any
+//!                                                                        (face, u, v), exactly
 //! ```
 //!
 //! Layers depend only on those before them: `mesh` → `scheme` → `refine` →
-//! `analysis` → `limit`. The analysis comes after refinement (DESIGN.md lists it
+//! `analysis` → `limit` → `eval`. The analysis comes after refinement (DESIGN.md lists it
 //! before): it assembles local subdivision matrices by running the refinement code on a
 //! canonical neighbourhood, so that what is analysed is exactly what is refined.
 //!
@@ -43,6 +45,14 @@
 //! let tuned = limitsurf::scheme::Bounded::new(0.9).unwrap();
 //! let a = limitsurf::analysis::analyze(&tuned, 8, limitsurf::scheme::Reach::OneRing).unwrap();
 //! assert!((a.lambda - 0.9).abs() < 1e-10 && (a.mu - 0.81).abs() < 1e-10);
+//!
+//! // Its exact limit surface, 60 levels from the EV of the Figure-1 fan.
+//! use limitsurf::eval::{EvalOptions, Evaluator};
+//! let fan = shapes::fan(8, 3);
+//! let surface = Evaluator::new(&fan, &tuned, &EvalOptions::default()).unwrap();
+//! let at_ev = surface.evaluate(0, 0.0, 0.0).unwrap();
+//! let near = surface.evaluate(0, 1e-18, 1e-18).unwrap();
+//! assert!(near.depth >= 60 && (near.normal[2] - at_ev.normal[2]).abs() < 1e-2);
 //! ```
 
 pub mod analysis;

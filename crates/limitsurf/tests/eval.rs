@@ -197,6 +197,7 @@ fn the_irregular_vertex_is_the_limit_stencil_of_its_ring() {
             let eval = Evaluator::new(&mesh, scheme.as_ref(), &EvalOptions::default()).unwrap();
             let s = eval.evaluate(centre_face(4), 0.0, 0.0).unwrap();
             assert!(s.at_irregular_vertex);
+            assert_eq!([s.duu, s.duv, s.dvv], [[0.0; 3]; 3]);
             let topology = Topology::new(&mesh).unwrap();
             let a = analyze(scheme.as_ref(), n, Reach::OneRing).unwrap();
             let hood = gather(&topology, 0, Reach::OneRing).unwrap();
@@ -293,6 +294,8 @@ fn approach_to_the_vertex_shrinks_by_lambda_and_normals_converge() {
                 "{name} at ({u:e}, {v:e})"
             );
             assert!(s.position.iter().all(|x| x.is_finite()));
+            // (2λ)^1074 ≤ 1.8^1074 ≈ 1e274: large but finite.
+            assert!(s.du.iter().chain(&s.dv).all(|x| x.is_finite()), "{name}");
         }
     }
 }

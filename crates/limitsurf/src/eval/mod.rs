@@ -20,7 +20,8 @@
 //! re-centred after every step and rescaled by powers of two, so nothing cancels and
 //! nothing underflows at any depth.
 //!
-//! ## Exactness contract (each sentence is a test in `tests/eval.rs`)
+//! ## Exactness contract (each sentence is a test in `tests/eval.rs` or, against
+//! OpenSubdiv, `tests/osd_eval.rs`)
 //!
 //! * **Positions** are the limit surface's to rounding, at every point of every face,
 //!   for every scheme the refinement supports (Catmull-Clark, the bounded family,
