@@ -116,6 +116,11 @@ fn dyadic_points_equal_refinement_then_limit_stencils() {
         std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../schemes/bounded-0.8.toml");
     let (custom, _) = limitsurf::analysis::load_scheme(&file).unwrap();
     all.push(("file bounded-0.8", Box::new(custom)));
+    // Tuned 2-ring rules at valence 8 (the neighbours' vertex points and the 1-ring's
+    // outer edges), Bounded's elsewhere.
+    let params = [0.02, -0.01, 0.015, 0.01, 0.02, -0.01];
+    let ring = limitsurf::analysis::bounded_ring(0.9, params, 8).unwrap();
+    all.push(("bounded-ring 0.9", Box::new(ring)));
     for (name, mesh) in shapes::asset_suite() {
         let topology = Topology::new(&mesh).unwrap();
         // Level 2 in every quad domain (an n-gon's sub-faces start one level down).
@@ -188,7 +193,7 @@ fn the_irregular_vertex_is_the_limit_stencil_of_its_ring() {
     use limitsurf::analysis::analyze;
     use limitsurf::refine::gather;
     use limitsurf::scheme::Reach;
-    for n in [3, 5, 8, 12, 24, 64] {
+    for n in [3, 5, 8, 12, 24, 64, 100] {
         for (name, scheme) in [
             ("catmull-clark", Box::new(CatmullClark) as Box<dyn Scheme>),
             ("bounded 0.9", Box::new(Bounded::new(0.9).unwrap())),
@@ -566,4 +571,30 @@ fn boundaries_under_both_rules() {
             }
         }
     }
+}
+
+/// Bad meshes and budgets are errors that say what is wrong, never panics.
+#[test]
+fn bad_meshes_and_budgets_are_errors() {
+    let mut mesh = shapes::cube();
+    mesh.positions[4] = f64::NAN;
+    let e = Evaluator::new(&mesh, &CatmullClark, &EvalOptions::default()).unwrap_err();
+    assert!(
+        e.is_user_error() && e.to_string().contains("vertex 1"),
+        "{e}"
+    );
+    // The cube's EVs are adjacent: isolating them takes three steps (384 faces).
+    let cube = shapes::cube();
+    let tight = EvalOptions::default().with_max_faces(100);
+    let e = Evaluator::new(&cube, &CatmullClark, &tight).unwrap_err();
+    assert!(e.to_string().contains("max_faces"), "{e}");
+    let ok = Evaluator::new(&cube, &CatmullClark, &EvalOptions::default()).unwrap();
+    assert_eq!(
+        (
+            ok.isolation_level(),
+            ok.irregular_vertex_count(),
+            ok.template_count()
+        ),
+        (3, 8, 1)
+    );
 }

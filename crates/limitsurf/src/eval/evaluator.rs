@@ -54,6 +54,12 @@ impl EvalOptions {
         self
     }
 
+    /// These options with at most `max_faces` faces in the isolating refinement.
+    pub fn with_max_faces(mut self, max_faces: u64) -> Self {
+        self.max_faces = max_faces;
+        self
+    }
+
     fn refine_options(&self) -> RefineOptions {
         RefineOptions::default()
             .with_boundary(self.boundary)
