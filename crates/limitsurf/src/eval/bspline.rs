@@ -6,24 +6,29 @@ use crate::analysis::patch::basis;
 /// points `net[4 j + i]` at (s, t) = (i − 1, j − 1) in units of the patch.
 pub(crate) fn evaluate(net: &[[f64; 3]; 16], s: f64, t: f64) -> [[f64; 3]; 6] {
     let (bs, bt) = (basis(s), basis(t));
-    const ORDERS: [(usize, usize); 6] = [(0, 0), (1, 0), (0, 1), (2, 0), (1, 1), (0, 2)];
-    let mut out = [[0.0; 3]; 6];
-    for (slot, &(ds, dt)) in out.iter_mut().zip(&ORDERS) {
+    // Separable: the rows weighted by the s-basis and its two derivatives, once each.
+    let mut rows = [[[0.0; 3]; 4]; 3];
+    for (d, weights) in bs.iter().enumerate() {
         for j in 0..4 {
-            // Sum the row first: one multiplication by the t-basis per row.
-            let mut row = [0.0; 3];
-            for i in 0..4 {
-                let w = bs[ds][i];
+            let mut acc = [0.0; 3];
+            for (i, &w) in weights.iter().enumerate() {
                 let p = &net[4 * j + i];
-                row[0] += w * p[0];
-                row[1] += w * p[1];
-                row[2] += w * p[2];
+                acc[0] += w * p[0];
+                acc[1] += w * p[1];
+                acc[2] += w * p[2];
             }
-            let w = bt[dt][j];
-            slot[0] += w * row[0];
-            slot[1] += w * row[1];
-            slot[2] += w * row[2];
+            rows[d][j] = acc;
         }
     }
-    out
+    const ORDERS: [(usize, usize); 6] = [(0, 0), (1, 0), (0, 1), (2, 0), (1, 1), (0, 2)];
+    ORDERS.map(|(ds, dt)| {
+        let mut out = [0.0; 3];
+        for (j, &w) in bt[dt].iter().enumerate() {
+            let r = &rows[ds][j];
+            out[0] += w * r[0];
+            out[1] += w * r[1];
+            out[2] += w * r[2];
+        }
+        out
+    })
 }

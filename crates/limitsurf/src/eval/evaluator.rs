@@ -1,7 +1,7 @@
 //! The reusable evaluator: built once per surface, then queried at any (face, u, v).
 
 use super::bspline;
-use super::net::control_net;
+use super::net::{control_net, Net};
 use super::param::{Jacobian, QuadMap, SubFaces};
 use super::template::{Row, Step, Template, RINGS};
 use crate::limit::unit_cross;
@@ -11,7 +11,7 @@ use crate::scheme::{BoundaryInterpolation, Scheme};
 use crate::{Error, Result};
 use rayon::prelude::*;
 use std::collections::HashMap;
-use std::sync::Arc;
+use std::sync::{Arc, OnceLock};
 
 /// Most uniform steps the evaluator takes to separate irregular vertices.
 pub const MAX_ISOLATION_LEVELS: usize = 6;
@@ -96,8 +96,13 @@ pub struct LimitSample {
 /// How a face of the isolated level is evaluated.
 #[derive(Debug, Clone, Copy, PartialEq)]
 enum FaceKind {
-    /// A bicubic B-spline patch of its own net.
+    /// Not yet classified (only while building).
     Regular,
+    /// A bicubic B-spline patch of its own net, `nets[net]` (all points real).
+    Spline { net: u32 },
+    /// A B-spline patch whose net has phantom points beyond a boundary,
+    /// `phantom_nets[net]`.
+    Phantom { net: u32 },
     /// Face `face` of the region of irregular vertex `instance`, its canonical first
     /// corner being its own corner `rot`.
     Region { instance: u32, face: u32, rot: u8 },
@@ -113,6 +118,9 @@ struct Instance {
     offsets: Vec<[f64; 3]>,
     /// Points within three rings.
     points: Vec<[f64; 3]>,
+    /// Unit tangents at the vertex of its edges, per 1-ring vertex (computed on first
+    /// use: an iteration of up to [`EDGE_TANGENT_LEVELS`] levels).
+    tangents: OnceLock<Vec<[f64; 3]>>,
 }
 
 /// Exact limit evaluation of one surface (mesh, scheme, boundary rule).
@@ -127,11 +135,11 @@ struct Instance {
 pub struct Evaluator {
     base_offsets: Vec<u32>,
     level: usize,
-    topology: Topology,
     positions: Vec<f64>,
     kinds: Vec<FaceKind>,
+    nets: Vec<[u32; 16]>,
+    phantom_nets: Vec<Net>,
     instances: Vec<Instance>,
-    boundary: BoundaryInterpolation,
 }
 
 impl Evaluator {
@@ -143,15 +151,16 @@ impl Evaluator {
             let plan = RefinementPlan::new(&base, scheme, level, &refine)?;
             let positions = plan.refine_positions(&mesh.positions)?;
             let topology = plan.topology(level);
-            if let Some((kinds, instances)) = isolate(topology, &positions, scheme, &refine)? {
+            if let Some((mut kinds, instances)) = isolate(topology, &positions, scheme, &refine)? {
+                let (nets, phantom_nets) = spline_nets(topology, &mut kinds, options.boundary)?;
                 return Ok(Evaluator {
                     base_offsets: base.face_offsets().to_vec(),
                     level,
-                    topology: topology.clone(),
                     positions,
                     kinds,
+                    nets,
+                    phantom_nets,
                     instances,
-                    boundary: options.boundary,
                 });
             }
         }
@@ -195,7 +204,8 @@ impl Evaluator {
             Descent::Pending(p) => {
                 let inst = &self.instances[p.instance as usize];
                 let (d, e) = iterate(inst, p.steps.saturating_sub(2) as usize);
-                Ok(finish_deep(inst, &p, &d, e))
+                let net = deep_net(inst, &p, &widen(inst, &d));
+                Ok(finish_deep(inst, &p, &net, e))
             }
         }
     }
@@ -204,54 +214,75 @@ impl Evaluator {
     /// irregular vertex share the subdivision work (sorted by depth, each chunk iterates
     /// once to its deepest point).
     pub fn evaluate_many(&self, points: &[(usize, f64, f64)]) -> Vec<Result<LimitSample>> {
-        let descents: Vec<Result<Descent>> = points
+        // Finished samples in place; the rest wait, with a placeholder, for their
+        // iteration.
+        let (mut out, waiting): (Vec<Result<LimitSample>>, Vec<Option<Pending>>) = points
             .par_iter()
-            .map(|&(f, u, v)| self.descend(f, u, v))
+            .map(|&(f, u, v)| match self.descend(f, u, v) {
+                Ok(Descent::Done(s)) => (Ok(s), None),
+                Ok(Descent::Pending(p)) => (Ok(PLACEHOLDER), Some(p)),
+                Err(e) => (Err(e), None),
+            })
+            .unzip();
+        // (instance, steps, exit, point) of every waiting point.
+        let mut pending: Vec<(u32, u32, u32, u32)> = waiting
+            .iter()
+            .enumerate()
+            .filter_map(|(i, p)| p.map(|p| (p.instance, p.steps, p.exit, i as u32)))
             .collect();
-        let mut out: Vec<Option<Result<LimitSample>>> = Vec::with_capacity(points.len());
-        let mut pending: HashMap<u32, Vec<(usize, Pending)>> = HashMap::new();
-        for (i, d) in descents.into_iter().enumerate() {
-            match d {
-                Ok(Descent::Done(s)) => out.push(Some(Ok(s))),
-                Err(e) => out.push(Some(Err(e))),
-                Ok(Descent::Pending(p)) => {
-                    out.push(None);
-                    pending.entry(p.instance).or_default().push((i, p));
-                }
-            }
+        if pending.is_empty() {
+            return out;
         }
-        let mut chunks: Vec<&mut [(usize, Pending)]> = Vec::new();
-        let mut groups: Vec<Vec<(usize, Pending)>> = pending.into_values().collect();
-        for g in &mut groups {
-            g.sort_by_key(|(_, p)| p.steps);
-            chunks.extend(g.chunks_mut(CHUNK));
+        pending.par_sort_unstable();
+        let mut chunks: Vec<&[(u32, u32, u32, u32)]> = Vec::new();
+        for run in pending.chunk_by(|a, b| a.0 == b.0) {
+            chunks.extend(run.chunks(CHUNK));
         }
-        let results: Vec<Vec<(usize, LimitSample)>> = chunks
-            .into_par_iter()
-            .map(|chunk| self.finish_chunk(chunk))
+        let finished: Vec<(u32, LimitSample)> = chunks
+            .par_iter()
+            .flat_map_iter(|chunk| self.finish_chunk(chunk, &waiting))
             .collect();
-        for (i, s) in results.into_iter().flatten() {
-            out[i] = Some(Ok(s));
+        for (i, s) in finished {
+            out[i as usize] = Ok(s);
         }
-        out.into_iter()
-            .map(|s| s.unwrap_or_else(|| Err(Error::Internal("a point was lost".into()))))
-            .collect()
+        out
     }
 
     /// One iteration chain for points of one instance sorted by depth.
-    fn finish_chunk(&self, chunk: &[(usize, Pending)]) -> Vec<(usize, LimitSample)> {
-        let inst = &self.instances[chunk[0].1.instance as usize];
+    fn finish_chunk(
+        &self,
+        chunk: &[(u32, u32, u32, u32)],
+        waiting: &[Option<Pending>],
+    ) -> Vec<(u32, LimitSample)> {
+        let inst = &self.instances[chunk[0].0 as usize];
         let mut d = inst.offsets.clone();
         let mut exponent = 0i32;
         let mut done = 0usize;
         let mut out = Vec::with_capacity(chunk.len());
-        for (i, p) in chunk {
-            let target = p.steps.saturating_sub(2) as usize;
+        // Widened offsets of the current depth, and the last net (points sorted by
+        // depth then exit quad share both).
+        let mut wide: Option<Vec<[f64; 3]>> = None;
+        let mut last: Option<(u32, u32, [[f64; 3]; 16])> = None;
+        for &(_, steps, _, i) in chunk {
+            let Some(p) = &waiting[i as usize] else {
+                continue;
+            };
+            let target = steps.saturating_sub(2) as usize;
             while done < target {
                 exponent += step(inst, &mut d);
                 done += 1;
+                wide = None;
             }
-            out.push((*i, finish_deep(inst, p, &d, exponent)));
+            let net = match last {
+                Some((s, e, net)) if s == steps && e == p.exit => net,
+                _ => {
+                    let d3 = wide.get_or_insert_with(|| widen(inst, &d));
+                    let net = deep_net(inst, p, d3);
+                    last = Some((steps, p.exit, net));
+                    net
+                }
+            };
+            out.push((i, finish_deep(inst, p, &net, exponent)));
         }
         out
     }
@@ -260,10 +291,29 @@ impl Evaluator {
     fn descend(&self, face: usize, u: f64, v: f64) -> Result<Descent> {
         let (f, s, t, jac) = self.locate(face, u, v)?;
         match self.kinds[f] {
-            FaceKind::Regular => {
-                let net = control_net(&self.topology, f, 0, self.boundary).ok_or_else(|| {
-                    Error::Internal(format!("face {f} of the isolated level is not regular"))
-                })?;
+            FaceKind::Spline { net } => {
+                let pts = self.nets[net as usize].map(|p| {
+                    let q = 3 * p as usize;
+                    [
+                        self.positions[q],
+                        self.positions[q + 1],
+                        self.positions[q + 2],
+                    ]
+                });
+                let values = bspline::evaluate(&pts, s, t);
+                Ok(Descent::Done(sample_from(
+                    [0.0; 3],
+                    &values,
+                    jac,
+                    0,
+                    self.level as u32,
+                )))
+            }
+            FaceKind::Regular => Err(Error::Internal(format!(
+                "face {f} of the isolated level was never classified"
+            ))),
+            FaceKind::Phantom { net } => {
+                let net = &self.phantom_nets[net as usize];
                 let mut pts = [[0.0; 3]; 16];
                 for (slot, cell) in pts.iter_mut().zip(net.iter().flatten()) {
                     for (p, w) in cell.entries() {
@@ -376,7 +426,7 @@ impl Evaluator {
         };
         while level < self.level {
             let c = QuadMap::quadrant(s, t);
-            let map = QuadMap::new(c, 0);
+            let map = QuadMap::aligned(c);
             (s, t) = map.apply(s, t);
             jac = jac.then(map.matrix());
             // Child c of a face is numbered after its parent's earlier corners.
@@ -391,6 +441,19 @@ impl Evaluator {
         Ok((f, s, t, jac))
     }
 }
+
+/// Stands in for a sample until its iteration has run.
+const PLACEHOLDER: LimitSample = LimitSample {
+    position: [0.0; 3],
+    du: [0.0; 3],
+    dv: [0.0; 3],
+    duu: [0.0; 3],
+    duv: [0.0; 3],
+    dvv: [0.0; 3],
+    normal: [0.0; 3],
+    depth: 0,
+    at_irregular_vertex: false,
+};
 
 /// Separate descents: done, or waiting for the subdivision iteration.
 enum Descent {
@@ -469,6 +532,46 @@ fn isolate(
     Ok(Some((kinds, instances)))
 }
 
+/// The nets of every face not claimed by an irregular vertex, built once: plain indices
+/// where all 16 points are mesh vertices, combinations where some are phantoms.
+fn spline_nets(
+    t: &Topology,
+    kinds: &mut [FaceKind],
+    boundary: BoundaryInterpolation,
+) -> Result<(Vec<[u32; 16]>, Vec<Net>)> {
+    let built: Vec<Option<Net>> = kinds
+        .par_iter()
+        .enumerate()
+        .map(|(f, kind)| match kind {
+            FaceKind::Regular => control_net(t, f, 0, boundary).map(Some).ok_or_else(|| {
+                Error::Internal(format!("face {f} of the isolated level is not regular"))
+            }),
+            _ => Ok(None),
+        })
+        .collect::<Result<_>>()?;
+    let mut nets = Vec::new();
+    let mut phantom_nets = Vec::new();
+    for (kind, net) in kinds.iter_mut().zip(built) {
+        let Some(net) = net else { continue };
+        let plain = net
+            .iter()
+            .flatten()
+            .all(|c| c.len == 1 && c.weights[0] == 1.0);
+        if plain {
+            nets.push(std::array::from_fn(|k| net[k / 4][k % 4].points[0]));
+            *kind = FaceKind::Spline {
+                net: (nets.len() - 1) as u32,
+            };
+        } else {
+            phantom_nets.push(net);
+            *kind = FaceKind::Phantom {
+                net: (phantom_nets.len() - 1) as u32,
+            };
+        }
+    }
+    Ok((nets, phantom_nets))
+}
+
 /// A vertex that is not the regular corner of B-spline patches.
 fn is_irregular(t: &Topology, v: usize, boundary: BoundaryInterpolation) -> bool {
     let ring = t.ring(v);
@@ -510,6 +613,7 @@ fn instance_of(template: Arc<Template>, region: &Region, positions: &[f64]) -> I
         normal,
         offsets,
         points,
+        tangents: OnceLock::new(),
     }
 }
 
@@ -518,8 +622,7 @@ fn instance_of(template: Arc<Template>, region: &Region, positions: &[f64]) -> I
 /// offsets), rescaled by a power of two when small. Returns the exponent added.
 fn step(inst: &Instance, d: &mut Vec<[f64; 3]>) -> i32 {
     let tpl = &inst.template;
-    let mut next: Vec<[f64; 3]> = tpl
-        .a22
+    let mut next: Vec<[f64; 3]> = tpl.a32[..tpl.n2]
         .iter()
         .map(|row| {
             let mut acc = [0.0; 3];
@@ -575,11 +678,32 @@ fn finish_shallow(inst: &Instance, p: &Pending) -> LimitSample {
     sample_from([0.0; 3], &values, p.jac, 0, p.depth)
 }
 
-/// A deeper point: net offsets from the renormalised iteration, plus the limit point.
-fn finish_deep(inst: &Instance, p: &Pending, d: &[[f64; 3]], exponent: i32) -> LimitSample {
-    let exit = &inst.template.exits[p.exit as usize];
-    let net = gather(&exit.from2, d);
-    let values = bspline::evaluate(&net, p.s, p.t);
+/// The offsets within three rings one level below the 2-ring offsets `d`.
+fn widen(inst: &Instance, d: &[[f64; 3]]) -> Vec<[f64; 3]> {
+    inst.template
+        .a32
+        .iter()
+        .map(|row| {
+            let mut acc = [0.0; 3];
+            for &(j, w) in row {
+                let p = &d[j as usize];
+                acc[0] += w * p[0];
+                acc[1] += w * p[1];
+                acc[2] += w * p[2];
+            }
+            acc
+        })
+        .collect()
+}
+
+/// The net offsets of a deeper point's exit quad from the widened offsets one level up.
+fn deep_net(inst: &Instance, p: &Pending, d3: &[[f64; 3]]) -> [[f64; 3]; 16] {
+    gather(&inst.template.exits[p.exit as usize].from3, d3)
+}
+
+/// A deeper point from its net of offsets, plus the limit point.
+fn finish_deep(inst: &Instance, p: &Pending, net: &[[f64; 3]; 16], exponent: i32) -> LimitSample {
+    let values = bspline::evaluate(net, p.s, p.t);
     sample_from(inst.limit, &values, p.jac, exponent, p.depth)
 }
 
@@ -632,7 +756,8 @@ fn sample_from(
 /// The sample at the irregular vertex itself.
 fn vertex_sample(inst: &Instance, phi: usize, jac: Jacobian, depth: u32) -> LimitSample {
     let corners = inst.template.corners[phi];
-    let (ds, dt) = edge_tangents(inst, corners[1] as usize, corners[3] as usize);
+    let tangents = inst.tangents.get_or_init(|| edge_tangents(inst));
+    let (ds, dt) = (tangents[corners[1] as usize], tangents[corners[3] as usize]);
     let [du, dv] = jac.first(ds, dt, 1.0);
     LimitSample {
         position: inst.limit,
@@ -647,39 +772,42 @@ fn vertex_sample(inst: &Instance, phi: usize, jac: Jacobian, depth: u32) -> Limi
     }
 }
 
-/// Unit tangents at the vertex of the edges to region vertices `a` and `b` (within one
-/// ring): the directions of their offsets from the limit point, which converge to the
-/// subdominant eigen-components like (μ/λ)^k as the iteration goes down (at most
-/// [`EDGE_TANGENT_LEVELS`] levels: slow only where μ ≈ λ, as for Catmull-Clark at high
-/// valence), projected onto the exact tangent plane.
-fn edge_tangents(inst: &Instance, a: usize, b: usize) -> ([f64; 3], [f64; 3]) {
+/// Unit tangents at the vertex of its edges, indexed by the 1-ring vertex at each
+/// edge's far end (entries past the 1-ring are unused): the directions of the 1-ring's
+/// offsets from the limit point, which converge to the subdominant eigen-components
+/// like (μ/λ)^k as the iteration goes down (at most [`EDGE_TANGENT_LEVELS`] levels:
+/// slow only where μ ≈ λ, as for Catmull-Clark at high valence), projected onto the
+/// exact tangent plane.
+fn edge_tangents(inst: &Instance) -> Vec<[f64; 3]> {
     let n = inst.normal;
     let unit = |p: [f64; 3]| {
         let dot = p[0] * n[0] + p[1] * n[1] + p[2] * n[2];
         let p = [p[0] - dot * n[0], p[1] - dot * n[1], p[2] - dot * n[2]];
-        let n = (p[0] * p[0] + p[1] * p[1] + p[2] * p[2]).sqrt();
-        if n > 0.0 {
-            [p[0] / n, p[1] / n, p[2] / n]
+        let len = (p[0] * p[0] + p[1] * p[1] + p[2] * p[2]).sqrt();
+        if len > 0.0 {
+            [p[0] / len, p[1] / len, p[2] / len]
         } else {
             [0.0; 3]
         }
     };
+    let ring = inst.template.n1;
     let mut d = inst.offsets.clone();
-    let (mut ta, mut tb) = (unit(d[a]), unit(d[b]));
+    let mut dirs: Vec<[f64; 3]> = d[..ring].iter().map(|&p| unit(p)).collect();
     let mut settled = 0;
     for _ in 0..EDGE_TANGENT_LEVELS {
         step(inst, &mut d);
-        let (na, nb) = (unit(d[a]), unit(d[b]));
-        let change = (0..3)
-            .map(|k| (na[k] - ta[k]).abs().max((nb[k] - tb[k]).abs()))
-            .fold(0.0, f64::max);
-        (ta, tb) = (na, nb);
+        let mut change = 0.0f64;
+        for (dir, &p) in dirs.iter_mut().zip(&d[..ring]).skip(1) {
+            let next = unit(p);
+            change = (0..3).fold(change, |c, k| c.max((next[k] - dir[k]).abs()));
+            *dir = next;
+        }
         settled = if change < 1e-16 { settled + 1 } else { 0 };
         if settled == 3 {
             break;
         }
     }
-    (ta, tb)
+    dirs
 }
 
 /// Canonical parameters of a region face whose canonical first corner is its own

@@ -53,6 +53,34 @@ impl QuadMap {
         }
     }
 
+    /// The maps into the four children with their own corner orders (rotation 0), as
+    /// uniform refinement numbers them.
+    pub fn aligned(corner: u8) -> Self {
+        const ALIGNED: [QuadMap; 4] = [
+            QuadMap {
+                corner: 0,
+                swap: false,
+                flip: [false, false],
+            },
+            QuadMap {
+                corner: 1,
+                swap: true,
+                flip: [false, true],
+            },
+            QuadMap {
+                corner: 2,
+                swap: false,
+                flip: [true, true],
+            },
+            QuadMap {
+                corner: 3,
+                swap: true,
+                flip: [true, false],
+            },
+        ];
+        ALIGNED[corner as usize]
+    }
+
     /// The quadrant of (s, t): the parent corner whose child contains the point (points
     /// on a dividing line go to the larger side).
     pub fn quadrant(s: f64, t: f64) -> u8 {
@@ -207,6 +235,13 @@ mod tests {
 
     /// Child corners land where the child's own vertex order says, for every quadrant
     /// and every rotation.
+    #[test]
+    fn aligned_maps_are_rotation_zero() {
+        for c in 0..4 {
+            assert_eq!(QuadMap::aligned(c), QuadMap::new(c, 0));
+        }
+    }
+
     #[test]
     fn quad_maps_send_parent_corners_to_child_corners() {
         let own = |c: usize| {

@@ -46,18 +46,18 @@ pub(crate) enum Step {
 pub(crate) struct Exit {
     /// Its 16 net points over the parent level's vertices within 3 rings.
     pub from3: [Row; 16],
-    /// The same over the vertices within 2 rings one level further up.
-    pub from2: [Row; 16],
 }
 
 /// Everything the evaluator needs about one configuration.
 #[derive(Debug, Clone)]
 pub(crate) struct Template {
-    /// Vertices within 2 and 3 rings (prefixes of the canonical numbering).
+    /// Vertices within 1, 2 and 3 rings (prefixes of the canonical numbering).
+    pub n1: usize,
     pub n2: usize,
     pub n3: usize,
-    /// The step matrix on the vertices within two rings, rows and columns < n2.
-    pub a22: Vec<Row>,
+    /// The step matrix's rows of the vertices within three rings (columns < n2): the
+    /// first n2 rows are the step on the 2-ring net, the rest widen it to 3 rings.
+    pub a32: Vec<Row>,
     /// Limit position and the two tangent stencils of the centre, over columns < n2.
     pub limit: [Row; 3],
     /// For each region face within two rings (a prefix of the faces), its four children.
@@ -105,8 +105,8 @@ impl Template {
             .map(|&w| to_canonical(step.child_row(w as usize), &canonical))
             .collect();
         check_reach(&rows, region, scheme)?;
-        let a22: Vec<Row> = rows[..n2].to_vec();
-        let limit = centre_limit(&local, &canonical, region, &a22, scheme, options)?;
+        let a32: Vec<Row> = rows[..n3].to_vec();
+        let limit = centre_limit(&local, &canonical, region, &a32[..n2], scheme, options)?;
         let index_of_face = next.face_index_of();
         let index_of_vertex = next.index_of();
         let mut steps = Vec::new();
@@ -132,7 +132,7 @@ impl Template {
                 } else {
                     let net = control_net(&child, child_face, rot as usize, options.boundary)
                         .ok_or_else(|| internal("a quad beyond two rings is not regular"))?;
-                    exits.push(exit_of(&net, &index_of_vertex, &rows, n2, n3)?);
+                    exits.push(exit_of(&net, &index_of_vertex, &rows, n3)?);
                     Step::Exit {
                         exit: (exits.len() - 1) as u32,
                         map,
@@ -142,9 +142,10 @@ impl Template {
             steps.push(four);
         }
         Ok(Some(Template {
+            n1: region.within(1),
             n2,
             n3,
-            a22,
+            a32,
             limit,
             steps,
             face_ring: region.face_ring[..inner].to_vec(),
@@ -236,13 +237,7 @@ fn centre_limit(
 }
 
 /// The net of an exit quad composed down to the coarser levels.
-fn exit_of(
-    net: &Net,
-    index_of: &HashMap<u32, u32>,
-    rows: &[Row],
-    n2: usize,
-    n3: usize,
-) -> Result<Exit> {
+fn exit_of(net: &Net, index_of: &HashMap<u32, u32>, rows: &[Row], n3: usize) -> Result<Exit> {
     let mut from3: [Row; 16] = Default::default();
     for (k, cell) in net.iter().flatten().enumerate() {
         let mut acc: HashMap<u32, f64> = HashMap::new();
@@ -259,23 +254,7 @@ fn exit_of(
             return Err(internal("an exit net reaches past three rings"));
         }
     }
-    let from2 = std::array::from_fn(|k| {
-        let mut acc: HashMap<u32, f64> = HashMap::new();
-        for &(i, w) in &from3[k] {
-            for &(j, x) in &rows[i as usize] {
-                *acc.entry(j).or_insert(0.0) += w * x;
-            }
-        }
-        sorted(acc)
-    });
-    if from2
-        .iter()
-        .flatten()
-        .any(|&(j, _): &(u32, f64)| j as usize >= n2)
-    {
-        return Err(internal("an exit net reaches past two rings two levels up"));
-    }
-    Ok(Exit { from3, from2 })
+    Ok(Exit { from3 })
 }
 
 /// A local-mesh row over canonical vertices (copies of a border vertex merged).
