@@ -592,15 +592,7 @@ fn instance_of(template: Arc<Template>, region: &Region, positions: &[f64]) -> I
         [positions[3 * v], positions[3 * v + 1], positions[3 * v + 2]]
     };
     let points: Vec<[f64; 3]> = (0..template.n3).map(point).collect();
-    let apply = |row: &Row| -> [f64; 3] {
-        let mut acc = [0.0; 3];
-        for &(i, w) in row {
-            acc.iter_mut()
-                .zip(&points[i as usize])
-                .for_each(|(a, p)| *a += w * p);
-        }
-        acc
-    };
+    let apply = |row: &Row| combine(row, &points);
     let limit = apply(&template.limit[0]);
     let normal = unit_cross(&apply(&template.limit[1]), &apply(&template.limit[2]));
     let offsets = points[..template.n2]
@@ -624,16 +616,7 @@ fn step(inst: &Instance, d: &mut Vec<[f64; 3]>) -> i32 {
     let tpl = &inst.template;
     let mut next: Vec<[f64; 3]> = tpl.a32[..tpl.n2]
         .iter()
-        .map(|row| {
-            let mut acc = [0.0; 3];
-            for &(j, w) in row {
-                let p = &d[j as usize];
-                acc[0] += w * p[0];
-                acc[1] += w * p[1];
-                acc[2] += w * p[2];
-            }
-            acc
-        })
+        .map(|row| combine(row, d))
         .collect();
     let mut lim = [0.0; 3];
     for &(j, w) in &tpl.limit[0] {
@@ -683,16 +666,7 @@ fn widen(inst: &Instance, d: &[[f64; 3]]) -> Vec<[f64; 3]> {
     inst.template
         .a32
         .iter()
-        .map(|row| {
-            let mut acc = [0.0; 3];
-            for &(j, w) in row {
-                let p = &d[j as usize];
-                acc[0] += w * p[0];
-                acc[1] += w * p[1];
-                acc[2] += w * p[2];
-            }
-            acc
-        })
+        .map(|row| combine(row, d))
         .collect()
 }
 
@@ -708,16 +682,20 @@ fn finish_deep(inst: &Instance, p: &Pending, net: &[[f64; 3]; 16], exponent: i32
 }
 
 fn gather(rows: &[Row; 16], points: &[[f64; 3]]) -> [[f64; 3]; 16] {
-    std::array::from_fn(|k| {
-        let mut acc = [0.0; 3];
-        for &(i, w) in &rows[k] {
-            let p = &points[i as usize];
-            acc[0] += w * p[0];
-            acc[1] += w * p[1];
-            acc[2] += w * p[2];
-        }
-        acc
-    })
+    std::array::from_fn(|k| combine(&rows[k], points))
+}
+
+/// The weighted sum of `points` a sparse row names.
+#[inline]
+fn combine(row: &Row, points: &[[f64; 3]]) -> [f64; 3] {
+    let mut acc = [0.0; 3];
+    for &(i, w) in row {
+        let p = &points[i as usize];
+        acc[0] += w * p[0];
+        acc[1] += w * p[1];
+        acc[2] += w * p[2];
+    }
+    acc
 }
 
 /// Sample from patch values of offsets scaled by 2^exponent, added to `origin`.
