@@ -24,7 +24,7 @@ pub const MAX_DEPTH: u32 = 1100;
 /// Most levels [`LimitSample::du`] and `dv` at an irregular vertex are iterated for.
 const EDGE_TANGENT_LEVELS: usize = 4000;
 
-/// Points per parallel task in [`Evaluator::evaluate_many`].
+/// Fewest points per parallel task in [`Evaluator::evaluate_many`].
 const CHUNK: usize = 256;
 
 /// Options of an [`Evaluator`].
@@ -234,15 +234,18 @@ impl Evaluator {
             return out;
         }
         pending.par_sort_unstable();
+        // Chunks share one iteration each: as large as possible while every thread
+        // still gets a few.
+        let chunk = (pending.len() / (4 * rayon::current_num_threads())).clamp(CHUNK, 16 * CHUNK);
         let mut chunks: Vec<&[(u32, u32, u32, u32)]> = Vec::new();
         for run in pending.chunk_by(|a, b| a.0 == b.0) {
-            chunks.extend(run.chunks(CHUNK));
+            chunks.extend(run.chunks(chunk));
         }
-        let finished: Vec<(u32, LimitSample)> = chunks
+        let finished: Vec<Vec<(u32, LimitSample)>> = chunks
             .par_iter()
-            .flat_map_iter(|chunk| self.finish_chunk(chunk, &waiting))
+            .map(|chunk| self.finish_chunk(chunk, &waiting))
             .collect();
-        for (i, s) in finished {
+        for (i, s) in finished.into_iter().flatten() {
             out[i as usize] = Ok(s);
         }
         out
