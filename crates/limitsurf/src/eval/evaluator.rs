@@ -126,9 +126,9 @@ struct Instance {
 /// Exact limit evaluation of one surface (mesh, scheme, boundary rule).
 ///
 /// Building refines the mesh uniformly until its irregular vertices are far enough
-/// apart that each sees only regular quads within [`RINGS`] rings (one step for
-/// quad meshes with separated EVs, up to [`MAX_ISOLATION_LEVELS`]), and precomputes one
-/// [`Template`] per distinct configuration. Queries never refine anything: regular
+/// apart that each sees only regular quads within five rings (one step for quad
+/// meshes with separated EVs, up to [`MAX_ISOLATION_LEVELS`]), and precomputes one
+/// template per distinct configuration (the module docs say what a template is). Queries never refine anything: regular
 /// faces are B-spline patches, and near an irregular vertex a point at depth k costs k
 /// products with a small sparse matrix.
 #[derive(Debug, Clone)]

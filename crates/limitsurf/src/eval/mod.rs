@@ -14,8 +14,8 @@
 //! five rings. Every face of that level is then either a bicubic B-spline patch of its
 //! own 4 × 4 net (with phantom points beyond a boundary), or lies within two rings of
 //! one irregular vertex, where a precomputed template (Stam 1998, derived from the
-//! scheme's own refinement code, see [`template`](self)) takes the point down level by
-//! level, k = ⌊min(−log₂ u, −log₂ v)⌋ + O(1) steps of a sparse matrix on the 2-ring net,
+//! scheme's own refinement code; the source file `eval/template.rs` explains it) takes
+//! the point down level by level, k = ⌊min(−log₂ u, −log₂ v)⌋ + O(1) steps of a sparse matrix on the 2-ring net,
 //! until it lands in a regular quad. The iteration runs on offsets from the limit point,
 //! re-centred after every step and rescaled by powers of two, so nothing cancels and
 //! nothing underflows at any depth.
@@ -29,6 +29,9 @@
 //!   u, v down to the smallest subnormal and exactly 0. "Exact" means the sequence of
 //!   refinements converges to this point: there is no approximating patch anywhere.
 //!   For Catmull-Clark they agree with OpenSubdiv to 1e-12 wherever OpenSubdiv is exact.
+//!   (A parameter near 1 has only absolute precision 2⁻⁵³, so the depth below 2⁻⁵³ is
+//!   reached only towards a face's corner (0, 0); the evaluation is exact for the
+//!   (u, v) as represented.)
 //! * **At an irregular vertex** (u = v = 0 at its corner) the position is the scheme's
 //!   limit stencil applied to the vertex's neighbourhood, and the normal is the cross
 //!   product of its two tangent stencils. `du` and `dv` are returned there as the unit
