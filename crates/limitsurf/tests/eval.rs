@@ -399,60 +399,94 @@ fn on_edge(e: usize, t: f64) -> (f64, f64) {
     }
 }
 
+/// The (face, u, v) at fraction `tau` along edge `e` (from corner e to corner e + 1) of
+/// base face `face` of size `n`: on the quad's boundary, or for an n-gon on the edges of
+/// its sub-faces i (first half) and i + 1 (second half) in Bfr's layout.
+fn along_edge(face: usize, n: usize, e: usize, tau: f64) -> (usize, f64, f64) {
+    if n == 4 {
+        let (u, v) = on_edge(e, tau);
+        return (face, u, v);
+    }
+    let dim = (n as f64).sqrt().ceil() as usize;
+    let origin = |i: usize| ((i % dim) as f64, (i / dim) as f64);
+    if tau < 0.5 {
+        // Sub-face e's edge 0, from the vertex to the edge's midpoint.
+        let o = origin(e);
+        (face, o.0 + tau, o.1)
+    } else {
+        // Sub-face e + 1's edge 3, from the edge's midpoint to its vertex.
+        let o = origin((e + 1) % n);
+        (face, o.0, o.1 + 0.5 * (2.0 - 2.0 * tau))
+    }
+}
+
 /// Adjacent faces agree on their shared edge: positions to rounding, normals to 1e-9,
-/// including points next to irregular vertices.
+/// including points next to irregular vertices, and the seams between an n-gon's
+/// sub-faces.
 #[test]
 fn adjacent_faces_agree_on_shared_edges() {
     for (name, mesh) in shapes::asset_suite() {
         let faces: Vec<&[u32]> = mesh.faces().collect();
-        if faces.iter().any(|f| f.len() != 4) {
-            continue;
-        }
         let mut edge_at: std::collections::HashMap<(u32, u32), (usize, usize)> = Default::default();
         for (f, face) in faces.iter().enumerate() {
-            for e in 0..4 {
-                edge_at.insert((face[e], face[(e + 1) % 4]), (f, e));
+            for e in 0..face.len() {
+                edge_at.insert((face[e], face[(e + 1) % face.len()]), (f, e));
+            }
+        }
+        // Dyadic, so that 1 − t is exact too (the other face's parameter).
+        let ts = [
+            2f64.powi(-30),
+            3.0 / 1024.0,
+            0.25,
+            0.5,
+            23.0 / 32.0,
+            1.0 - 2f64.powi(-10),
+        ];
+        let mut ours = Vec::new();
+        let mut theirs = Vec::new();
+        for (&(a, b), &(f, e)) in &edge_at {
+            let Some(&(g, d)) = edge_at.get(&(b, a)) else {
+                continue;
+            };
+            for &t in &ts {
+                ours.push(along_edge(f, faces[f].len(), e, t));
+                // The other face runs the edge the other way.
+                theirs.push(along_edge(g, faces[g].len(), d, 1.0 - t));
+            }
+        }
+        for (f, face) in faces.iter().enumerate() {
+            let n = face.len();
+            if n == 4 {
+                continue;
+            }
+            let dim = (n as f64).sqrt().ceil() as usize;
+            let origin = |i: usize| ((i % dim) as f64, (i / dim) as f64);
+            // The seam from edge i's midpoint to the centre: sub-face i's edge 1 and
+            // sub-face i + 1's edge 2.
+            for i in 0..n {
+                let (p, q) = (origin(i), origin((i + 1) % n));
+                for &t in &ts {
+                    ours.push((f, p.0 + 0.5, p.1 + 0.5 * t));
+                    theirs.push((f, q.0 + 0.5 * t, q.1 + 0.5));
+                }
             }
         }
         for (scheme_name, scheme) in schemes().into_iter().take(2) {
             let eval = Evaluator::new(&mesh, scheme.as_ref(), &EvalOptions::default()).unwrap();
             let scale = size(&mesh);
-            // Dyadic, so that 1 − t is exact too (the other face's parameter).
-            let ts = [
-                2f64.powi(-30),
-                3.0 / 1024.0,
-                0.25,
-                0.5,
-                23.0 / 32.0,
-                1.0 - 2f64.powi(-10),
-            ];
-            let mut ours = Vec::new();
-            let mut theirs = Vec::new();
-            for (&(a, b), &(f, e)) in &edge_at {
-                let Some(&(g, d)) = edge_at.get(&(b, a)) else {
-                    continue;
-                };
-                for &t in &ts {
-                    let (u, v) = on_edge(e, t);
-                    ours.push((f, u, v));
-                    // The other face runs the edge the other way.
-                    let (u, v) = on_edge(d, 1.0 - t);
-                    theirs.push((g, u, v));
-                }
-            }
             let x = eval.evaluate_many(&ours);
             let y = eval.evaluate_many(&theirs);
-            for ((p, x), y) in ours.iter().zip(x).zip(y) {
+            for (((p, q), x), y) in ours.iter().zip(&theirs).zip(x).zip(y) {
                 let (x, y) = (x.unwrap(), y.unwrap());
                 let d = dist(x.position, y.position) / scale;
                 assert!(
                     d < 1e-13,
-                    "{name} / {scheme_name} at {p:?}: positions {d:.2e}"
+                    "{name} / {scheme_name} at {p:?} / {q:?}: positions {d:.2e}"
                 );
                 let a = angle(x.normal, y.normal);
                 assert!(
                     a < 1e-9,
-                    "{name} / {scheme_name} at {p:?}: normals {a:.2e} rad"
+                    "{name} / {scheme_name} at {p:?} / {q:?}: normals {a:.2e} rad"
                 );
             }
         }
