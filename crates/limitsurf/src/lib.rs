@@ -64,5 +64,6 @@ pub mod mesh;
 pub mod refine;
 pub mod scheme;
 pub mod shapes;
+pub mod tessellate;
 
 pub use error::{Error, Result};

@@ -1,0 +1,163 @@
+//! From quad cells in parameter space to a crack-free triangle mesh.
+//!
+//! A method lists the leaf cells of every domain (a uniform grid, or a grid refined
+//! further towards some corners). Cell corners become vertices keyed by
+//! [`PointKey`], so a point shared by two cells or two domains is one vertex. A cell
+//! whose edge carries corners of finer cells next to it (a level transition) is split
+//! by a fixed template: a fan from its centre through every vertex on its boundary, so
+//! no vertex ever lies inside another triangle's edge (no T-junction). Other cells are
+//! split along one diagonal.
+
+use super::domain::{Domains, PointKey, FULL};
+use rayon::prelude::*;
+use std::collections::HashMap;
+
+/// A square cell of a domain: [a, a + size] × [b, b + size], size = FULL >> level.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Cell {
+    pub domain: u32,
+    pub level: u32,
+    pub a: u64,
+    pub b: u64,
+}
+
+impl Cell {
+    fn size(&self) -> u64 {
+        FULL >> self.level
+    }
+
+    /// The four children, corner c's child at index c.
+    pub fn children(&self) -> [Cell; 4] {
+        let h = self.size() / 2;
+        let child = |a: u64, b: u64| Cell {
+            domain: self.domain,
+            level: self.level + 1,
+            a,
+            b,
+        };
+        [
+            child(self.a, self.b),
+            child(self.a + h, self.b),
+            child(self.a + h, self.b + h),
+            child(self.a, self.b + h),
+        ]
+    }
+
+    /// Corners counter-clockwise from (a, b).
+    pub fn corners(&self) -> [(u64, u64); 4] {
+        let s = self.size();
+        [
+            (self.a, self.b),
+            (self.a + s, self.b),
+            (self.a + s, self.b + s),
+            (self.a, self.b + s),
+        ]
+    }
+}
+
+/// A vertex of the parameter mesh: a point of one domain that names it.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct ParamVertex {
+    pub domain: u32,
+    pub a: u64,
+    pub b: u64,
+}
+
+/// Triangles over parameter-space vertices.
+#[derive(Debug, Clone, Default, PartialEq)]
+pub struct ParamMesh {
+    pub vertices: Vec<ParamVertex>,
+    pub triangles: Vec<[u32; 3]>,
+    /// The domain of each triangle.
+    pub triangle_domain: Vec<u32>,
+}
+
+/// Deepest level a transition search looks for finer points along an edge.
+const MAX_LEVEL: u32 = 58;
+
+/// The crack-free triangulation of `cells` (leaf cells of all domains; they must not
+/// overlap).
+pub fn triangulate(domains: &Domains, cells: &[Cell]) -> ParamMesh {
+    let key = |d: u32, a: u64, b: u64| domains.list[d as usize].key(d, a, b);
+    // Every cell corner, once: its key and the domain point that introduced it.
+    let corner_keys: Vec<(PointKey, ParamVertex)> = cells
+        .par_iter()
+        .flat_map_iter(|c| {
+            c.corners().map(|(a, b)| {
+                (
+                    key(c.domain, a, b),
+                    ParamVertex {
+                        domain: c.domain,
+                        a,
+                        b,
+                    },
+                )
+            })
+        })
+        .collect();
+    let mut index: HashMap<PointKey, u32> = HashMap::with_capacity(corner_keys.len() / 3);
+    let mut mesh = ParamMesh::default();
+    for (k, v) in corner_keys {
+        index.entry(k).or_insert_with(|| {
+            mesh.vertices.push(v);
+            (mesh.vertices.len() - 1) as u32
+        });
+    }
+    // Boundary of each cell: its corners and the finer corners on its edges, in order.
+    let boundaries: Vec<Vec<u32>> = cells
+        .par_iter()
+        .map(|c| {
+            let mut ring = Vec::with_capacity(8);
+            let corners = c.corners();
+            for e in 0..4 {
+                let (p, q) = (corners[e], corners[(e + 1) % 4]);
+                ring.push(index[&key(c.domain, p.0, p.1)]);
+                edge_points(&index, &key, c.domain, p, q, c.level, &mut ring);
+            }
+            ring
+        })
+        .collect();
+    for (c, ring) in cells.iter().zip(&boundaries) {
+        if ring.len() == 4 {
+            mesh.triangles.push([ring[0], ring[1], ring[2]]);
+            mesh.triangles.push([ring[0], ring[2], ring[3]]);
+            mesh.triangle_domain.extend([c.domain; 2]);
+        } else {
+            let h = c.size() / 2;
+            mesh.vertices.push(ParamVertex {
+                domain: c.domain,
+                a: c.a + h,
+                b: c.b + h,
+            });
+            let centre = (mesh.vertices.len() - 1) as u32;
+            for k in 0..ring.len() {
+                mesh.triangles
+                    .push([centre, ring[k], ring[(k + 1) % ring.len()]]);
+                mesh.triangle_domain.push(c.domain);
+            }
+        }
+    }
+    mesh
+}
+
+/// Append, in order from `p` to `q`, the existing vertices strictly inside the cell
+/// edge p–q (the corners of finer cells beside it), by bisection.
+fn edge_points(
+    index: &HashMap<PointKey, u32>,
+    key: &impl Fn(u32, u64, u64) -> PointKey,
+    domain: u32,
+    p: (u64, u64),
+    q: (u64, u64),
+    level: u32,
+    out: &mut Vec<u32>,
+) {
+    if level >= MAX_LEVEL {
+        return;
+    }
+    let m = ((p.0 + q.0) / 2, (p.1 + q.1) / 2);
+    if let Some(&v) = index.get(&key(domain, m.0, m.1)) {
+        edge_points(index, key, domain, p, m, level + 1, out);
+        out.push(v);
+        edge_points(index, key, domain, m, q, level + 1, out);
+    }
+}

@@ -1,0 +1,247 @@
+//! Quad domains of the base mesh and canonical keys of their parameter points.
+//!
+//! Every tessellation is built in parameter space: each base quad is one unit-square
+//! domain, each n-gon (n ≠ 4) n domains, its quad sub-faces in OpenSubdiv Bfr's layout
+//! (see [`crate::eval`]). A point of a domain is held as integers (a, b) in units of
+//! 2⁻[`BITS`], so that dyadic points are exact, and it gets a key that names it
+//! independently of the domain it was reached from: a base vertex, a point along an
+//! undirected base edge, a point along a seam between two sub-faces of an n-gon, an
+//! n-gon's centre, or a point inside one domain. Two domains that share a point share
+//! its key, which is what makes every tessellation crack-free by construction.
+
+use crate::mesh::Topology;
+use crate::scheme::BoundaryInterpolation;
+
+/// Bits of the fixed-point domain coordinates: (a, b) ∈ [0, 2^BITS]².
+pub const BITS: u32 = 60;
+/// The coordinate of a domain's far side.
+pub const FULL: u64 = 1 << BITS;
+
+/// A domain-independent name of a parameter point.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord)]
+pub enum PointKey {
+    /// A base vertex.
+    Vertex(u32),
+    /// A point on the base edge between vertices `lo < hi`, at `t`/[`FULL`] from `lo`.
+    Edge { lo: u32, hi: u32, t: u64 },
+    /// A point on the seam of n-gon `face` from the midpoint of its edge `seam` to its
+    /// centre, at `t`/[`FULL`] from the midpoint.
+    Seam { face: u32, seam: u32, t: u64 },
+    /// The centre of n-gon `face`.
+    Centre(u32),
+    /// A point inside domain `domain` (its index in [`Domains`]).
+    Inside { domain: u32, a: u64, b: u64 },
+}
+
+/// One unit-square domain: a base quad, or sub-face `sub` of an n-gon.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Domain {
+    /// Base face.
+    pub face: u32,
+    /// Sub-face index for an n-gon, `None` for a quad.
+    pub sub: Option<u32>,
+    /// The face's vertices (all of them, in order).
+    pub vertices: Vec<u32>,
+    /// Corners (0 at (0,0), 1 at (1,0), 2 at (1,1), 3 at (0,1)) that are irregular
+    /// vertices of the limit surface's parameterization.
+    pub irregular: [bool; 4],
+    /// Origin of the sub-face's tile in the face's (u, v) (zero for quads).
+    origin: (f64, f64),
+}
+
+/// All domains of a base mesh.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Domains {
+    /// The domains, quads in face order, n-gon sub-faces in sub-face order.
+    pub list: Vec<Domain>,
+}
+
+impl Domains {
+    /// The domains of `topology` under boundary rule `boundary`.
+    pub fn new(topology: &Topology, boundary: BoundaryInterpolation) -> Self {
+        let irregular = |v: u32| {
+            let ring = topology.ring(v as usize);
+            match (ring.boundary, ring.face_count()) {
+                (false, 4) | (true, 2) => false,
+                (true, 1) => boundary == BoundaryInterpolation::EdgeOnly,
+                _ => true,
+            }
+        };
+        let mut list = Vec::new();
+        for f in 0..topology.face_count() {
+            let vertices = topology.face(f).to_vec();
+            let n = vertices.len();
+            if n == 4 {
+                let irr = std::array::from_fn(|k| irregular(vertices[k]));
+                list.push(Domain {
+                    face: f as u32,
+                    sub: None,
+                    vertices,
+                    irregular: irr,
+                    origin: (0.0, 0.0),
+                });
+            } else {
+                let dim = (n as f64).sqrt().ceil() as usize;
+                for i in 0..n {
+                    list.push(Domain {
+                        face: f as u32,
+                        sub: Some(i as u32),
+                        vertices: vertices.clone(),
+                        // Edge midpoints are regular; the centre has valence n.
+                        irregular: [irregular(vertices[i]), false, true, false],
+                        origin: ((i % dim) as f64, (i / dim) as f64),
+                    });
+                }
+            }
+        }
+        Domains { list }
+    }
+}
+
+impl Domain {
+    /// Levels below the base mesh of the domain's own unit square (1 for sub-faces).
+    pub fn level(&self) -> u32 {
+        u32::from(self.sub.is_some())
+    }
+
+    /// The base face's (u, v) of domain point (a, b).
+    pub fn uv(&self, a: u64, b: u64) -> (f64, f64) {
+        let (s, t) = (a as f64 / FULL as f64, b as f64 / FULL as f64);
+        match self.sub {
+            None => (s, t),
+            Some(_) => (self.origin.0 + 0.5 * s, self.origin.1 + 0.5 * t),
+        }
+    }
+
+    /// The key of domain point (a, b) of domain number `index`.
+    pub fn key(&self, index: u32, a: u64, b: u64) -> PointKey {
+        let v = &self.vertices;
+        let n = v.len();
+        let edge = |from: u32, to: u32, t: u64| {
+            if from < to {
+                PointKey::Edge {
+                    lo: from,
+                    hi: to,
+                    t,
+                }
+            } else {
+                PointKey::Edge {
+                    lo: to,
+                    hi: from,
+                    t: FULL - t,
+                }
+            }
+        };
+        match self.sub {
+            None => match (a, b) {
+                (0, 0) => PointKey::Vertex(v[0]),
+                (FULL, 0) => PointKey::Vertex(v[1]),
+                (FULL, FULL) => PointKey::Vertex(v[2]),
+                (0, FULL) => PointKey::Vertex(v[3]),
+                (_, 0) => edge(v[0], v[1], a),
+                (FULL, _) => edge(v[1], v[2], b),
+                (_, FULL) => edge(v[2], v[3], FULL - a),
+                (0, _) => edge(v[3], v[0], FULL - b),
+                _ => PointKey::Inside {
+                    domain: index,
+                    a,
+                    b,
+                },
+            },
+            Some(i) => {
+                let i = i as usize;
+                let (here, next, prev) = (v[i], v[(i + 1) % n], v[(i + n - 1) % n]);
+                let face = self.face;
+                let seam = |s: usize, t: u64| {
+                    if t == FULL {
+                        PointKey::Centre(face)
+                    } else if t == 0 {
+                        // The seam's start is its edge's midpoint.
+                        let (x, y) = (v[s], v[(s + 1) % n]);
+                        edge(x, y, FULL / 2)
+                    } else {
+                        PointKey::Seam {
+                            face,
+                            seam: s as u32,
+                            t,
+                        }
+                    }
+                };
+                match (a, b) {
+                    (0, 0) => PointKey::Vertex(here),
+                    (_, 0) => edge(here, next, a / 2),
+                    (FULL, _) => seam(i, b),
+                    (_, FULL) => seam((i + n - 1) % n, a),
+                    (0, _) => edge(prev, here, FULL - b / 2),
+                    _ => PointKey::Inside {
+                        domain: index,
+                        a,
+                        b,
+                    },
+                }
+            }
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::shapes;
+
+    /// Points shared by neighbouring domains get the same key from both, and every
+    /// (face, u, v) a key stands for is the same point of the limit surface.
+    #[test]
+    fn shared_points_share_keys() {
+        use crate::eval::{EvalOptions, Evaluator};
+        use crate::scheme::CatmullClark;
+        type Users = Vec<(usize, f64, f64)>;
+        for mesh in [
+            shapes::cube(),
+            shapes::prism(5),
+            shapes::tetrahedron(),
+            shapes::pyramid(7),
+        ] {
+            let t = Topology::new(&mesh).unwrap();
+            let d = Domains::new(&t, BoundaryInterpolation::EdgeOnly);
+            let eval = Evaluator::new(&mesh, &CatmullClark, &EvalOptions::default()).unwrap();
+            let mut by_key: std::collections::HashMap<PointKey, Users> = Default::default();
+            // Quarters of a quad meet quarters of the edges of a neighbour's sub-faces,
+            // which are halves of its own.
+            let quarters = [0, FULL / 4, FULL / 2, 3 * FULL / 4, FULL];
+            let halves = [0, FULL / 2, FULL];
+            for (k, dom) in d.list.iter().enumerate() {
+                let steps: &[u64] = if dom.sub.is_some() {
+                    &halves
+                } else {
+                    &quarters
+                };
+                for &a in steps {
+                    for &b in steps {
+                        let (u, v) = dom.uv(a, b);
+                        let key = dom.key(k as u32, a, b);
+                        by_key
+                            .entry(key)
+                            .or_default()
+                            .push((dom.face as usize, u, v));
+                    }
+                }
+            }
+            for (key, users) in &by_key {
+                // On a closed mesh every boundary point of a domain is shared.
+                if !matches!(key, PointKey::Inside { .. }) {
+                    assert!(users.len() >= 2, "{key:?} used once");
+                }
+                let first = eval
+                    .evaluate(users[0].0, users[0].1, users[0].2)
+                    .unwrap()
+                    .position;
+                for &(f, u, v) in &users[1..] {
+                    let p = eval.evaluate(f, u, v).unwrap().position;
+                    let gap = (0..3).map(|i| (p[i] - first[i]).abs()).fold(0.0, f64::max);
+                    assert!(gap < 1e-14, "{key:?}: {users:?} are {gap:.1e} apart");
+                }
+            }
+        }
+    }
+}

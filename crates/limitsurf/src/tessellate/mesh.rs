@@ -1,0 +1,148 @@
+//! The output of a polygonization: triangles with per-vertex normals and provenance.
+
+use super::builder::ParamMesh;
+use super::domain::{Domains, FULL};
+use crate::eval::LimitSample;
+use crate::mesh::PolyMesh;
+use std::collections::HashMap;
+
+/// Where a vertex sits on the limit surface's parameterization.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Provenance {
+    /// Base face.
+    pub face: u32,
+    /// Face parameters (OpenSubdiv Bfr's layout for n-gons).
+    pub u: f64,
+    pub v: f64,
+}
+
+/// A triangle mesh with per-vertex unit normals and provenance.
+#[derive(Debug, Clone, PartialEq)]
+pub struct TriMesh {
+    /// xyz per vertex.
+    pub positions: Vec<f64>,
+    /// Unit normal per vertex, xyz.
+    pub normals: Vec<f64>,
+    /// Counter-clockwise triangles.
+    pub triangles: Vec<[u32; 3]>,
+    /// Parameters of each vertex.
+    pub provenance: Vec<Provenance>,
+    /// Per triangle: true inside the region of an irregular vertex (the level-n faces
+    /// around it, i.e. the corner cells of side 2⁻ⁿ of its faces' domains).
+    pub near_irregular: Vec<bool>,
+}
+
+/// Counts of a triangle mesh's edges by the number of triangles using them.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct EdgeCounts {
+    /// Edges of exactly two triangles, used once in each direction.
+    pub manifold: usize,
+    /// Edges of one triangle.
+    pub boundary: usize,
+    /// Edges of three or more triangles, or of two running the same way.
+    pub bad: usize,
+}
+
+impl TriMesh {
+    /// Place the parameter mesh's vertices at the samples.
+    pub(crate) fn from_param(
+        domains: &Domains,
+        param: &ParamMesh,
+        samples: &[LimitSample],
+        n: u32,
+    ) -> Self {
+        let provenance = param
+            .vertices
+            .iter()
+            .map(|v| {
+                let d = &domains.list[v.domain as usize];
+                let (u, w) = d.uv(v.a, v.b);
+                Provenance {
+                    face: d.face,
+                    u,
+                    v: w,
+                }
+            })
+            .collect();
+        let near_irregular = param
+            .triangles
+            .iter()
+            .zip(&param.triangle_domain)
+            .map(|(t, &d)| {
+                let dom = &domains.list[d as usize];
+                let side = FULL >> n.saturating_sub(dom.level());
+                // The centroid, in domain units, within the corner square.
+                let c = t.map(|k| param.vertices[k as usize]);
+                let (a, b) = (
+                    (c[0].a as f64 + c[1].a as f64 + c[2].a as f64) / 3.0,
+                    (c[0].b as f64 + c[1].b as f64 + c[2].b as f64) / 3.0,
+                );
+                let (full, side) = (FULL as f64, side as f64);
+                let near = |x: f64, at_far: bool| if at_far { x > full - side } else { x < side };
+                const FAR: [(bool, bool); 4] =
+                    [(false, false), (true, false), (true, true), (false, true)];
+                (0..4).any(|k| dom.irregular[k] && near(a, FAR[k].0) && near(b, FAR[k].1))
+            })
+            .collect();
+        TriMesh {
+            positions: samples.iter().flat_map(|s| s.position).collect(),
+            normals: samples.iter().flat_map(|s| s.normal).collect(),
+            triangles: param.triangles.clone(),
+            provenance,
+            near_irregular,
+        }
+    }
+
+    /// Number of vertices.
+    pub fn vertex_count(&self) -> usize {
+        self.provenance.len()
+    }
+
+    /// Vertex `i`'s position.
+    pub fn position(&self, i: usize) -> [f64; 3] {
+        [
+            self.positions[3 * i],
+            self.positions[3 * i + 1],
+            self.positions[3 * i + 2],
+        ]
+    }
+
+    /// The mesh as a [`PolyMesh`] with normals, for writing.
+    pub fn to_polymesh(&self) -> PolyMesh {
+        PolyMesh {
+            positions: self.positions.clone(),
+            face_sizes: vec![3; self.triangles.len()],
+            face_vertices: self.triangles.iter().flatten().copied().collect(),
+            normals: Some(self.normals.clone()),
+        }
+    }
+
+    /// How the triangles share their edges.
+    pub fn edge_counts(&self) -> EdgeCounts {
+        let mut uses: HashMap<(u32, u32), (u32, u32)> = HashMap::new();
+        for t in &self.triangles {
+            for k in 0..3 {
+                let (a, b) = (t[k], t[(k + 1) % 3]);
+                let entry = uses.entry((a.min(b), a.max(b))).or_insert((0, 0));
+                if a < b {
+                    entry.0 += 1;
+                } else {
+                    entry.1 += 1;
+                }
+            }
+        }
+        let mut counts = EdgeCounts {
+            manifold: 0,
+            boundary: 0,
+            bad: 0,
+        };
+        for (forward, backward) in uses.into_values() {
+            match (forward, backward) {
+                (1, 1) => counts.manifold += 1,
+                (1, 0) | (0, 1) => counts.boundary += 1,
+                _ => counts.bad += 1,
+            }
+        }
+        counts
+    }
+}

@@ -1,0 +1,385 @@
+//! Polygonizations of a subdivision surface: triangle meshes with per-vertex normals and
+//! provenance, crack-free by construction (TR-689 §2 and Figure 1; DESIGN.md §5).
+//!
+//! Every method is built in parameter space ([`domain`]): it lists quad cells of the base
+//! faces' domains, the builder ([`builder`]) turns them into triangles whose shared
+//! points are shared vertices (across cells, base edges and n-gon seams alike) and
+//! whose level transitions use a fixed template, and the method then places each vertex
+//! in space. A closed manifold base mesh therefore gives a closed manifold triangle
+//! mesh, every edge shared by exactly two triangles, with no T-junctions.
+//!
+//! Methods (the CLI's `--method` names):
+//! * [`Method::Uniform`]: the level-n polyhedron of uniform refinement, each quad split
+//!   along a diagonal; vertices where refinement puts them (TR-689's faceted artifact).
+//! * [`Method::Limit`]: the same triangles, every vertex at its exact limit position.
+//! * [`Method::Adaptive`]: the level-n grid, and around each irregular vertex further
+//!   local steps in rings (the cell at the vertex split again and again) until the
+//!   spoke pieces at the vertex are no longer than the regular edge length of level n
+//!   (measured between exact limit points; about ⌈ln γ / ln λ⌉ steps, 21 at λ = 0.9),
+//!   at most [`MAX_EXTRA_LEVELS`] more; vertices at the limit.
+//! * `bezier-spokes`, `exact`, `bezier-triangles`: not built yet (they need the
+//!   characteristic-map polygonization of issue 5); asking for them is an
+//!   [`crate::Error::Unsupported`] error that says so.
+//!
+//! Normals are the exact limit normals at each vertex's (face, u, v) for every method
+//! (for `uniform` too: its vertices are not on the surface, but their parameters are).
+
+pub mod builder;
+pub mod domain;
+mod mesh;
+
+pub use mesh::{Provenance, TriMesh};
+
+use crate::eval::{EvalOptions, Evaluator};
+use crate::mesh::{PolyMesh, Topology};
+use crate::refine::{RefineOptions, RefinementPlan};
+use crate::scheme::{BoundaryInterpolation, Scheme};
+use crate::{Error, Result};
+use builder::{triangulate, Cell, ParamMesh};
+use domain::{Domains, FULL};
+use rayon::prelude::*;
+
+/// Most local levels [`Method::Adaptive`] adds below level n.
+pub const MAX_EXTRA_LEVELS: u32 = 40;
+
+/// A polygonization method.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum Method {
+    Uniform,
+    Limit,
+    Adaptive,
+    BezierSpokes,
+    Exact,
+    BezierTriangles,
+}
+
+impl Method {
+    /// All methods in TR-689's order (Figure 1 a–e).
+    pub const ALL: [Method; 6] = [
+        Method::Uniform,
+        Method::Limit,
+        Method::Adaptive,
+        Method::BezierSpokes,
+        Method::Exact,
+        Method::BezierTriangles,
+    ];
+
+    /// The CLI name.
+    pub fn name(self) -> &'static str {
+        match self {
+            Method::Uniform => "uniform",
+            Method::Limit => "limit",
+            Method::Adaptive => "adaptive",
+            Method::BezierSpokes => "bezier-spokes",
+            Method::Exact => "exact",
+            Method::BezierTriangles => "bezier-triangles",
+        }
+    }
+
+    /// The method of a CLI name.
+    pub fn parse(text: &str) -> Option<Method> {
+        Method::ALL.into_iter().find(|m| m.name() == text)
+    }
+
+    /// True for the methods built so far.
+    pub fn is_available(self) -> bool {
+        matches!(self, Method::Uniform | Method::Limit | Method::Adaptive)
+    }
+}
+
+/// Options of [`tessellate`].
+#[derive(Debug, Clone, PartialEq)]
+#[non_exhaustive]
+pub struct TessellateOptions {
+    /// Uniform levels n. Default: 3.
+    pub levels: u32,
+    /// Boundary rule. Default: [`BoundaryInterpolation::EdgeOnly`].
+    pub boundary: BoundaryInterpolation,
+}
+
+impl Default for TessellateOptions {
+    fn default() -> Self {
+        TessellateOptions {
+            levels: 3,
+            boundary: BoundaryInterpolation::default(),
+        }
+    }
+}
+
+impl TessellateOptions {
+    /// These options with `levels` uniform levels.
+    pub fn with_levels(mut self, levels: u32) -> Self {
+        self.levels = levels;
+        self
+    }
+
+    /// These options with boundary rule `boundary`.
+    pub fn with_boundary(mut self, boundary: BoundaryInterpolation) -> Self {
+        self.boundary = boundary;
+        self
+    }
+}
+
+/// The polygonization of `mesh` under `scheme` by `method`.
+pub fn tessellate(
+    mesh: &PolyMesh,
+    scheme: &dyn Scheme,
+    method: Method,
+    options: &TessellateOptions,
+) -> Result<TriMesh> {
+    if !method.is_available() {
+        return Err(Error::Unsupported(format!(
+            "method {} is not built yet; available: uniform, limit, adaptive",
+            method.name()
+        )));
+    }
+    let topology = Topology::new(mesh)?;
+    let domains = Domains::new(&topology, options.boundary);
+    let n = options.levels;
+    if n == 0 && domains.list.iter().any(|d| d.sub.is_some()) {
+        return Err(Error::invalid(
+            "levels",
+            "0 levels on a mesh with non-quad faces: their quads start at level 1",
+        ));
+    }
+    if n > 12 {
+        return Err(Error::invalid(
+            "levels",
+            format!("{n} levels: at most 12 uniform levels (each multiplies the triangles by 4)"),
+        ));
+    }
+    let eval_options = EvalOptions::default().with_boundary(options.boundary);
+    let evaluator = Evaluator::new(mesh, scheme, &eval_options)?;
+    let cells = grid_cells(&domains, n);
+    let cells = match method {
+        Method::Adaptive => refine_near_irregular(&domains, &evaluator, cells, n)?,
+        _ => cells,
+    };
+    let param = triangulate(&domains, &cells);
+    let samples = evaluate_vertices(&domains, &evaluator, &param)?;
+    let mut out = TriMesh::from_param(&domains, &param, &samples, n);
+    if method == Method::Uniform {
+        out.positions = refined_positions(mesh, &topology, scheme, options, &domains, &param)?;
+    }
+    Ok(out)
+}
+
+/// The level-n grid of every domain.
+fn grid_cells(domains: &Domains, n: u32) -> Vec<Cell> {
+    let mut cells = Vec::new();
+    for (d, dom) in domains.list.iter().enumerate() {
+        let level = n.saturating_sub(dom.level());
+        let size = FULL >> level;
+        for j in 0..1u64 << level {
+            for i in 0..1u64 << level {
+                cells.push(Cell {
+                    domain: d as u32,
+                    level,
+                    a: i * size,
+                    b: j * size,
+                });
+            }
+        }
+    }
+    cells
+}
+
+/// Exact limit samples at every vertex of the parameter mesh.
+fn evaluate_vertices(
+    domains: &Domains,
+    evaluator: &Evaluator,
+    param: &ParamMesh,
+) -> Result<Vec<crate::eval::LimitSample>> {
+    let points: Vec<(usize, f64, f64)> = param
+        .vertices
+        .iter()
+        .map(|v| {
+            let d = &domains.list[v.domain as usize];
+            let (u, w) = d.uv(v.a, v.b);
+            (d.face as usize, u, w)
+        })
+        .collect();
+    evaluator.evaluate_many(&points).into_iter().collect()
+}
+
+/// The regular edge length of level n: the median limit edge of the level-n grid away
+/// from irregular corners.
+fn regular_edge_length(domains: &Domains, evaluator: &Evaluator, cells: &[Cell]) -> Result<f64> {
+    let mut lengths: Vec<f64> = cells
+        .par_iter()
+        .filter(|c| !touches_irregular(domains, c))
+        .map(|c| {
+            let [p, q, _] = corner_points(domains, evaluator, c)?;
+            Ok(dist(p, q))
+        })
+        .collect::<Result<_>>()?;
+    if lengths.is_empty() {
+        return Err(Error::Unsupported(
+            "adaptive: every level-n face touches an irregular vertex, so there is no \
+             regular edge length to refine to; use more levels"
+                .into(),
+        ));
+    }
+    let mid = lengths.len() / 2;
+    lengths.select_nth_unstable_by(mid, f64::total_cmp);
+    Ok(lengths[mid])
+}
+
+/// Limit points at corners 0, 1 and 3 of a cell.
+fn corner_points(domains: &Domains, evaluator: &Evaluator, c: &Cell) -> Result<[[f64; 3]; 3]> {
+    let d = &domains.list[c.domain as usize];
+    let at = |(a, b): (u64, u64)| -> Result<[f64; 3]> {
+        let (u, v) = d.uv(a, b);
+        Ok(evaluator.evaluate(d.face as usize, u, v)?.position)
+    };
+    let k = c.corners();
+    Ok([at(k[0])?, at(k[1])?, at(k[3])?])
+}
+
+fn touches_irregular(domains: &Domains, c: &Cell) -> bool {
+    irregular_corner(domains, c).is_some()
+}
+
+/// [`Method::Adaptive`]: TR-689's further local steps in rings around each irregular
+/// vertex. The cell at an irregular corner is split, and then its child at that corner,
+/// and so on, while the cell's edges at the corner (its two spoke pieces, between exact
+/// limit points) are longer than the regular edge length of level n. Each step adds one
+/// ring of three cells per face around the vertex; the join with the coarser cells
+/// outside is the builder's transition template.
+fn refine_near_irregular(
+    domains: &Domains,
+    evaluator: &Evaluator,
+    cells: Vec<Cell>,
+    n: u32,
+) -> Result<Vec<Cell>> {
+    let target = regular_edge_length(domains, evaluator, &cells)?;
+    let mut done = Vec::with_capacity(cells.len());
+    // (cell, the irregular domain corner it touches)
+    let mut open: Vec<(Cell, usize)> = Vec::new();
+    for c in cells {
+        match irregular_corner(domains, &c) {
+            Some(k) => open.push((c, k)),
+            None => done.push(c),
+        }
+    }
+    let limit = n + MAX_EXTRA_LEVELS;
+    while !open.is_empty() {
+        // Each open cell's corner and its two neighbours along the cell's edges.
+        let points: Vec<(usize, f64, f64)> = open
+            .iter()
+            .flat_map(|(c, k)| {
+                let d = &domains.list[c.domain as usize];
+                let corners = c.corners();
+                [corners[*k], corners[(k + 1) % 4], corners[(k + 3) % 4]].map(|(a, b)| {
+                    let (u, v) = d.uv(a, b);
+                    (d.face as usize, u, v)
+                })
+            })
+            .collect();
+        let samples: Vec<crate::eval::LimitSample> = evaluator
+            .evaluate_many(&points)
+            .into_iter()
+            .collect::<Result<_>>()?;
+        let mut next = Vec::new();
+        for (i, (c, k)) in open.iter().enumerate() {
+            let p = &samples[3 * i..3 * i + 3];
+            let spoke = dist(p[0].position, p[1].position).max(dist(p[0].position, p[2].position));
+            if spoke > target && c.level < limit {
+                let children = c.children();
+                for (j, child) in children.into_iter().enumerate() {
+                    if j == *k {
+                        next.push((child, *k));
+                    } else {
+                        done.push(child);
+                    }
+                }
+            } else {
+                done.push(*c);
+            }
+        }
+        open = next;
+    }
+    Ok(done)
+}
+
+/// The irregular domain corner a cell touches, if any.
+fn irregular_corner(domains: &Domains, c: &Cell) -> Option<usize> {
+    let d = &domains.list[c.domain as usize];
+    let corners = c.corners();
+    const DOMAIN: [(u64, u64); 4] = [(0, 0), (FULL, 0), (FULL, FULL), (0, FULL)];
+    (0..4).find(|&k| d.irregular[k] && corners[k] == DOMAIN[k])
+}
+
+/// Positions of the level-n polyhedron at the grid's vertices: each vertex is a vertex
+/// of uniform refinement, found by descending the refinement's topologies.
+fn refined_positions(
+    mesh: &PolyMesh,
+    topology: &Topology,
+    scheme: &dyn Scheme,
+    options: &TessellateOptions,
+    domains: &Domains,
+    param: &ParamMesh,
+) -> Result<Vec<f64>> {
+    let n = options.levels as usize;
+    let refine = RefineOptions::default().with_boundary(options.boundary);
+    let plan = RefinementPlan::new(topology, scheme, n, &refine)?;
+    let refined = plan.refine_positions(&mesh.positions)?;
+    let mut out = Vec::with_capacity(3 * param.vertices.len());
+    for v in &param.vertices {
+        let d = &domains.list[v.domain as usize];
+        let (start, face) = match d.sub {
+            None => (0, d.face as usize),
+            Some(i) => (
+                1,
+                topology.face_offsets()[d.face as usize] as usize + i as usize,
+            ),
+        };
+        let w = refined_vertex(&plan, start, face, v.a, v.b, n - start);
+        out.extend_from_slice(&refined[3 * w..3 * w + 3]);
+    }
+    Ok(out)
+}
+
+/// The vertex of uniform refinement at domain point (a, b) of `face` of level `start`,
+/// `steps` levels further down (the point must be a grid point of that level). Child c
+/// of a face is the quad at its corner c with its corner 0 there and corner 1 towards
+/// the next corner (see [`crate::refine::ChildLayout`]).
+fn refined_vertex(
+    plan: &RefinementPlan,
+    start: usize,
+    face: usize,
+    a: u64,
+    b: u64,
+    steps: usize,
+) -> usize {
+    let (mut f, mut x, mut y) = (face, a, b);
+    let mut full = FULL;
+    for step in 0..steps {
+        let half = full / 2;
+        let c = match (x >= half, y >= half) {
+            (false, false) => 0,
+            (true, false) => 1,
+            (true, true) => 2,
+            (false, true) => 3,
+        };
+        (x, y) = match c {
+            0 => (x, y),
+            1 => (y, full - x),
+            2 => (full - x, full - y),
+            _ => (full - y, x),
+        };
+        f = plan.topology(start + step).face_offsets()[f] as usize + c;
+        full = half;
+    }
+    let corner = match (x == 0, y == 0) {
+        (true, true) => 0,
+        (false, true) => 1,
+        (false, false) => 2,
+        (true, false) => 3,
+    };
+    plan.topology(start + steps).face(f)[corner] as usize
+}
+
+fn dist(a: [f64; 3], b: [f64; 3]) -> f64 {
+    ((a[0] - b[0]).powi(2) + (a[1] - b[1]).powi(2) + (a[2] - b[2]).powi(2)).sqrt()
+}

@@ -1,0 +1,226 @@
+//! Polygonizations: crack-free on the whole asset suite, for every method built and for
+//! Catmull-Clark and `bounded:lambda=0.9`; vertices where each method says.
+
+use limitsurf::eval::{EvalOptions, Evaluator};
+use limitsurf::mesh::{PolyMesh, Topology};
+use limitsurf::refine::{RefineOptions, RefinementPlan};
+use limitsurf::scheme::{Bounded, CatmullClark, Scheme};
+use limitsurf::shapes;
+use limitsurf::tessellate::{tessellate, Method, TessellateOptions, TriMesh};
+use std::collections::HashMap;
+
+fn schemes() -> Vec<(&'static str, Box<dyn Scheme>)> {
+    vec![
+        ("catmull-clark", Box::new(CatmullClark)),
+        ("bounded 0.9", Box::new(Bounded::new(0.9).unwrap())),
+    ]
+}
+
+fn available() -> Vec<Method> {
+    Method::ALL
+        .into_iter()
+        .filter(|m| m.is_available())
+        .collect()
+}
+
+fn size(mesh: &PolyMesh) -> f64 {
+    let (lo, hi) = mesh.bounding_box().unwrap();
+    (0..3).map(|k| (hi[k] - lo[k]).powi(2)).sum::<f64>().sqrt()
+}
+
+/// Vertices closer than `tol` to another vertex (duplicates along seams).
+fn near_duplicates(t: &TriMesh, tol: f64) -> usize {
+    let cell = |x: f64| (x / tol).floor() as i64;
+    let mut grid: HashMap<(i64, i64, i64), Vec<usize>> = HashMap::new();
+    let mut count = 0;
+    for i in 0..t.vertex_count() {
+        let p = t.position(i);
+        let (x, y, z) = (cell(p[0]), cell(p[1]), cell(p[2]));
+        for dx in -1..=1 {
+            for dy in -1..=1 {
+                for dz in -1..=1 {
+                    if let Some(list) = grid.get(&(x + dx, y + dy, z + dz)) {
+                        for &j in list {
+                            let q = t.position(j);
+                            let d = (0..3).map(|k| (p[k] - q[k]).powi(2)).sum::<f64>().sqrt();
+                            if d < tol {
+                                count += 1;
+                            }
+                        }
+                    }
+                }
+            }
+        }
+        grid.entry((x, y, z)).or_default().push(i);
+    }
+    count
+}
+
+/// A closed manifold input gives a closed manifold output (every edge of exactly two
+/// triangles, once each way; the Euler characteristic kept), an open one no bad edges;
+/// no two vertices coincide; normals are unit.
+#[test]
+fn every_method_is_crack_free_on_the_asset_suite() {
+    for (name, mesh) in shapes::asset_suite() {
+        let topology = Topology::new(&mesh).unwrap();
+        let chi = topology.euler_characteristic();
+        for (scheme_name, scheme) in schemes() {
+            for method in available() {
+                let options = TessellateOptions::default().with_levels(2);
+                let t = tessellate(&mesh, scheme.as_ref(), method, &options)
+                    .unwrap_or_else(|e| panic!("{name} / {scheme_name} / {}: {e}", method.name()));
+                let what = format!("{name} / {scheme_name} / {}", method.name());
+                let edges = t.edge_counts();
+                assert_eq!(edges.bad, 0, "{what}: non-manifold or flipped edges");
+                if topology.is_closed() {
+                    assert_eq!(edges.boundary, 0, "{what}: cracks");
+                    let euler =
+                        t.vertex_count() as i64 - edges.manifold as i64 + t.triangles.len() as i64;
+                    assert_eq!(euler, chi, "{what}: Euler characteristic");
+                } else if method == Method::Adaptive {
+                    // Boundary irregular vertices get finer cells along the boundary too.
+                    assert!(
+                        edges.boundary >= topology.boundary_edge_count() << 2,
+                        "{what}"
+                    );
+                } else {
+                    assert_eq!(
+                        edges.boundary,
+                        topology.boundary_edge_count() << 2,
+                        "{what}: boundary edges"
+                    );
+                }
+                // Vertices of the uniform polyhedron may coincide in degenerate cages;
+                // limit points of distinct parameters do not.
+                if method != Method::Uniform {
+                    assert_eq!(
+                        near_duplicates(&t, 1e-12 * size(&mesh)),
+                        0,
+                        "{what}: duplicates"
+                    );
+                }
+                for i in 0..t.vertex_count() {
+                    let n = &t.normals[3 * i..3 * i + 3];
+                    let len = (n[0] * n[0] + n[1] * n[1] + n[2] * n[2]).sqrt();
+                    assert!(
+                        (len - 1.0).abs() < 1e-12,
+                        "{what}: normal {i} has length {len}"
+                    );
+                }
+            }
+        }
+    }
+}
+
+/// `uniform` puts vertices where refinement does; `limit` and `adaptive` on the exact
+/// limit surface at their parameters.
+#[test]
+fn vertices_are_where_each_method_says() {
+    for (name, mesh) in [
+        ("fan-8", shapes::fan(8, 3)),
+        ("cube", shapes::cube()),
+        ("prism-5", shapes::prism(5)),
+    ] {
+        for (scheme_name, scheme) in schemes() {
+            let options = TessellateOptions::default().with_levels(2);
+            let eval = Evaluator::new(&mesh, scheme.as_ref(), &EvalOptions::default()).unwrap();
+            for method in [Method::Limit, Method::Adaptive] {
+                let t = tessellate(&mesh, scheme.as_ref(), method, &options).unwrap();
+                for (i, p) in t.provenance.iter().enumerate() {
+                    let s = eval.evaluate(p.face as usize, p.u, p.v).unwrap();
+                    let d = (0..3)
+                        .map(|k| (s.position[k] - t.positions[3 * i + k]).abs())
+                        .fold(0.0, f64::max);
+                    assert!(
+                        d < 1e-14,
+                        "{name} / {scheme_name} / {}: vertex {i}",
+                        method.name()
+                    );
+                }
+            }
+            // Every uniform vertex is a vertex of the level-2 refinement.
+            let t = tessellate(&mesh, scheme.as_ref(), Method::Uniform, &options).unwrap();
+            let topology = Topology::new(&mesh).unwrap();
+            let plan =
+                RefinementPlan::new(&topology, scheme.as_ref(), 2, &RefineOptions::default())
+                    .unwrap();
+            let refined = plan.refine_positions(&mesh.positions).unwrap();
+            let mut exact: HashMap<[u64; 3], ()> = HashMap::new();
+            for p in refined.chunks_exact(3) {
+                exact.insert([p[0].to_bits(), p[1].to_bits(), p[2].to_bits()], ());
+            }
+            for i in 0..t.vertex_count() {
+                let p = t.position(i);
+                assert!(
+                    exact.contains_key(&p.map(f64::to_bits)),
+                    "{name} / {scheme_name}: uniform vertex {i}"
+                );
+            }
+            assert_eq!(
+                t.vertex_count(),
+                refined.len() / 3,
+                "{name}: one vertex per refined vertex"
+            );
+        }
+    }
+}
+
+/// `adaptive` refines around irregular vertices until the local edges are no longer
+/// than the regular ones: far more triangles near the EV at λ = 0.9 than for
+/// Catmull-Clark, none added elsewhere.
+#[test]
+fn adaptive_refines_only_around_irregular_vertices() {
+    let mesh = shapes::fan(8, 4);
+    let options = TessellateOptions::default().with_levels(2);
+    let count = |scheme: &dyn Scheme, method| {
+        let t = tessellate(&mesh, scheme, method, &options).unwrap();
+        let near = t.near_irregular.iter().filter(|&&x| x).count();
+        (t.triangles.len() - near, near)
+    };
+    let tuned = Bounded::new(0.9).unwrap();
+    let (far_u, near_u) = count(&tuned, Method::Uniform);
+    let (far_a, near_a) = count(&tuned, Method::Adaptive);
+    let (_, near_cc) = count(&CatmullClark, Method::Adaptive);
+    assert!(
+        near_a > 10 * near_u,
+        "λ = 0.9: {near_a} triangles near the EV vs {near_u} uniform"
+    );
+    assert!(
+        near_a > 3 * near_cc,
+        "λ = 0.9: {near_a} vs Catmull-Clark {near_cc}"
+    );
+    // Away from irregular vertices only level transitions add triangles.
+    assert!(far_a <= far_u + 4 * 16 * 8, "{far_a} vs {far_u}");
+}
+
+/// Methods not built yet, and bad levels, are errors that say so.
+#[test]
+fn unavailable_methods_and_bad_levels_are_errors() {
+    let mesh = shapes::cube();
+    for m in Method::ALL.into_iter().filter(|m| !m.is_available()) {
+        let e = tessellate(&mesh, &CatmullClark, m, &TessellateOptions::default()).unwrap_err();
+        assert!(e.to_string().contains("not built yet"), "{e}");
+    }
+    let prism = shapes::prism(5);
+    let e = tessellate(
+        &prism,
+        &CatmullClark,
+        Method::Limit,
+        &TessellateOptions::default().with_levels(0),
+    )
+    .unwrap_err();
+    assert!(e.is_user_error() && e.to_string().contains("level"), "{e}");
+    let e = tessellate(
+        &mesh,
+        &CatmullClark,
+        Method::Limit,
+        &TessellateOptions::default().with_levels(40),
+    )
+    .unwrap_err();
+    assert!(e.is_user_error(), "{e}");
+    assert_eq!(
+        Method::parse("bezier-triangles"),
+        Some(Method::BezierTriangles)
+    );
+    assert_eq!(Method::parse("nope"), None);
+}
