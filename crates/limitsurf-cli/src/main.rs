@@ -28,6 +28,10 @@ enum Command {
     Refine(commands::refine::RefineArgs),
     /// Evaluate the exact limit surface (position, derivatives, normal) at (face, u, v).
     Eval(commands::eval::EvalArgs),
+    /// Polygonize the limit surface with one of TR-689's methods.
+    Tessellate(commands::tessellate::TessellateArgs),
+    /// Run every polygonization method and print their fidelity.
+    Compare(commands::tessellate::CompareArgs),
     /// Write one of the built-in procedural test meshes.
     Shape(commands::shape::ShapeArgs),
     /// Analyse a subdivision scheme at an extraordinary vertex.
@@ -45,6 +49,8 @@ fn main() -> ExitCode {
         Command::Refine(args) => commands::refine::run(&args),
         Command::Eval(args) => commands::eval::run(&args),
         Command::Shape(args) => commands::shape::run(&args),
+        Command::Tessellate(args) => commands::tessellate::run_tessellate(&args),
+        Command::Compare(args) => commands::tessellate::run_compare(&args),
         Command::Scheme(args) => commands::scheme::run(&args),
     };
     exit::report(result)

@@ -596,3 +596,103 @@ fn eval_bad_points_name_their_line() {
     ]);
     assert_bad_input(&o, &["lambda"]);
 }
+
+/// `tessellate` writes a triangle mesh with normals and its stats; `compare --json`
+/// lists every method built with the fields of DESIGN.md §7.
+#[test]
+fn tessellate_and_compare() {
+    let dir = scratch("tessellate");
+    let mesh_path = dir.join("fan-8.obj");
+    shape("fan-8", &mesh_path);
+    let out = dir.join("adaptive.obj");
+    let stats = dir.join("adaptive.json");
+    let o = limitsurf(&[
+        "tessellate",
+        s(&mesh_path),
+        "--method",
+        "adaptive",
+        "--scheme",
+        "bounded:lambda=0.9",
+        "--levels",
+        "2",
+        "-o",
+        s(&out),
+        "--stats",
+        s(&stats),
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let written = limitsurf::io::read_mesh(&out).unwrap();
+    assert!(written.face_sizes.iter().all(|&k| k == 3));
+    assert_eq!(
+        written.normals.as_ref().map(|n| n.len()),
+        Some(written.positions.len())
+    );
+    let json: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(&stats).unwrap()).unwrap();
+    assert_eq!(json["method"], "adaptive");
+    assert_eq!(
+        json["triangles"].as_u64().unwrap() as usize,
+        written.face_count()
+    );
+    assert_eq!(json["watertight"], true);
+
+    let o = limitsurf(&["compare", s(&mesh_path), "--levels", "2", "--json"]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let json: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+    let methods = json["methods"].as_array().unwrap();
+    assert_eq!(methods.len(), 3);
+    for m in methods {
+        for field in [
+            "method",
+            "triangles",
+            "vertices",
+            "max_normal_deviation_deg",
+            "rms_normal_deviation_deg",
+            "max_distance",
+            "watertight",
+            "seconds",
+        ] {
+            assert!(!m[field].is_null(), "{field} missing in {m}");
+        }
+    }
+    let table = limitsurf(&["compare", s(&mesh_path), "--levels", "1"]);
+    assert!(String::from_utf8(table.stdout)
+        .unwrap()
+        .contains("| adaptive |"));
+
+    assert_bad_input(
+        &limitsurf(&[
+            "tessellate",
+            s(&mesh_path),
+            "--method",
+            "best",
+            "-o",
+            s(&out),
+        ]),
+        &["best", "uniform"],
+    );
+    assert_bad_input(
+        &limitsurf(&[
+            "tessellate",
+            s(&mesh_path),
+            "--method",
+            "exact",
+            "-o",
+            s(&out),
+        ]),
+        &["exact", "not built yet"],
+    );
+    assert_bad_input(
+        &limitsurf(&[
+            "tessellate",
+            s(&mesh_path),
+            "--method",
+            "limit",
+            "--levels",
+            "40",
+            "-o",
+            s(&out),
+        ]),
+        &["levels"],
+    );
+}

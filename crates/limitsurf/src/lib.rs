@@ -61,6 +61,7 @@ pub mod eval;
 pub mod io;
 pub mod limit;
 pub mod mesh;
+pub mod metrics;
 pub mod refine;
 pub mod scheme;
 pub mod shapes;

@@ -5,3 +5,4 @@ pub mod info;
 pub mod refine;
 pub mod scheme;
 pub mod shape;
+pub mod tessellate;

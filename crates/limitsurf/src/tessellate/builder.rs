@@ -70,6 +70,9 @@ pub struct ParamMesh {
     pub triangles: Vec<[u32; 3]>,
     /// The domain of each triangle.
     pub triangle_domain: Vec<u32>,
+    /// Each triangle's corners in its own domain's coordinates (a shared vertex's
+    /// [`ParamVertex`] may name it from another domain).
+    pub triangle_corners: Vec<[(u64, u64); 3]>,
 }
 
 /// Deepest level a transition search looks for finer points along an edge.
@@ -104,36 +107,43 @@ pub fn triangulate(domains: &Domains, cells: &[Cell]) -> ParamMesh {
         });
     }
     // Boundary of each cell: its corners and the finer corners on its edges, in order.
-    let boundaries: Vec<Vec<u32>> = cells
+    let boundaries: Vec<Vec<(u32, (u64, u64))>> = cells
         .par_iter()
         .map(|c| {
             let mut ring = Vec::with_capacity(8);
             let corners = c.corners();
             for e in 0..4 {
                 let (p, q) = (corners[e], corners[(e + 1) % 4]);
-                ring.push(index[&key(c.domain, p.0, p.1)]);
+                ring.push((index[&key(c.domain, p.0, p.1)], p));
                 edge_points(&index, &key, c.domain, p, q, c.level, &mut ring);
             }
             ring
         })
         .collect();
+    let push = |mesh: &mut ParamMesh, domain: u32, t: [(u32, (u64, u64)); 3]| {
+        mesh.triangles.push(t.map(|x| x.0));
+        mesh.triangle_corners.push(t.map(|x| x.1));
+        mesh.triangle_domain.push(domain);
+    };
     for (c, ring) in cells.iter().zip(&boundaries) {
         if ring.len() == 4 {
-            mesh.triangles.push([ring[0], ring[1], ring[2]]);
-            mesh.triangles.push([ring[0], ring[2], ring[3]]);
-            mesh.triangle_domain.extend([c.domain; 2]);
+            push(&mut mesh, c.domain, [ring[0], ring[1], ring[2]]);
+            push(&mut mesh, c.domain, [ring[0], ring[2], ring[3]]);
         } else {
             let h = c.size() / 2;
+            let at = (c.a + h, c.b + h);
             mesh.vertices.push(ParamVertex {
                 domain: c.domain,
-                a: c.a + h,
-                b: c.b + h,
+                a: at.0,
+                b: at.1,
             });
-            let centre = (mesh.vertices.len() - 1) as u32;
+            let centre = ((mesh.vertices.len() - 1) as u32, at);
             for k in 0..ring.len() {
-                mesh.triangles
-                    .push([centre, ring[k], ring[(k + 1) % ring.len()]]);
-                mesh.triangle_domain.push(c.domain);
+                push(
+                    &mut mesh,
+                    c.domain,
+                    [centre, ring[k], ring[(k + 1) % ring.len()]],
+                );
             }
         }
     }
@@ -149,7 +159,7 @@ fn edge_points(
     p: (u64, u64),
     q: (u64, u64),
     level: u32,
-    out: &mut Vec<u32>,
+    out: &mut Vec<(u32, (u64, u64))>,
 ) {
     if level >= MAX_LEVEL {
         return;
@@ -157,7 +167,7 @@ fn edge_points(
     let m = ((p.0 + q.0) / 2, (p.1 + q.1) / 2);
     if let Some(&v) = index.get(&key(domain, m.0, m.1)) {
         edge_points(index, key, domain, p, m, level + 1, out);
-        out.push(v);
+        out.push((v, m));
         edge_points(index, key, domain, m, q, level + 1, out);
     }
 }

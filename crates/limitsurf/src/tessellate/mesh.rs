@@ -25,8 +25,11 @@ pub struct TriMesh {
     pub normals: Vec<f64>,
     /// Counter-clockwise triangles.
     pub triangles: Vec<[u32; 3]>,
-    /// Parameters of each vertex.
+    /// Parameters of each vertex (a vertex shared by several faces names one of them).
     pub provenance: Vec<Provenance>,
+    /// Each triangle's base face, and its corners' (u, v) in that face.
+    pub triangle_face: Vec<u32>,
+    pub triangle_uv: Vec<[(f64, f64); 3]>,
     /// Per triangle: true inside the region of an irregular vertex (the level-n faces
     /// around it, i.e. the corner cells of side 2⁻ⁿ of its faces' domains).
     pub near_irregular: Vec<bool>,
@@ -65,17 +68,17 @@ impl TriMesh {
             })
             .collect();
         let near_irregular = param
-            .triangles
+            .triangle_corners
             .iter()
             .zip(&param.triangle_domain)
             .map(|(t, &d)| {
                 let dom = &domains.list[d as usize];
                 let side = FULL >> n.saturating_sub(dom.level());
                 // The centroid, in domain units, within the corner square.
-                let c = t.map(|k| param.vertices[k as usize]);
+                let c = t;
                 let (a, b) = (
-                    (c[0].a as f64 + c[1].a as f64 + c[2].a as f64) / 3.0,
-                    (c[0].b as f64 + c[1].b as f64 + c[2].b as f64) / 3.0,
+                    (c[0].0 as f64 + c[1].0 as f64 + c[2].0 as f64) / 3.0,
+                    (c[0].1 as f64 + c[1].1 as f64 + c[2].1 as f64) / 3.0,
                 );
                 let (full, side) = (FULL as f64, side as f64);
                 let near = |x: f64, at_far: bool| if at_far { x > full - side } else { x < side };
@@ -84,7 +87,20 @@ impl TriMesh {
                 (0..4).any(|k| dom.irregular[k] && near(a, FAR[k].0) && near(b, FAR[k].1))
             })
             .collect();
+        let triangle_face = param
+            .triangle_domain
+            .iter()
+            .map(|&d| domains.list[d as usize].face)
+            .collect();
+        let triangle_uv = param
+            .triangle_corners
+            .iter()
+            .zip(&param.triangle_domain)
+            .map(|(c, &d)| c.map(|(a, b)| domains.list[d as usize].uv(a, b)))
+            .collect();
         TriMesh {
+            triangle_face,
+            triangle_uv,
             positions: samples.iter().flat_map(|s| s.position).collect(),
             normals: samples.iter().flat_map(|s| s.normal).collect(),
             triangles: param.triangles.clone(),

@@ -1,0 +1,191 @@
+//! `limitsurf tessellate MESH --method M [--scheme S] [--levels N] [--boundary B] -o OUT
+//! [--stats FILE.json]` and `limitsurf compare MESH [--scheme S] [--levels N] [--json]`.
+
+use crate::scheme_arg::{parse_boundary, parse_scheme};
+use anyhow::{Context, Result};
+use clap::Args;
+use limitsurf::eval::{EvalOptions, Evaluator};
+use limitsurf::mesh::{PolyMesh, Topology};
+use limitsurf::metrics::{measure, Fidelity};
+use limitsurf::scheme::Scheme;
+use limitsurf::tessellate::{tessellate, Method, TessellateOptions, TriMesh};
+use limitsurf::Error;
+use std::path::{Path, PathBuf};
+use std::time::Instant;
+
+/// The surface and level options both commands take.
+#[derive(Debug, Args)]
+pub struct SurfaceArgs {
+    /// Subdivision scheme: catmull-clark (cc), bounded, bounded:lambda=X, file:PATH.
+    #[arg(long, default_value = "catmull-clark")]
+    pub scheme: String,
+    /// Uniform levels n.
+    #[arg(long, short = 'n', default_value_t = 3)]
+    pub levels: u32,
+    /// Boundary rule: edge-only or edge-and-corner.
+    #[arg(long, default_value = "edge-only")]
+    pub boundary: String,
+}
+
+/// Arguments of `tessellate`.
+#[derive(Debug, Args)]
+pub struct TessellateArgs {
+    /// Mesh file (.obj, .ply, .off).
+    pub mesh: PathBuf,
+    /// uniform, limit, adaptive (bezier-spokes, exact, bezier-triangles: not built yet).
+    #[arg(long, short = 'm')]
+    pub method: String,
+    #[command(flatten)]
+    pub surface: SurfaceArgs,
+    /// Output triangle mesh with normals (.obj, .ply, .off).
+    #[arg(long, short = 'o')]
+    pub output: PathBuf,
+    /// Also write the fidelity metrics as JSON.
+    #[arg(long)]
+    pub stats: Option<PathBuf>,
+}
+
+/// Arguments of `compare`.
+#[derive(Debug, Args)]
+pub struct CompareArgs {
+    /// Mesh file (.obj, .ply, .off).
+    pub mesh: PathBuf,
+    #[command(flatten)]
+    pub surface: SurfaceArgs,
+    /// Print one JSON object instead of the table.
+    #[arg(long)]
+    pub json: bool,
+}
+
+/// What both commands read: the mesh, its name, the scheme and the options.
+struct Input {
+    mesh: PolyMesh,
+    open: bool,
+    scheme: Box<dyn Scheme>,
+    options: TessellateOptions,
+    surface: Evaluator,
+}
+
+fn read_input(mesh: &Path, args: &SurfaceArgs) -> Result<Input> {
+    let scheme = parse_scheme(&args.scheme)?;
+    let boundary = parse_boundary(&args.boundary)?;
+    let levels = args.levels;
+    let name = mesh.display().to_string();
+    let mesh = limitsurf::io::read_mesh(mesh)?;
+    let topology = Topology::new(&mesh).map_err(|e| e.in_file(&name))?;
+    let options = TessellateOptions::default()
+        .with_levels(levels)
+        .with_boundary(boundary);
+    let surface = Evaluator::new(
+        &mesh,
+        scheme.as_ref(),
+        &EvalOptions::default().with_boundary(boundary),
+    )?;
+    Ok(Input {
+        open: !topology.is_closed(),
+        mesh,
+        scheme,
+        options,
+        surface,
+    })
+}
+
+fn run_method(input: &Input, method: Method) -> Result<(TriMesh, Fidelity)> {
+    let clock = Instant::now();
+    let t = tessellate(&input.mesh, input.scheme.as_ref(), method, &input.options)?;
+    let seconds = clock.elapsed().as_secs_f64();
+    let f = measure(&t, &input.surface, method.name(), seconds, input.open)?;
+    Ok((t, f))
+}
+
+fn parse_method(text: &str) -> Result<Method> {
+    Method::parse(text).ok_or_else(|| {
+        let names: Vec<&str> = Method::ALL.iter().map(|m| m.name()).collect();
+        Error::invalid(
+            "--method",
+            format!("unknown method {text:?}; one of {}", names.join(", ")),
+        )
+        .into()
+    })
+}
+
+/// Run `tessellate`.
+pub fn run_tessellate(args: &TessellateArgs) -> Result<()> {
+    let method = parse_method(&args.method)?;
+    limitsurf::io::MeshFormat::from_path(&args.output)?;
+    let input = read_input(&args.mesh, &args.surface)?;
+    let (t, f) = run_method(&input, method)?;
+    limitsurf::io::write_mesh(&args.output, &t.to_polymesh())
+        .with_context(|| format!("writing {}", args.output.display()))?;
+    if let Some(path) = &args.stats {
+        let text = serde_json::to_string_pretty(&f)?;
+        std::fs::write(path, text + "\n").with_context(|| format!("writing {}", path.display()))?;
+    }
+    eprintln!(
+        "limitsurf: wrote {} ({} triangles, {} vertices; {}, level {}, {}; max normal deviation {:.3}°, {})",
+        args.output.display(),
+        f.triangles,
+        f.vertices,
+        method.name(),
+        args.surface.levels,
+        input.scheme.name(),
+        f.max_normal_deviation_deg,
+        if f.watertight { "watertight" } else { "NOT watertight" }
+    );
+    Ok(())
+}
+
+/// Run `compare`.
+pub fn run_compare(args: &CompareArgs) -> Result<()> {
+    let input = read_input(&args.mesh, &args.surface)?;
+    let mut rows = Vec::new();
+    let mut missing = Vec::new();
+    for method in Method::ALL {
+        if method.is_available() {
+            rows.push(run_method(&input, method)?.1);
+        } else {
+            missing.push(method.name());
+        }
+    }
+    if args.json {
+        let out = serde_json::json!({
+            "mesh": args.mesh.display().to_string(),
+            "scheme": input.scheme.name(),
+            "levels": args.surface.levels,
+            "methods": rows,
+            "not_built_yet": missing,
+        });
+        println!("{out}");
+        return Ok(());
+    }
+    println!(
+        "{} under {}, level {} (normal deviation: triangle normal vs exact limit normal at its centroid)",
+        args.mesh.display(),
+        input.scheme.name(),
+        args.surface.levels
+    );
+    println!(
+        "| method | triangles | vertices | max dev ° | rms dev ° | max dev near EVs ° | max dev elsewhere ° | max distance | longest edge ratio near EVs | watertight | seconds |"
+    );
+    println!("|---|---:|---:|---:|---:|---:|---:|---:|---:|---|---:|");
+    for f in &rows {
+        println!(
+            "| {} | {} | {} | {:.3} | {:.3} | {:.3} | {:.3} | {:.2e} | {:.2} | {} | {:.3} |",
+            f.method,
+            f.triangles,
+            f.vertices,
+            f.max_normal_deviation_deg,
+            f.rms_normal_deviation_deg,
+            f.max_normal_deviation_near_deg,
+            f.max_normal_deviation_regular_deg,
+            f.max_distance,
+            f.longest_edge_ratio,
+            if f.watertight { "yes" } else { "no" },
+            f.seconds
+        );
+    }
+    for m in missing {
+        println!("| {m} | not built yet | | | | | | | | | |");
+    }
+    Ok(())
+}
