@@ -169,12 +169,12 @@ fn vertices_are_where_each_method_says() {
 /// than the regular ones: far more triangles near the EV at λ = 0.9 than for
 /// Catmull-Clark, none added elsewhere.
 #[test]
-fn adaptive_refines_only_around_irregular_vertices() {
+fn adaptive_refines_only_around_evs() {
     let mesh = shapes::fan(8, 4);
     let options = TessellateOptions::default().with_levels(2);
     let count = |scheme: &dyn Scheme, method| {
         let t = tessellate(&mesh, scheme, method, &options).unwrap();
-        let near = t.near_irregular.iter().filter(|&&x| x).count();
+        let near = t.near_ev.iter().filter(|&&x| x).count();
         (t.triangles.len() - near, near)
     };
     let tuned = Bounded::new(0.9).unwrap();

@@ -4,11 +4,11 @@
 //! * **normal deviation**: the angle between each triangle's own normal and the exact
 //!   limit normal at the parameters of its centroid (the mean of its vertices' (u, v),
 //!   which lie in one face); max and RMS over all triangles, over the triangles in the
-//!   regions of irregular vertices (the level-n faces around them), and over the rest;
+//!   regions of extraordinary vertices (the level-n faces around them), and over the rest;
 //! * **distance**: |point of the triangle − limit point at the same parameters| at each
 //!   centroid and edge midpoint. This is the *parametric* distance (an upper bound of the
 //!   closest-point distance); max and RMS;
-//! * **longest-edge ratio**: the longest triangle edge in the irregular regions over the
+//! * **longest-edge ratio**: the longest triangle edge in the EV regions over the
 //!   median edge elsewhere (1 or less: no long spokes);
 //! * counts, watertightness (edges used by one triangle, or by more than two or twice
 //!   the same way), and the seconds the polygonization took (given by the caller).
@@ -27,7 +27,7 @@ pub struct Fidelity {
     pub vertices: usize,
     pub max_normal_deviation_deg: f64,
     pub rms_normal_deviation_deg: f64,
-    /// Within the regions of irregular vertices.
+    /// Within the regions of extraordinary vertices.
     pub max_normal_deviation_near_deg: f64,
     pub rms_normal_deviation_near_deg: f64,
     /// Everywhere else.
@@ -76,7 +76,7 @@ pub fn measure(
     let mut distance = Stats::default();
     let mut near_edge = 0.0f64;
     let mut regular_edges = Vec::new();
-    for (f, &is_near) in per_triangle.iter().zip(&mesh.near_irregular) {
+    for (f, &is_near) in per_triangle.iter().zip(&mesh.near_ev) {
         all.add(f.deviation);
         if is_near {
             near.add(f.deviation);

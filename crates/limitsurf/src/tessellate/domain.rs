@@ -10,7 +10,6 @@
 //! its key, which is what makes every tessellation crack-free by construction.
 
 use crate::mesh::Topology;
-use crate::scheme::BoundaryInterpolation;
 
 /// Bits of the fixed-point domain coordinates: (a, b) ∈ [0, 2^BITS]².
 pub const BITS: u32 = 60;
@@ -42,9 +41,9 @@ pub struct Domain {
     pub sub: Option<u32>,
     /// The face's vertices (all of them, in order).
     pub vertices: Vec<u32>,
-    /// Corners (0 at (0,0), 1 at (1,0), 2 at (1,1), 3 at (0,1)) that are irregular
-    /// vertices of the limit surface's parameterization.
-    pub irregular: [bool; 4],
+    /// Corners (0 at (0,0), 1 at (1,0), 2 at (1,1), 3 at (0,1)) at extraordinary
+    /// vertices (interior, valence other than 4; an n-gon's centre included).
+    pub extraordinary: [bool; 4],
     /// Origin of the sub-face's tile in the face's (u, v) (zero for quads).
     origin: (f64, f64),
 }
@@ -57,15 +56,14 @@ pub struct Domains {
 }
 
 impl Domains {
-    /// The domains of `topology` under boundary rule `boundary`.
-    pub fn new(topology: &Topology, boundary: BoundaryInterpolation) -> Self {
+    /// The domains of `topology`.
+    pub fn new(topology: &Topology) -> Self {
+        // Extraordinary: interior, valence other than 4. Boundary vertices with other
+        // than two faces are irregular too, but they are no EVs: the polygonizers treat
+        // their faces as regular ones.
         let irregular = |v: u32| {
             let ring = topology.ring(v as usize);
-            match (ring.boundary, ring.face_count()) {
-                (false, 4) | (true, 2) => false,
-                (true, 1) => boundary == BoundaryInterpolation::EdgeOnly,
-                _ => true,
-            }
+            !ring.boundary && !ring.is_isolated() && ring.valence() != 4
         };
         let mut list = Vec::new();
         for f in 0..topology.face_count() {
@@ -77,7 +75,7 @@ impl Domains {
                     face: f as u32,
                     sub: None,
                     vertices,
-                    irregular: irr,
+                    extraordinary: irr,
                     origin: (0.0, 0.0),
                 });
             } else {
@@ -88,7 +86,7 @@ impl Domains {
                         sub: Some(i as u32),
                         vertices: vertices.clone(),
                         // Edge midpoints are regular; the centre has valence n.
-                        irregular: [irregular(vertices[i]), false, true, false],
+                        extraordinary: [irregular(vertices[i]), false, true, false],
                         origin: ((i % dim) as f64, (i / dim) as f64),
                     });
                 }
@@ -203,7 +201,7 @@ mod tests {
             shapes::pyramid(7),
         ] {
             let t = Topology::new(&mesh).unwrap();
-            let d = Domains::new(&t, BoundaryInterpolation::EdgeOnly);
+            let d = Domains::new(&t);
             let eval = Evaluator::new(&mesh, &CatmullClark, &EvalOptions::default()).unwrap();
             let mut by_key: std::collections::HashMap<PointKey, Users> = Default::default();
             // Quarters of a quad meet quarters of the edges of a neighbour's sub-faces,

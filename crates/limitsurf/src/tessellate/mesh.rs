@@ -30,9 +30,9 @@ pub struct TriMesh {
     /// Each triangle's base face, and its corners' (u, v) in that face.
     pub triangle_face: Vec<u32>,
     pub triangle_uv: Vec<[(f64, f64); 3]>,
-    /// Per triangle: true inside the region of an irregular vertex (the level-n faces
+    /// Per triangle: true inside the region of an extraordinary vertex (the level-n faces
     /// around it, i.e. the corner cells of side 2⁻ⁿ of its faces' domains).
-    pub near_irregular: Vec<bool>,
+    pub near_ev: Vec<bool>,
 }
 
 /// Counts of a triangle mesh's edges by the number of triangles using them.
@@ -67,7 +67,7 @@ impl TriMesh {
                 }
             })
             .collect();
-        let near_irregular = param
+        let near_ev = param
             .triangle_corners
             .iter()
             .zip(&param.triangle_domain)
@@ -84,7 +84,7 @@ impl TriMesh {
                 let near = |x: f64, at_far: bool| if at_far { x > full - side } else { x < side };
                 const FAR: [(bool, bool); 4] =
                     [(false, false), (true, false), (true, true), (false, true)];
-                (0..4).any(|k| dom.irregular[k] && near(a, FAR[k].0) && near(b, FAR[k].1))
+                (0..4).any(|k| dom.extraordinary[k] && near(a, FAR[k].0) && near(b, FAR[k].1))
             })
             .collect();
         let triangle_face = param
@@ -105,7 +105,7 @@ impl TriMesh {
             normals: samples.iter().flat_map(|s| s.normal).collect(),
             triangles: param.triangles.clone(),
             provenance,
-            near_irregular,
+            near_ev,
         }
     }
 

@@ -12,7 +12,7 @@
 //! * [`Method::Uniform`]: the level-n polyhedron of uniform refinement, each quad split
 //!   along a diagonal; vertices where refinement puts them (TR-689's faceted artifact).
 //! * [`Method::Limit`]: the same triangles, every vertex at its exact limit position.
-//! * [`Method::Adaptive`]: the level-n grid, and around each irregular vertex further
+//! * [`Method::Adaptive`]: the level-n grid, and around each extraordinary vertex further
 //!   local steps in rings (the cell at the vertex split again and again) until the
 //!   spoke pieces at the vertex are no longer than the regular edge length of level n
 //!   (measured between exact limit points; about ⌈ln γ / ln λ⌉ steps, 21 at λ = 0.9),
@@ -134,7 +134,7 @@ pub fn tessellate(
         )));
     }
     let topology = Topology::new(mesh)?;
-    let domains = Domains::new(&topology, options.boundary);
+    let domains = Domains::new(&topology);
     let n = options.levels;
     if n == 0 && domains.list.iter().any(|d| d.sub.is_some()) {
         return Err(Error::invalid(
@@ -152,7 +152,7 @@ pub fn tessellate(
     let evaluator = Evaluator::new(mesh, scheme, &eval_options)?;
     let cells = grid_cells(&domains, n);
     let cells = match method {
-        Method::Adaptive => refine_near_irregular(&domains, &evaluator, cells, n)?,
+        Method::Adaptive => refine_near_ev(&domains, &evaluator, cells, n)?,
         _ => cells,
     };
     let param = triangulate(&domains, &cells);
@@ -203,11 +203,11 @@ fn evaluate_vertices(
 }
 
 /// The regular edge length of level n: the median limit edge of the level-n grid away
-/// from irregular corners.
+/// from EV corners.
 fn regular_edge_length(domains: &Domains, evaluator: &Evaluator, cells: &[Cell]) -> Result<f64> {
     let mut lengths: Vec<f64> = cells
         .par_iter()
-        .filter(|c| !touches_irregular(domains, c))
+        .filter(|c| !touches_ev(domains, c))
         .map(|c| {
             let [p, q, _] = corner_points(domains, evaluator, c)?;
             Ok(dist(p, q))
@@ -215,7 +215,7 @@ fn regular_edge_length(domains: &Domains, evaluator: &Evaluator, cells: &[Cell])
         .collect::<Result<_>>()?;
     if lengths.is_empty() {
         return Err(Error::Unsupported(
-            "adaptive: every level-n face touches an irregular vertex, so there is no \
+            "adaptive: every level-n face touches an extraordinary vertex, so there is no \
              regular edge length to refine to; use more levels"
                 .into(),
         ));
@@ -236,17 +236,17 @@ fn corner_points(domains: &Domains, evaluator: &Evaluator, c: &Cell) -> Result<[
     Ok([at(k[0])?, at(k[1])?, at(k[3])?])
 }
 
-fn touches_irregular(domains: &Domains, c: &Cell) -> bool {
-    irregular_corner(domains, c).is_some()
+fn touches_ev(domains: &Domains, c: &Cell) -> bool {
+    ev_corner(domains, c).is_some()
 }
 
 /// [`Method::Adaptive`]: TR-689's further local steps in rings around each irregular
-/// vertex. The cell at an irregular corner is split, and then its child at that corner,
+/// vertex. The cell at an EV corner is split, and then its child at that corner,
 /// and so on, while the cell's edges at the corner (its two spoke pieces, between exact
 /// limit points) are longer than the regular edge length of level n. Each step adds one
 /// ring of three cells per face around the vertex; the join with the coarser cells
 /// outside is the builder's transition template.
-fn refine_near_irregular(
+fn refine_near_ev(
     domains: &Domains,
     evaluator: &Evaluator,
     cells: Vec<Cell>,
@@ -254,10 +254,10 @@ fn refine_near_irregular(
 ) -> Result<Vec<Cell>> {
     let target = regular_edge_length(domains, evaluator, &cells)?;
     let mut done = Vec::with_capacity(cells.len());
-    // (cell, the irregular domain corner it touches)
+    // (cell, the EV corner of its domain it touches)
     let mut open: Vec<(Cell, usize)> = Vec::new();
     for c in cells {
-        match irregular_corner(domains, &c) {
+        match ev_corner(domains, &c) {
             Some(k) => open.push((c, k)),
             None => done.push(c),
         }
@@ -302,12 +302,12 @@ fn refine_near_irregular(
     Ok(done)
 }
 
-/// The irregular domain corner a cell touches, if any.
-fn irregular_corner(domains: &Domains, c: &Cell) -> Option<usize> {
+/// The EV corner of its domain a cell touches, if any.
+fn ev_corner(domains: &Domains, c: &Cell) -> Option<usize> {
     let d = &domains.list[c.domain as usize];
     let corners = c.corners();
     const DOMAIN: [(u64, u64); 4] = [(0, 0), (FULL, 0), (FULL, FULL), (0, FULL)];
-    (0..4).find(|&k| d.irregular[k] && corners[k] == DOMAIN[k])
+    (0..4).find(|&k| d.extraordinary[k] && corners[k] == DOMAIN[k])
 }
 
 /// Positions of the level-n polyhedron at the grid's vertices: each vertex is a vertex
