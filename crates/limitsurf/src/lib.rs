@@ -15,10 +15,13 @@
 //!                                                              ├─ limit → limit points and normals
 //!                                                              └─ eval → the limit surface at any
 //!                                                                        (face, u, v), exactly
+//!                                                                 └─ tessellate → crack-free triangle
+//!                                                                        meshes (TR-689's methods)
+//!                                                                    └─ metrics → fidelity vs eval
 //! ```
 //!
 //! Layers depend only on those before them: `mesh` → `scheme` → `refine` →
-//! `analysis` → `limit` → `eval`. The analysis comes after refinement (DESIGN.md lists it
+//! `analysis` → `limit` → `eval` → `tessellate` → `metrics`. The analysis comes after refinement (DESIGN.md lists it
 //! before): it assembles local subdivision matrices by running the refinement code on a
 //! canonical neighbourhood, so that what is analysed is exactly what is refined.
 //!
