@@ -632,3 +632,48 @@ fn bad_meshes_and_budgets_are_errors() {
         (3, 8, 1)
     );
 }
+
+/// The characteristic map: zero at the EV, χ(u/2, v/2) = λ χ(u, v), spokes straight
+/// rays at multiples of 2π/n, Jacobian positive (regular, counter-clockwise).
+#[test]
+fn the_characteristic_map_is_self_similar_with_straight_spokes() {
+    for (name, scheme, lambda) in [
+        (
+            "catmull-clark",
+            Box::new(CatmullClark) as Box<dyn Scheme>,
+            limitsurf::scheme::catmull_clark_subdominant(8),
+        ),
+        ("bounded 0.9", Box::new(Bounded::new(0.9).unwrap()), 0.9),
+    ] {
+        let mesh = shapes::fan(8, 4);
+        let eval = Evaluator::new(&mesh, scheme.as_ref(), &EvalOptions::default()).unwrap();
+        let chi = |u: f64, v: f64| eval.characteristic_map(0, u, v).unwrap().unwrap();
+        assert!(dist(chi(0.0, 0.0).position, [0.0; 3]) < 1e-15);
+        let mut rng = Lcg(3);
+        for _ in 0..50 {
+            let (u, v) = (rng.next(), rng.next());
+            let (a, b) = (chi(u, v), chi(u / 2.0, v / 2.0));
+            let scaled = a.position.map(|x| lambda * x);
+            assert!(dist(b.position, scaled) < 1e-13, "{name} at ({u}, {v})");
+            let det = a.du[0] * a.dv[1] - a.du[1] * a.dv[0];
+            assert!(det > 0.0, "{name}: Jacobian {det} at ({u}, {v})");
+        }
+        // The u-edge of face 0 is a spoke: a straight ray at a multiple of 2π/8.
+        let angle0 = chi(1.0, 0.0).position[1].atan2(chi(1.0, 0.0).position[0]);
+        let sector = angle0 / (std::f64::consts::PI / 4.0);
+        assert!(
+            (sector - sector.round()).abs() < 1e-12,
+            "{name}: spoke at {angle0}"
+        );
+        for u in [0.9, 0.5, 0.1, 1e-3, 1e-9] {
+            let p = chi(u, 0.0).position;
+            assert!(
+                (p[1].atan2(p[0]) - angle0).abs() < 1e-12,
+                "{name}: spoke bends at {u}"
+            );
+        }
+        // Outside the EV's region there is no map.
+        let far = mesh.face_count() - 1;
+        assert!(eval.characteristic_map(far, 0.5, 0.5).unwrap().is_none());
+    }
+}

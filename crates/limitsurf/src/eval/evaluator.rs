@@ -1,6 +1,7 @@
 //! The reusable evaluator: built once per surface, then queried at any (face, u, v).
 
 use super::bspline;
+use super::characteristic::{characteristic_net, widened};
 use super::net::{control_net, Net};
 use super::param::{Jacobian, QuadMap, SubFaces};
 use super::template::{Row, Step, Template, RINGS};
@@ -121,6 +122,30 @@ struct Instance {
     /// Unit tangents at the vertex of its edges, per 1-ring vertex (computed on first
     /// use: an iteration of up to [`EDGE_TANGENT_LEVELS`] levels).
     tangents: OnceLock<Vec<[f64; 3]>>,
+    /// The instance of the characteristic net (computed on first use).
+    chart: OnceLock<Option<Box<Instance>>>,
+}
+
+impl Instance {
+    /// The characteristic map's net as an instance of the same template: offsets are the
+    /// eigenvectors (the limit point is the origin), three-ring points the widened net.
+    fn characteristic(&self) -> Result<Option<&Instance>> {
+        if let Some(chart) = self.chart.get() {
+            return Ok(chart.as_deref());
+        }
+        let built = characteristic_net(&self.template)?.map(|net| {
+            Box::new(Instance {
+                template: self.template.clone(),
+                limit: [0.0; 3],
+                normal: [0.0, 0.0, 1.0],
+                points: widened(&self.template, &net),
+                offsets: net.rows,
+                tangents: OnceLock::new(),
+                chart: OnceLock::new(),
+            })
+        });
+        Ok(self.chart.get_or_init(|| built).as_deref())
+    }
 }
 
 /// Exact limit evaluation of one surface (mesh, scheme, boundary rule).
@@ -208,6 +233,37 @@ impl Evaluator {
                 Ok(finish_deep(inst, &p, &net, e))
             }
         }
+    }
+
+    /// The characteristic map of the extraordinary vertex whose region holds
+    /// (face, u, v): `position` is (x, y, 0) in the map's plane (spoke neighbours of the
+    /// net on the unit circle at 2πi/n), `du`, `dv` its derivatives. `None` outside the
+    /// regions of interior EVs (the faces within two rings of them at the isolation
+    /// level) and where the subdominant eigenvalue is not real and double.
+    pub fn characteristic_map(&self, face: usize, u: f64, v: f64) -> Result<Option<LimitSample>> {
+        let (f, s, t, jac) = self.locate(face, u, v)?;
+        let FaceKind::Region {
+            instance,
+            face: phi,
+            rot,
+        } = self.kinds[f]
+        else {
+            return Ok(None);
+        };
+        let Some(chart) = self.instances[instance as usize].characteristic()? else {
+            return Ok(None);
+        };
+        let (s, t, jac) = rotate(rot, s, t, jac);
+        Ok(Some(
+            match self.descend_in(chart, instance, phi as usize, s, t, jac) {
+                Descent::Done(sample) => sample,
+                Descent::Pending(p) => {
+                    let (d, e) = iterate(chart, p.steps.saturating_sub(2) as usize);
+                    let net = deep_net(chart, &p, &widen(chart, &d));
+                    finish_deep(chart, &p, &net, e)
+                }
+            },
+        ))
     }
 
     /// [`Evaluator::evaluate`] at many points, in parallel; points near the same
@@ -344,15 +400,21 @@ impl Evaluator {
         }
     }
 
-    fn descend_region(
+    fn descend_region(&self, instance: u32, phi: usize, s: f64, t: f64, jac: Jacobian) -> Descent {
+        self.descend_in(&self.instances[instance as usize], instance, phi, s, t, jac)
+    }
+
+    /// The descent through a region with the points of `inst` (the instance's own, or
+    /// its characteristic net).
+    fn descend_in(
         &self,
+        inst: &Instance,
         instance: u32,
         mut phi: usize,
         mut s: f64,
         mut t: f64,
         mut jac: Jacobian,
     ) -> Descent {
-        let inst = &self.instances[instance as usize];
         let tpl = &inst.template;
         let mut steps = 0u32;
         loop {
@@ -609,6 +671,7 @@ fn instance_of(template: Arc<Template>, region: &Region, positions: &[f64]) -> I
         offsets,
         points,
         tangents: OnceLock::new(),
+        chart: OnceLock::new(),
     }
 }
 

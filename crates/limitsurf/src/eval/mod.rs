@@ -51,6 +51,7 @@
 //!   [`Evaluator::evaluate_many`].
 
 mod bspline;
+mod characteristic;
 mod evaluator;
 mod net;
 mod param;

@@ -66,6 +66,8 @@ pub(crate) struct Template {
     pub face_ring: Vec<u8>,
     /// Corners (canonical vertices, from the face's first corner) of those faces.
     pub corners: Vec<[u32; 4]>,
+    /// True when the centre is an interior vertex.
+    pub interior: bool,
     /// The regular quads reachable in one step.
     pub exits: Vec<Exit>,
 }
@@ -150,6 +152,7 @@ impl Template {
             steps,
             face_ring: region.face_ring[..inner].to_vec(),
             corners: region.face_verts[..inner].to_vec(),
+            interior: !local.is_boundary_vertex(0),
             exits,
         }))
     }

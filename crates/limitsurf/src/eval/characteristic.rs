@@ -1,0 +1,130 @@
+//! The characteristic map of an interior extraordinary vertex: the planar limit surface
+//! of the subdominant (λ) eigenvectors of the scheme's own step (Reif 1995), the domain
+//! in which TR-689's rings scale by exactly λ per level.
+//!
+//! The two real right eigenvectors of the 2-ring step for λ are taken as x and y
+//! coordinates of a control net; evaluated with the vertex's template it gives the map,
+//! exactly and at any depth, with χ(u/2, v/2) = λ χ(u, v) at the vertex's corner. The
+//! eigenvectors are normalised so that the net's spoke neighbours lie on the unit circle
+//! at the angles 2πi/n, counter-clockwise: for a rotationally symmetric scheme this is
+//! the map with the n-fold symmetry, spokes as straight rays.
+
+use super::template::{Row, Template};
+use crate::analysis::{spectrum, LocalMatrix};
+use crate::scheme::Reach;
+use crate::{Error, Result};
+
+/// The control net of the characteristic map over a template's 2-ring.
+#[derive(Debug, Clone, PartialEq)]
+pub(crate) struct CharacteristicNet {
+    /// The subdominant eigenvalue.
+    pub lambda: f64,
+    /// (x, y, 0) of each vertex within two rings.
+    pub rows: Vec<[f64; 3]>,
+}
+
+/// The characteristic net of `t`, or `None` unless its centre is an interior vertex
+/// whose subdominant eigenvalue is real and double (the case of every symmetric scheme).
+pub(crate) fn characteristic_net(t: &Template) -> Result<Option<CharacteristicNet>> {
+    let n = t.face_ring.iter().filter(|&&r| r == 1).count();
+    let spokes: Vec<usize> = (0..n).map(|i| t.corners[i][1] as usize).collect();
+    if !t.interior {
+        return Ok(None);
+    }
+    let n2 = t.n2;
+    let mut data = vec![0.0; n2 * n2];
+    for (i, row) in t.a32[..n2].iter().enumerate() {
+        for &(j, w) in row {
+            data[i * n2 + j as usize] = w;
+        }
+    }
+    let m = LocalMatrix {
+        valence: n,
+        reach: Reach::TwoRing,
+        size: n2,
+        data,
+    };
+    let s = spectrum(&m)?;
+    let (a, b) = (s.values[1], s.values[2]);
+    let lambda = a.re;
+    let close = |x: f64, y: f64| (x - y).abs() <= 1e-9 * y.abs().max(1.0);
+    if a.im.abs() > 1e-9 || b.im.abs() > 1e-9 || !close(a.re, b.re) || !(lambda > 0.0) {
+        return Ok(None);
+    }
+    // A real basis of the eigenspace from the two vectors' real and imaginary parts.
+    let mut basis: Vec<Vec<f64>> = Vec::new();
+    for v in [&s.right[1], &s.right[2]] {
+        for part in [0, 1] {
+            let mut c: Vec<f64> = v
+                .iter()
+                .map(|&(re, im)| if part == 0 { re } else { im })
+                .collect();
+            for q in &basis {
+                let dot: f64 = c.iter().zip(q).map(|(x, y)| x * y).sum();
+                c.iter_mut().zip(q).for_each(|(x, y)| *x -= dot * y);
+            }
+            let norm = c.iter().map(|x| x * x).sum::<f64>().sqrt();
+            if norm > 1e-8 && basis.len() < 2 {
+                c.iter_mut().for_each(|x| *x /= norm);
+                basis.push(c);
+            }
+        }
+    }
+    if basis.len() < 2 {
+        return Err(Error::Internal(
+            "characteristic map: no 2-d eigenspace".into(),
+        ));
+    }
+    // M taking the spoke neighbours to the unit circle at 2πi/n, by least squares.
+    let (mut cx, mut xx) = ([[0.0; 2]; 2], [[0.0; 2]; 2]);
+    for (i, &e) in spokes.iter().enumerate() {
+        let x = [basis[0][e], basis[1][e]];
+        let theta = 2.0 * std::f64::consts::PI * i as f64 / n as f64;
+        let c = [theta.cos(), theta.sin()];
+        for r in 0..2 {
+            for k in 0..2 {
+                cx[r][k] += c[r] * x[k];
+                xx[r][k] += x[r] * x[k];
+            }
+        }
+    }
+    let det = xx[0][0] * xx[1][1] - xx[0][1] * xx[1][0];
+    if det.abs() < 1e-300 {
+        return Err(Error::Internal(
+            "characteristic map: degenerate spokes".into(),
+        ));
+    }
+    let inv = [
+        [xx[1][1] / det, -xx[0][1] / det],
+        [-xx[1][0] / det, xx[0][0] / det],
+    ];
+    let m: [[f64; 2]; 2] = std::array::from_fn(|r| {
+        std::array::from_fn(|k| cx[r][0] * inv[0][k] + cx[r][1] * inv[1][k])
+    });
+    let rows = (0..n2)
+        .map(|j| {
+            let x = [basis[0][j], basis[1][j]];
+            [
+                m[0][0] * x[0] + m[0][1] * x[1],
+                m[1][0] * x[0] + m[1][1] * x[1],
+                0.0,
+            ]
+        })
+        .collect();
+    Ok(Some(CharacteristicNet { lambda, rows }))
+}
+
+/// The net widened to three rings at the same level: (A₃₂ R) / λ.
+pub(crate) fn widened(t: &Template, net: &CharacteristicNet) -> Vec<[f64; 3]> {
+    t.a32
+        .iter()
+        .map(|row: &Row| {
+            let mut acc = [0.0; 3];
+            for &(j, w) in row {
+                let p = &net.rows[j as usize];
+                (0..3).for_each(|k| acc[k] += w * p[k] / net.lambda);
+            }
+            acc
+        })
+        .collect()
+}
