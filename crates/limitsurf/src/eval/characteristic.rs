@@ -48,7 +48,7 @@ pub(crate) fn characteristic_net(t: &Template) -> Result<Option<CharacteristicNe
     let (a, b) = (s.values[1], s.values[2]);
     let lambda = a.re;
     let close = |x: f64, y: f64| (x - y).abs() <= 1e-9 * y.abs().max(1.0);
-    if a.im.abs() > 1e-9 || b.im.abs() > 1e-9 || !close(a.re, b.re) || !(lambda > 0.0) {
+    if a.im.abs() > 1e-9 || b.im.abs() > 1e-9 || !close(a.re, b.re) || lambda.is_nan() || lambda <= 0.0 {
         return Ok(None);
     }
     // A real basis of the eigenspace from the two vectors' real and imaginary parts.
