@@ -46,13 +46,36 @@ fn limit_polygonizations_converge_on_regular_surfaces() {
 
 /// TR-689 Figure 1 at λ = 0.9 (valence-8 EV at the centre of an elliptic paraboloid):
 /// `uniform` is faceted near the EV, `limit` better, `adaptive` smooth with more
-/// triangles near the EV, its spokes no longer than the regular edges.
+/// triangles near the EV, its spokes no longer than the regular edges; `exact` (the
+/// characteristic-map rings) too, with fewer triangles than `adaptive` and fewer than
+/// twice `uniform`'s (the margins).
 #[test]
 fn figure_one_ordering_of_uniform_limit_and_adaptive() {
     let mesh = shapes::fan(8, 6);
     let tuned = Bounded::new(0.9).unwrap();
-    let [u, l, a] = [Method::Uniform, Method::Limit, Method::Adaptive]
-        .map(|m| fidelity(&mesh, &tuned, m, 3, true));
+    let [u, l, a, e] = [
+        Method::Uniform,
+        Method::Limit,
+        Method::Adaptive,
+        Method::Exact,
+    ]
+    .map(|m| fidelity(&mesh, &tuned, m, 3, true));
+    assert!(
+        u.max_normal_deviation_deg >= 3.0 * e.max_normal_deviation_deg,
+        "{u:?}\n{e:?}"
+    );
+    assert!(
+        a.triangles > e.triangles && e.triangles < 2 * u.triangles,
+        "{a:?}\n{e:?}"
+    );
+    assert!(
+        l.max_normal_deviation_near_deg > 1.4 * e.max_normal_deviation_near_deg,
+        "{l:?}\n{e:?}"
+    );
+    assert!(
+        e.longest_edge_ratio < 0.5 * l.longest_edge_ratio && e.watertight,
+        "{e:?}"
+    );
     assert!(
         u.max_normal_deviation_near_deg > l.max_normal_deviation_near_deg,
         "{u:?}\n{l:?}"

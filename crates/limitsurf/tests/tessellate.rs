@@ -124,7 +124,7 @@ fn vertices_are_where_each_method_says() {
         for (scheme_name, scheme) in schemes() {
             let options = TessellateOptions::default().with_levels(2);
             let eval = Evaluator::new(&mesh, scheme.as_ref(), &EvalOptions::default()).unwrap();
-            for method in [Method::Limit, Method::Adaptive] {
+            for method in [Method::Limit, Method::Adaptive, Method::Exact] {
                 let t = tessellate(&mesh, scheme.as_ref(), method, &options).unwrap();
                 for (i, p) in t.provenance.iter().enumerate() {
                     let s = eval.evaluate(p.face as usize, p.u, p.v).unwrap();

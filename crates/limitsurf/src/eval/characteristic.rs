@@ -48,7 +48,12 @@ pub(crate) fn characteristic_net(t: &Template) -> Result<Option<CharacteristicNe
     let (a, b) = (s.values[1], s.values[2]);
     let lambda = a.re;
     let close = |x: f64, y: f64| (x - y).abs() <= 1e-9 * y.abs().max(1.0);
-    if a.im.abs() > 1e-9 || b.im.abs() > 1e-9 || !close(a.re, b.re) || lambda.is_nan() || lambda <= 0.0 {
+    if a.im.abs() > 1e-9
+        || b.im.abs() > 1e-9
+        || !close(a.re, b.re)
+        || lambda.is_nan()
+        || lambda <= 0.0
+    {
         return Ok(None);
     }
     // A real basis of the eigenspace from the two vectors' real and imaginary parts.
@@ -71,9 +76,12 @@ pub(crate) fn characteristic_net(t: &Template) -> Result<Option<CharacteristicNe
         }
     }
     if basis.len() < 2 {
-        return Err(Error::Internal(
-            "characteristic map: no 2-d eigenspace".into(),
-        ));
+        // The solver gave (numerically) parallel vectors for the double eigenvalue: the
+        // eigenspace is the null space of A − λI.
+        match right_null_plane(&m, lambda)? {
+            Some(plane) => basis = plane.to_vec(),
+            None => return Ok(None),
+        }
     }
     // M taking the spoke neighbours to the unit circle at 2πi/n, by least squares.
     let (mut cx, mut xx) = ([[0.0; 2]; 2], [[0.0; 2]; 2]);
@@ -112,6 +120,24 @@ pub(crate) fn characteristic_net(t: &Template) -> Result<Option<CharacteristicNe
         })
         .collect();
     Ok(Some(CharacteristicNet { lambda, rows }))
+}
+
+/// The two right singular vectors of A − λI with the smallest singular values, when
+/// both are (numerically) zero: the plane of a double, semisimple eigenvalue.
+fn right_null_plane(m: &LocalMatrix, lambda: f64) -> Result<Option<[Vec<f64>; 2]>> {
+    let size = m.size;
+    let a = faer::Mat::<f64>::from_fn(size, size, |i, j| {
+        m.get(i, j) - if i == j { lambda } else { 0.0 }
+    });
+    let svd = a
+        .svd()
+        .map_err(|e| Error::Internal(format!("characteristic map: SVD failed: {e:?}")))?;
+    let (s, v) = (svd.S().column_vector(), svd.V());
+    if s[size - 2] > 1e-8 * s[0].max(1.0) {
+        return Ok(None);
+    }
+    let column = |k: usize| (0..size).map(|i| v[(i, k)]).collect::<Vec<f64>>();
+    Ok(Some([column(size - 1), column(size - 2)]))
 }
 
 /// The net widened to three rings at the same level: (A₃₂ R) / λ.

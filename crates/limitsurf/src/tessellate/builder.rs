@@ -75,12 +75,22 @@ pub struct ParamMesh {
     pub triangle_corners: Vec<[(u64, u64); 3]>,
 }
 
+/// Triangles a method places itself inside one domain (over points of that domain);
+/// their points are shared by key like cell corners, so cells beside them see the
+/// points on their edges and join them with transition templates.
+#[derive(Debug, Clone, Default, PartialEq)]
+pub struct Patch {
+    pub domain: u32,
+    pub points: Vec<(u64, u64)>,
+    pub triangles: Vec<[u32; 3]>,
+}
+
 /// Deepest level a transition search looks for finer points along an edge.
 const MAX_LEVEL: u32 = 58;
 
-/// The crack-free triangulation of `cells` (leaf cells of all domains; they must not
-/// overlap).
-pub fn triangulate(domains: &Domains, cells: &[Cell]) -> ParamMesh {
+/// The crack-free triangulation of `cells` (leaf cells of all domains) and `patches`;
+/// none may overlap another.
+pub fn triangulate(domains: &Domains, cells: &[Cell], patches: &[Patch]) -> ParamMesh {
     let key = |d: u32, a: u64, b: u64| domains.list[d as usize].key(d, a, b);
     // Every cell corner, once: its key and the domain point that introduced it.
     let corner_keys: Vec<(PointKey, ParamVertex)> = cells
@@ -100,7 +110,17 @@ pub fn triangulate(domains: &Domains, cells: &[Cell]) -> ParamMesh {
         .collect();
     let mut index: HashMap<PointKey, u32> = HashMap::with_capacity(corner_keys.len() / 3);
     let mut mesh = ParamMesh::default();
-    for (k, v) in corner_keys {
+    let patch_keys = patches.iter().flat_map(|p| {
+        p.points.iter().map(|&(a, b)| {
+            let v = ParamVertex {
+                domain: p.domain,
+                a,
+                b,
+            };
+            (key(p.domain, a, b), v)
+        })
+    });
+    for (k, v) in corner_keys.into_iter().chain(patch_keys) {
         index.entry(k).or_insert_with(|| {
             mesh.vertices.push(v);
             (mesh.vertices.len() - 1) as u32
@@ -125,6 +145,20 @@ pub fn triangulate(domains: &Domains, cells: &[Cell]) -> ParamMesh {
         mesh.triangle_corners.push(t.map(|x| x.1));
         mesh.triangle_domain.push(domain);
     };
+    for p in patches {
+        let ids: Vec<u32> = p
+            .points
+            .iter()
+            .map(|&(a, b)| index[&key(p.domain, a, b)])
+            .collect();
+        for t in &p.triangles {
+            push(
+                &mut mesh,
+                p.domain,
+                t.map(|k| (ids[k as usize], p.points[k as usize])),
+            );
+        }
+    }
     for (c, ring) in cells.iter().zip(&boundaries) {
         if ring.len() == 4 {
             push(&mut mesh, c.domain, [ring[0], ring[1], ring[2]]);

@@ -182,6 +182,60 @@ impl Domain {
     }
 }
 
+impl Domain {
+    /// The point of this domain (number `index`) that `key` names, if the key is a
+    /// point of its boundary edges (a base edge or an n-gon seam).
+    pub fn locate(&self, index: u32, key: PointKey) -> Option<(u64, u64)> {
+        let v = &self.vertices;
+        let n = v.len();
+        // Distance from `from` along the base edge from → to, of an edge key.
+        let along = |from: u32, to: u32| match key {
+            PointKey::Edge { lo, hi, t } if (lo, hi) == (from.min(to), from.max(to)) => {
+                Some(if from == lo { t } else { FULL - t })
+            }
+            _ => None,
+        };
+        let mut candidates: Vec<(u64, u64)> = Vec::new();
+        match self.sub {
+            None => {
+                const START: [(u64, u64); 4] = [(0, 0), (FULL, 0), (FULL, FULL), (0, FULL)];
+                for e in 0..4 {
+                    if let Some(s) = along(v[e], v[(e + 1) % 4]) {
+                        let (x, y) = START[e];
+                        candidates.push(match e {
+                            0 => (x + s, y),
+                            1 => (x, y + s),
+                            2 => (x - s, y),
+                            _ => (x, y - s),
+                        });
+                    }
+                }
+            }
+            Some(i) => {
+                let i = i as usize;
+                let (here, next, prev) = (v[i], v[(i + 1) % n], v[(i + n - 1) % n]);
+                if let Some(s) = along(here, next).filter(|&s| s <= FULL / 2) {
+                    candidates.push((2 * s, 0));
+                }
+                if let Some(s) = along(prev, here).filter(|&s| s >= FULL / 2) {
+                    candidates.push((0, 2 * (FULL - s)));
+                }
+                if let PointKey::Seam { face, seam, t } = key {
+                    if face == self.face && seam as usize == i {
+                        candidates.push((FULL, t));
+                    }
+                    if face == self.face && seam as usize == (i + n - 1) % n {
+                        candidates.push((t, FULL));
+                    }
+                }
+            }
+        }
+        candidates
+            .into_iter()
+            .find(|&(a, b)| self.key(index, a, b) == key)
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -222,6 +276,19 @@ mod tests {
                             .entry(key)
                             .or_default()
                             .push((dom.face as usize, u, v));
+                    }
+                }
+            }
+            // Every key on a domain's boundary edges is found again by `locate`.
+            for (k, dom) in d.list.iter().enumerate() {
+                for &a in &quarters {
+                    for b in [0, FULL] {
+                        for (x, y) in [(a, b), (b, a)] {
+                            let key = dom.key(k as u32, x, y);
+                            if matches!(key, PointKey::Edge { .. } | PointKey::Seam { .. }) {
+                                assert_eq!(dom.locate(k as u32, key), Some((x, y)), "{key:?}");
+                            }
+                        }
                     }
                 }
             }

@@ -17,8 +17,12 @@
 //!   spoke pieces at the vertex are no longer than the regular edge length of level n
 //!   (measured between exact limit points; about ⌈ln γ / ln λ⌉ steps, 21 at λ = 0.9),
 //!   at most [`MAX_EXTRA_LEVELS`] more; vertices at the limit.
-//! * `bezier-spokes`, `exact`, `bezier-triangles`: not built yet (they need the
-//!   characteristic-map polygonization of issue 5); asking for them is an
+//! * [`Method::Exact`]: the level-n faces around each EV polygonized uniformly in the
+//!   characteristic-map domain (rings at steps of γ = (1 − λ)/λ of the spoke, pieces
+//!   no longer than γ along them; see `tessellate/exact.rs`), every vertex evaluated
+//!   exactly; elsewhere as `limit`. Where an EV has no characteristic map (its
+//!   subdominant eigenvalue is not real and double) its faces stay level-n cells.
+//! * `bezier-spokes`, `bezier-triangles`: not built yet; asking for them is an
 //!   [`crate::Error::Unsupported`] error that says so.
 //!
 //! Normals are the exact limit normals at each vertex's (face, u, v) for every method
@@ -26,6 +30,7 @@
 
 pub mod builder;
 pub mod domain;
+mod exact;
 mod mesh;
 
 pub use mesh::{Provenance, TriMesh};
@@ -83,7 +88,10 @@ impl Method {
 
     /// True for the methods built so far.
     pub fn is_available(self) -> bool {
-        matches!(self, Method::Uniform | Method::Limit | Method::Adaptive)
+        matches!(
+            self,
+            Method::Uniform | Method::Limit | Method::Adaptive | Method::Exact
+        )
     }
 }
 
@@ -129,7 +137,7 @@ pub fn tessellate(
 ) -> Result<TriMesh> {
     if !method.is_available() {
         return Err(Error::Unsupported(format!(
-            "method {} is not built yet; available: uniform, limit, adaptive",
+            "method {} is not built yet; available: uniform, limit, adaptive, exact",
             method.name()
         )));
     }
@@ -151,11 +159,21 @@ pub fn tessellate(
     let eval_options = EvalOptions::default().with_boundary(options.boundary);
     let evaluator = Evaluator::new(mesh, scheme, &eval_options)?;
     let cells = grid_cells(&domains, n);
-    let cells = match method {
-        Method::Adaptive => refine_near_ev(&domains, &evaluator, cells, n)?,
-        _ => cells,
+    let (cells, patches) = match method {
+        Method::Adaptive => (refine_near_ev(&domains, &evaluator, cells, n)?, Vec::new()),
+        Method::Exact => {
+            if n < 2 && domains.list.iter().any(|d| d.sub.is_some()) || n == 0 {
+                return Err(Error::invalid(
+                    "levels",
+                    "exact needs at least 1 level (2 with non-quad faces) so that every \
+                     level-n face touches at most one EV",
+                ));
+            }
+            exact::exact_patches(&domains, &evaluator, cells)?
+        }
+        _ => (cells, Vec::new()),
     };
-    let param = triangulate(&domains, &cells);
+    let param = triangulate(&domains, &cells, &patches);
     let samples = evaluate_vertices(&domains, &evaluator, &param)?;
     let mut out = TriMesh::from_param(&domains, &param, &samples, n);
     if method == Method::Uniform {

@@ -1,0 +1,357 @@
+//! `exact`: the level-n faces around each EV polygonized uniformly in the
+//! characteristic-map domain (TR-689 Figure 1e's mesh; `research/literature.md` §5.3).
+//!
+//! In the map's plane (where rings scale by exactly λ per level and the spokes are
+//! straight rays of length 1 after normalisation) each sector — the level-n cell at the
+//! EV in one face — gets rings at radii ρ = γ, 2γ, … (γ = (1 − λ)/λ, the ratio of ring
+//! width to spoke): ring ρ is the cell's outer boundary scaled by ρ towards the EV,
+//! divided into pieces no longer than γ. The outer boundary itself is divided
+//! dyadically (so that the regular cells beside it join by transition templates), the
+//! points on each spoke are placed once and shared by the two sectors beside it, and
+//! every point is mapped back to its face's (u, v) by Newton's method on the exact map
+//! and evaluated exactly.
+
+use super::builder::{Cell, Patch};
+use super::domain::{Domains, PointKey, FULL};
+use crate::eval::Evaluator;
+use crate::{Error, Result};
+use std::collections::HashMap;
+
+/// Most pieces an outer edge of a sector is divided into (as a power of two).
+const MAX_OUTER_BITS: u32 = 8;
+/// Newton iterations per point.
+const NEWTON_STEPS: usize = 60;
+
+/// One sector: a level-n cell at EV corner `corner` of its domain.
+struct Sector {
+    cell: Cell,
+    corner: usize,
+}
+
+/// The cells left to the regular grid and the sectors' patches.
+pub(super) fn exact_patches(
+    domains: &Domains,
+    evaluator: &Evaluator,
+    cells: Vec<Cell>,
+) -> Result<(Vec<Cell>, Vec<Patch>)> {
+    let mut rest = Vec::with_capacity(cells.len());
+    let mut sectors = Vec::new();
+    for c in cells {
+        match super::ev_corner(domains, &c) {
+            Some(corner) => sectors.push(Sector { cell: c, corner }),
+            None => rest.push(c),
+        }
+    }
+    let mut spokes: HashMap<PointKey, Vec<PointKey>> = HashMap::new();
+    let mut patches = Vec::with_capacity(sectors.len());
+    for s in &sectors {
+        match sector_patch(domains, evaluator, s, &mut spokes)? {
+            Some(p) => patches.push(p),
+            // No characteristic map here: the cell stays a plain cell.
+            None => rest.push(s.cell),
+        }
+    }
+    Ok((rest, patches))
+}
+
+/// A sector's frame: (x, y) ∈ [0, 1]² with the EV at the origin, x along the cell edge
+/// towards the domain's next corner, y towards its previous one.
+struct Frame<'a> {
+    domains: &'a Domains,
+    evaluator: &'a Evaluator,
+    domain: u32,
+    corner: usize,
+    size: f64,
+}
+
+impl Frame<'_> {
+    /// Domain coordinates of frame point (x, y), as reals.
+    fn ab(&self, x: f64, y: f64) -> (f64, f64) {
+        let (f, s) = (FULL as f64, self.size);
+        match self.corner {
+            0 => (x * s, y * s),
+            1 => (f - y * s, x * s),
+            2 => (f - x * s, f - y * s),
+            _ => (y * s, f - x * s),
+        }
+    }
+
+    /// Domain coordinates as the fixed-point integers of keys.
+    fn fixed(&self, x: f64, y: f64) -> (u64, u64) {
+        let (a, b) = self.ab(x, y);
+        (
+            a.round().clamp(0.0, FULL as f64) as u64,
+            b.round().clamp(0.0, FULL as f64) as u64,
+        )
+    }
+
+    /// The characteristic map and its frame derivatives at (x, y).
+    fn chi(&self, x: f64, y: f64) -> Result<Option<Chart>> {
+        let d = &self.domains.list[self.domain as usize];
+        let (a, b) = self.ab(x, y);
+        let scale = if d.sub.is_some() { 0.5 } else { 1.0 };
+        let (u, v) = d.uv(0, 0);
+        let (u, v) = (u + scale * a / FULL as f64, v + scale * b / FULL as f64);
+        let Some(s) = self.evaluator.characteristic_map(
+            d.face as usize,
+            u.clamp(0.0, f64::MAX),
+            v.clamp(0.0, f64::MAX),
+        )?
+        else {
+            return Ok(None);
+        };
+        // d(u, v)/dx and d(u, v)/dy of the frame.
+        let k = scale * self.size / FULL as f64;
+        let (ex, ey) = match self.corner {
+            0 => ((k, 0.0), (0.0, k)),
+            1 => ((0.0, k), (-k, 0.0)),
+            2 => ((-k, 0.0), (0.0, -k)),
+            _ => ((0.0, -k), (k, 0.0)),
+        };
+        let dx = [
+            s.du[0] * ex.0 + s.dv[0] * ex.1,
+            s.du[1] * ex.0 + s.dv[1] * ex.1,
+        ];
+        let dy = [
+            s.du[0] * ey.0 + s.dv[0] * ey.1,
+            s.du[1] * ey.0 + s.dv[1] * ey.1,
+        ];
+        Ok(Some(([s.position[0], s.position[1]], [dx, dy])))
+    }
+
+    fn chi_at(&self, x: f64, y: f64) -> Result<[f64; 2]> {
+        Ok(self.chi(x, y)?.map(|c| c.0).unwrap_or([0.0; 2]))
+    }
+
+    fn key(&self, x: f64, y: f64) -> PointKey {
+        let (a, b) = self.fixed(x, y);
+        self.domains.list[self.domain as usize].key(self.domain, a, b)
+    }
+}
+
+/// A point of the characteristic map and its derivatives along the frame's x and y.
+type Chart = ([f64; 2], [[f64; 2]; 2]);
+
+fn norm(p: [f64; 2]) -> f64 {
+    (p[0] * p[0] + p[1] * p[1]).sqrt()
+}
+
+/// The patch of one sector, or `None` when its EV has no characteristic map.
+fn sector_patch(
+    domains: &Domains,
+    evaluator: &Evaluator,
+    s: &Sector,
+    spokes: &mut HashMap<PointKey, Vec<PointKey>>,
+) -> Result<Option<Patch>> {
+    let frame = Frame {
+        domains,
+        evaluator,
+        domain: s.cell.domain,
+        corner: s.corner,
+        size: (FULL >> s.cell.level) as f64,
+    };
+    let Some((end_a, _)) = frame.chi(1.0, 0.0)? else {
+        return Ok(None);
+    };
+    let end_b = frame.chi_at(0.0, 1.0)?;
+    // λ from the map's own self-similarity along the spoke.
+    let lambda = norm(frame.chi_at(0.5, 0.0)?) / norm(end_a);
+    if !(lambda > 0.0 && lambda < 1.0) {
+        return Err(Error::Internal(format!(
+            "exact: λ = {lambda} from the characteristic map"
+        )));
+    }
+    let gamma = (1.0 - lambda) / lambda;
+    let rings = (1.0 / gamma - 1e-9).ceil().max(1.0) as usize;
+    let radii: Vec<f64> = (1..rings).map(|j| j as f64 * gamma).collect();
+    let spoke_len = 0.5 * (norm(end_a) + norm(end_b));
+    // Outer boundary: x = 1 (y up) then y = 1 (x down), 2^q pieces each.
+    let corner_f = frame.chi_at(1.0, 1.0)?;
+    let longest = norm(sub(end_a, corner_f)).max(norm(sub(corner_f, end_b))) / spoke_len;
+    let q = ((longest / gamma).log2().ceil().max(0.0) as u32).min(MAX_OUTER_BITS);
+    let pieces = 1usize << q;
+    let mut outer_xy: Vec<(f64, f64)> = (0..=pieces)
+        .map(|i| (1.0, i as f64 / pieces as f64))
+        .collect();
+    outer_xy.extend((1..=pieces).map(|i| (1.0 - i as f64 / pieces as f64, 1.0)));
+    let outer_chi: Vec<[f64; 2]> = outer_xy
+        .iter()
+        .map(|&(x, y)| frame.chi_at(x, y))
+        .collect::<Result<_>>()?;
+    // Spoke points, shared with the sector across each spoke.
+    let spoke_a = spoke_points(&frame, (1.0, 0.0), &radii, spokes, |t| (t, 0.0))?;
+    let spoke_b = spoke_points(&frame, (0.0, 1.0), &radii, spokes, |t| (0.0, t))?;
+    let kappa = (1.0 / lambda).log2();
+    // Rings of (a, b) points from spoke a to spoke b: the EV, then each radius, then the
+    // outer boundary.
+    let d = &domains.list[s.cell.domain as usize];
+    let mut rings_ab: Vec<Vec<(u64, u64)>> = vec![vec![frame.fixed(0.0, 0.0)]];
+    let arc = arc_lengths(&outer_chi);
+    let total = *arc.last().unwrap_or(&0.0);
+    for (j, &rho) in radii.iter().enumerate() {
+        let segments = ((rho * total / (gamma * spoke_len)).ceil() as usize).max(1);
+        let mut ring = vec![locate(d, s.cell.domain, spoke_a[j])?];
+        for i in 1..segments {
+            let (target, guess) = along_outer(
+                &outer_chi,
+                &outer_xy,
+                &arc,
+                total * i as f64 / segments as f64,
+            );
+            let x = [rho * target[0], rho * target[1]];
+            let shrink = rho.powf(1.0 / kappa);
+            let (gx, gy) = (guess.0 * shrink, guess.1 * shrink);
+            let (px, py) = invert(&frame, x, (gx, gy))?;
+            ring.push(frame.fixed(px, py));
+        }
+        ring.push(locate(d, s.cell.domain, spoke_b[j])?);
+        rings_ab.push(ring);
+    }
+    rings_ab.push(outer_xy.iter().map(|&(x, y)| frame.fixed(x, y)).collect());
+    Ok(Some(zip_rings(s.cell.domain, &rings_ab)))
+}
+
+fn sub(a: [f64; 2], b: [f64; 2]) -> [f64; 2] {
+    [a[0] - b[0], a[1] - b[1]]
+}
+
+/// The keys of the points at radii `radii` (fractions of the spoke) on the spoke from
+/// the EV to frame point `end`, computed by the first sector that needs them.
+fn spoke_points(
+    frame: &Frame,
+    end: (f64, f64),
+    radii: &[f64],
+    cache: &mut HashMap<PointKey, Vec<PointKey>>,
+    at: impl Fn(f64) -> (f64, f64),
+) -> Result<Vec<PointKey>> {
+    let end_key = frame.key(end.0, end.1);
+    if let Some(keys) = cache.get(&end_key) {
+        if keys.len() == radii.len() {
+            return Ok(keys.clone());
+        }
+    }
+    let full = norm(frame.chi_at(end.0, end.1)?);
+    let mut keys = Vec::with_capacity(radii.len());
+    for &rho in radii {
+        // |χ| grows monotonically along the straight spoke: bisection on t.
+        let (mut lo, mut hi) = (0.0f64, 1.0f64);
+        for _ in 0..60 {
+            let mid = 0.5 * (lo + hi);
+            let (x, y) = at(mid);
+            if norm(frame.chi_at(x, y)?) < rho * full {
+                lo = mid;
+            } else {
+                hi = mid;
+            }
+        }
+        let (x, y) = at(0.5 * (lo + hi));
+        keys.push(frame.key(x, y));
+    }
+    cache.insert(end_key, keys.clone());
+    Ok(keys)
+}
+
+fn locate(d: &super::domain::Domain, index: u32, key: PointKey) -> Result<(u64, u64)> {
+    d.locate(index, key)
+        .ok_or_else(|| Error::Internal(format!("exact: spoke point {key:?} is not on its sector")))
+}
+
+/// Cumulative arc length along a polyline.
+fn arc_lengths(points: &[[f64; 2]]) -> Vec<f64> {
+    let mut out = vec![0.0];
+    for w in points.windows(2) {
+        out.push(out.last().copied().unwrap_or(0.0) + norm(sub(w[1], w[0])));
+    }
+    out
+}
+
+/// The point at arc length `s` along the outer polyline, and the frame point there.
+fn along_outer(chi: &[[f64; 2]], xy: &[(f64, f64)], arc: &[f64], s: f64) -> ([f64; 2], (f64, f64)) {
+    let k = arc.partition_point(|&a| a <= s).clamp(1, arc.len() - 1);
+    let span = arc[k] - arc[k - 1];
+    let w = if span > 0.0 {
+        (s - arc[k - 1]) / span
+    } else {
+        0.0
+    };
+    let lerp = |a: f64, b: f64| a + w * (b - a);
+    (
+        [
+            lerp(chi[k - 1][0], chi[k][0]),
+            lerp(chi[k - 1][1], chi[k][1]),
+        ],
+        (lerp(xy[k - 1].0, xy[k].0), lerp(xy[k - 1].1, xy[k].1)),
+    )
+}
+
+/// The frame point whose characteristic image is `target`, by Newton's method from
+/// `guess`, kept inside the cell.
+fn invert(frame: &Frame, target: [f64; 2], guess: (f64, f64)) -> Result<(f64, f64)> {
+    let (mut x, mut y) = guess;
+    let scale = norm(target).max(1e-300);
+    for _ in 0..NEWTON_STEPS {
+        let Some((p, [dx, dy])) = frame.chi(x, y)? else {
+            break;
+        };
+        let r = sub(p, target);
+        if norm(r) <= 1e-13 * scale {
+            break;
+        }
+        let det = dx[0] * dy[1] - dy[0] * dx[1];
+        if det.abs() < 1e-300 {
+            break;
+        }
+        let sx = (r[0] * dy[1] - dy[0] * r[1]) / det;
+        let sy = (dx[0] * r[1] - r[0] * dx[1]) / det;
+        // Halve the step until it stays inside the cell.
+        let mut h = 1.0;
+        let inside =
+            |h: f64| (0.0..=1.0).contains(&(x - h * sx)) && (0.0..=1.0).contains(&(y - h * sy));
+        while h > 1e-6 && !inside(h) {
+            h *= 0.5;
+        }
+        x -= h * sx;
+        y -= h * sy;
+    }
+    Ok((x.clamp(1e-12, 1.0 - 1e-12), y.clamp(1e-12, 1.0 - 1e-12)))
+}
+
+/// Triangles between consecutive rings (each from spoke a to spoke b), counter-clockwise.
+fn zip_rings(domain: u32, rings: &[Vec<(u64, u64)>]) -> Patch {
+    let mut patch = Patch {
+        domain,
+        ..Default::default()
+    };
+    let mut start = Vec::with_capacity(rings.len());
+    for r in rings {
+        start.push(patch.points.len() as u32);
+        patch.points.extend_from_slice(r);
+    }
+    for j in 1..rings.len() {
+        let (inner, outer) = (&rings[j - 1], &rings[j]);
+        let (p0, q0) = (start[j - 1], start[j]);
+        let (a, b) = (inner.len() - 1, outer.len() - 1);
+        let (mut i, mut k) = (0usize, 0usize);
+        while i < a || k < b {
+            // Advance on the ring whose next point comes first by fraction of its length.
+            let next_inner = if a == 0 {
+                f64::INFINITY
+            } else {
+                (i + 1) as f64 / a as f64
+            };
+            let next_outer = (k + 1) as f64 / b as f64;
+            if k < b && (i == a || next_outer <= next_inner) {
+                patch
+                    .triangles
+                    .push([p0 + i as u32, q0 + k as u32, q0 + k as u32 + 1]);
+                k += 1;
+            } else {
+                patch
+                    .triangles
+                    .push([p0 + i as u32, q0 + k as u32, p0 + i as u32 + 1]);
+                i += 1;
+            }
+        }
+    }
+    patch
+}
