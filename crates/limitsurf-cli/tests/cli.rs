@@ -640,7 +640,7 @@ fn tessellate_and_compare() {
     assert!(o.status.success(), "{}", stderr(&o));
     let json: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
     let methods = json["methods"].as_array().unwrap();
-    assert_eq!(methods.len(), 4);
+    assert_eq!(methods.len(), 5);
     for m in methods {
         for field in [
             "method",
@@ -676,11 +676,11 @@ fn tessellate_and_compare() {
             "tessellate",
             s(&mesh_path),
             "--method",
-            "bezier-spokes",
+            "bezier-triangles",
             "-o",
             s(&out),
         ]),
-        &["bezier-spokes", "not built yet"],
+        &["bezier-triangles", "not built yet"],
     );
     assert_bad_input(
         &limitsurf(&[

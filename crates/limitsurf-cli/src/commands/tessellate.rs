@@ -32,7 +32,7 @@ pub struct SurfaceArgs {
 pub struct TessellateArgs {
     /// Mesh file (.obj, .ply, .off).
     pub mesh: PathBuf,
-    /// uniform, limit, adaptive, exact (bezier-spokes, bezier-triangles: not built yet).
+    /// uniform, limit, adaptive, bezier-spokes, exact (bezier-triangles: not built yet).
     #[arg(long, short = 'm')]
     pub method: String,
     #[command(flatten)]

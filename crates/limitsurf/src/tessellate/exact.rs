@@ -28,12 +28,39 @@ struct Sector {
     corner: usize,
 }
 
+/// How a sector is polygonized.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub(super) enum Style {
+    /// Rings in the characteristic-map domain, every point on the surface.
+    Exact,
+    /// Only the spokes are sampled (at the same radii); the strip between two spokes
+    /// and one triangle to the cell's far corner fill the sector. The spoke points are
+    /// then moved onto the spokes' quadratic Bézier curves.
+    Spokes,
+}
+
+/// A spoke point of [`Style::Spokes`]: in domain `domain`, at `point`, on the spoke
+/// from the EV at `ev` to `end`, at Bézier parameter `t`.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(super) struct SpokePoint {
+    pub domain: u32,
+    pub point: (u64, u64),
+    pub ev: (u64, u64),
+    pub end: (u64, u64),
+    pub t: f64,
+}
+
+/// The sectors' patches, the cells left to the regular grid, and (for
+/// [`Style::Spokes`]) the spoke points to move onto the Bézier curves.
+pub(super) type Sectors = (Vec<Cell>, Vec<Patch>, Vec<SpokePoint>);
+
 /// The cells left to the regular grid and the sectors' patches.
 pub(super) fn exact_patches(
     domains: &Domains,
     evaluator: &Evaluator,
     cells: Vec<Cell>,
-) -> Result<(Vec<Cell>, Vec<Patch>)> {
+    style: Style,
+) -> Result<Sectors> {
     let mut rest = Vec::with_capacity(cells.len());
     let mut sectors = Vec::new();
     for c in cells {
@@ -44,14 +71,15 @@ pub(super) fn exact_patches(
     }
     let mut spokes: HashMap<PointKey, Vec<PointKey>> = HashMap::new();
     let mut patches = Vec::with_capacity(sectors.len());
+    let mut moved = Vec::new();
     for s in &sectors {
-        match sector_patch(domains, evaluator, s, &mut spokes)? {
+        match sector_patch(domains, evaluator, s, &mut spokes, style, &mut moved)? {
             Some(p) => patches.push(p),
             // No characteristic map here: the cell stays a plain cell.
             None => rest.push(s.cell),
         }
     }
-    Ok((rest, patches))
+    Ok((rest, patches, moved))
 }
 
 /// A sector's frame: (x, y) ∈ [0, 1]² with the EV at the origin, x along the cell edge
@@ -142,6 +170,8 @@ fn sector_patch(
     evaluator: &Evaluator,
     s: &Sector,
     spokes: &mut HashMap<PointKey, Vec<PointKey>>,
+    style: Style,
+    moved: &mut Vec<SpokePoint>,
 ) -> Result<Option<Patch>> {
     let frame = Frame {
         domains,
@@ -189,6 +219,24 @@ fn sector_patch(
     let arc = arc_lengths(&outer_chi);
     let total = *arc.last().unwrap_or(&0.0);
     for (j, &rho) in radii.iter().enumerate() {
+        if style == Style::Spokes {
+            let (a, b) = (
+                locate(d, s.cell.domain, spoke_a[j])?,
+                locate(d, s.cell.domain, spoke_b[j])?,
+            );
+            let ev = frame.fixed(0.0, 0.0);
+            for (point, end) in [(a, frame.fixed(1.0, 0.0)), (b, frame.fixed(0.0, 1.0))] {
+                moved.push(SpokePoint {
+                    domain: s.cell.domain,
+                    point,
+                    ev,
+                    end,
+                    t: rho,
+                });
+            }
+            rings_ab.push(vec![a, b]);
+            continue;
+        }
         let segments = ((rho * total / (gamma * spoke_len)).ceil() as usize).max(1);
         let mut ring = vec![locate(d, s.cell.domain, spoke_a[j])?];
         for i in 1..segments {
@@ -207,7 +255,14 @@ fn sector_patch(
         ring.push(locate(d, s.cell.domain, spoke_b[j])?);
         rings_ab.push(ring);
     }
-    rings_ab.push(outer_xy.iter().map(|&(x, y)| frame.fixed(x, y)).collect());
+    match style {
+        Style::Exact => rings_ab.push(outer_xy.iter().map(|&(x, y)| frame.fixed(x, y)).collect()),
+        Style::Spokes => rings_ab.push(vec![
+            frame.fixed(1.0, 0.0),
+            frame.fixed(1.0, 1.0),
+            frame.fixed(0.0, 1.0),
+        ]),
+    }
     Ok(Some(zip_rings(s.cell.domain, &rings_ab)))
 }
 
@@ -354,4 +409,82 @@ fn zip_rings(domain: u32, rings: &[Vec<(u64, u64)>]) -> Patch {
         }
     }
     patch
+}
+
+/// Spoke curves (TR-689 method d; `research/literature.md` §6.1): the quadratic Bézier
+/// curve from the EV's limit point `p0` to a spoke end's limit point `p2`, tangent to
+/// both limit tangent planes (normals `n0`, `n2`): its middle control point is the point
+/// of the planes' intersection line closest to the chord, or the chord's midpoint when
+/// the planes are parallel.
+pub(super) fn spoke_control(p0: [f64; 3], n0: [f64; 3], p2: [f64; 3], n2: [f64; 3]) -> [f64; 3] {
+    let dot = |a: [f64; 3], b: [f64; 3]| a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+    let cross = |a: [f64; 3], b: [f64; 3]| {
+        [
+            a[1] * b[2] - a[2] * b[1],
+            a[2] * b[0] - a[0] * b[2],
+            a[0] * b[1] - a[1] * b[0],
+        ]
+    };
+    let lin =
+        |a: [f64; 3], s: f64, b: [f64; 3]| [a[0] + s * b[0], a[1] + s * b[1], a[2] + s * b[2]];
+    let mid = lin(p0, 0.5, lin(p2, -1.0, p0));
+    let d = cross(n0, n2);
+    let dd = dot(d, d);
+    let chord = lin(p2, -1.0, p0);
+    if dd < 1e-24 * dot(chord, chord).max(1e-300) {
+        return mid;
+    }
+    // A point on both planes: the one closest to the midpoint, x0 = M + Nᵀ(NNᵀ)⁻¹(b − NM).
+    let (g00, g01, g11) = (dot(n0, n0), dot(n0, n2), dot(n2, n2));
+    let r = [dot(n0, p0) - dot(n0, mid), dot(n2, p2) - dot(n2, mid)];
+    let det = g00 * g11 - g01 * g01;
+    let (c0, c1) = (
+        (g11 * r[0] - g01 * r[1]) / det,
+        (g00 * r[1] - g01 * r[0]) / det,
+    );
+    let x0 = lin(lin(mid, c0, n0), c1, n2);
+    // The line x0 + t d closest to the chord p0 + s (p2 − p0): a 2 × 2 solve for (t, s).
+    let w = lin(x0, -1.0, p0);
+    let (a, b, c) = (dd, dot(d, chord), dot(chord, chord));
+    let (e, f) = (dot(d, w), dot(chord, w));
+    let den = a * c - b * b;
+    let t = if den.abs() > 1e-300 {
+        (b * f - c * e) / den
+    } else {
+        0.0
+    };
+    lin(x0, t, d)
+}
+
+/// The point at parameter `t` of the quadratic Bézier curve (p0, p1, p2).
+pub(super) fn bezier(p0: [f64; 3], p1: [f64; 3], p2: [f64; 3], t: f64) -> [f64; 3] {
+    let s = 1.0 - t;
+    std::array::from_fn(|k| s * s * p0[k] + 2.0 * s * t * p1[k] + t * t * p2[k])
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// On the unit sphere the control point of an arc of angle φ is (tan(φ/2), 0, 1)
+    /// (literature §6.1), and the curve is tangent to both planes.
+    #[test]
+    fn spoke_control_points_on_the_sphere() {
+        for phi in [0.2f64, 0.5, 1.0] {
+            let p0 = [0.0, 0.0, 1.0];
+            let p2 = [phi.sin(), 0.0, phi.cos()];
+            let c = spoke_control(p0, p0, p2, p2);
+            assert!(
+                (c[0] - (phi / 2.0).tan()).abs() < 1e-12 && (c[2] - 1.0).abs() < 1e-12,
+                "{c:?}"
+            );
+        }
+        // Parallel planes: the chord's midpoint.
+        let c = spoke_control([0.0; 3], [0.0, 0.0, 1.0], [2.0, 0.0, 0.0], [0.0, 0.0, 1.0]);
+        assert_eq!(c, [1.0, 0.0, 0.0]);
+        assert_eq!(
+            bezier([0.0; 3], [1.0, 1.0, 0.0], [2.0, 0.0, 0.0], 0.5),
+            [1.0, 0.5, 0.0]
+        );
+    }
 }

@@ -22,7 +22,12 @@
 //!   no longer than γ along them; see `tessellate/exact.rs`), every vertex evaluated
 //!   exactly; elsewhere as `limit`. Where an EV has no characteristic map (its
 //!   subdominant eigenvalue is not real and double) its faces stay level-n cells.
-//! * `bezier-spokes`, `bezier-triangles`: not built yet; asking for them is an
+//! * [`Method::BezierSpokes`]: the EV sectors sampled only along their spokes, at the
+//!   same radii as `exact`, each spoke point moved onto the spoke's quadratic Bézier
+//!   curve (end points at the limit, middle control point on the intersection line of
+//!   the end tangent planes, closest to the chord); between two spokes a strip, and one
+//!   triangle to the level-n face's far corner (TR-689: "too coarse between spokes").
+//! * `bezier-triangles`: not built yet; asking for it is an
 //!   [`crate::Error::Unsupported`] error that says so.
 //!
 //! Normals are the exact limit normals at each vertex's (face, u, v) for every method
@@ -90,7 +95,11 @@ impl Method {
     pub fn is_available(self) -> bool {
         matches!(
             self,
-            Method::Uniform | Method::Limit | Method::Adaptive | Method::Exact
+            Method::Uniform
+                | Method::Limit
+                | Method::Adaptive
+                | Method::Exact
+                | Method::BezierSpokes
         )
     }
 }
@@ -137,7 +146,7 @@ pub fn tessellate(
 ) -> Result<TriMesh> {
     if !method.is_available() {
         return Err(Error::Unsupported(format!(
-            "method {} is not built yet; available: uniform, limit, adaptive, exact",
+            "method {} is not built yet; available: uniform, limit, adaptive, bezier-spokes, exact",
             method.name()
         )));
     }
@@ -159,27 +168,72 @@ pub fn tessellate(
     let eval_options = EvalOptions::default().with_boundary(options.boundary);
     let evaluator = Evaluator::new(mesh, scheme, &eval_options)?;
     let cells = grid_cells(&domains, n);
+    let mut moved = Vec::new();
     let (cells, patches) = match method {
         Method::Adaptive => (refine_near_ev(&domains, &evaluator, cells, n)?, Vec::new()),
-        Method::Exact => {
+        Method::Exact | Method::BezierSpokes => {
             if n < 2 && domains.list.iter().any(|d| d.sub.is_some()) || n == 0 {
                 return Err(Error::invalid(
                     "levels",
-                    "exact needs at least 1 level (2 with non-quad faces) so that every \
+                    "the characteristic-map methods need at least 1 level (2 with non-quad faces) so that every \
                      level-n face touches at most one EV",
                 ));
             }
-            exact::exact_patches(&domains, &evaluator, cells)?
+            let style = if method == Method::Exact {
+                exact::Style::Exact
+            } else {
+                exact::Style::Spokes
+            };
+            let (cells, patches, spokes) =
+                exact::exact_patches(&domains, &evaluator, cells, style)?;
+            moved = spokes;
+            (cells, patches)
         }
         _ => (cells, Vec::new()),
     };
     let param = triangulate(&domains, &cells, &patches);
     let samples = evaluate_vertices(&domains, &evaluator, &param)?;
     let mut out = TriMesh::from_param(&domains, &param, &samples, n);
+    move_onto_spoke_curves(&domains, &param, &samples, &moved, &mut out);
     if method == Method::Uniform {
         out.positions = refined_positions(mesh, &topology, scheme, options, &domains, &param)?;
     }
     Ok(out)
+}
+
+/// [`Method::BezierSpokes`]: spoke points onto their quadratic Bézier curves (end
+/// points and end normals the exact limit ones). Their normals stay the exact limit
+/// normals at their parameters.
+fn move_onto_spoke_curves(
+    domains: &Domains,
+    param: &ParamMesh,
+    samples: &[crate::eval::LimitSample],
+    moved: &[exact::SpokePoint],
+    out: &mut TriMesh,
+) {
+    if moved.is_empty() {
+        return;
+    }
+    let id: std::collections::HashMap<domain::PointKey, usize> = param
+        .vertices
+        .iter()
+        .enumerate()
+        .map(|(i, v)| (domains.list[v.domain as usize].key(v.domain, v.a, v.b), i))
+        .collect();
+    let key = |d: u32, (a, b): (u64, u64)| domains.list[d as usize].key(d, a, b);
+    for m in moved {
+        let (Some(&i), Some(&e), Some(&f)) = (
+            id.get(&key(m.domain, m.point)),
+            id.get(&key(m.domain, m.ev)),
+            id.get(&key(m.domain, m.end)),
+        ) else {
+            continue;
+        };
+        let (p0, p2) = (samples[e].position, samples[f].position);
+        let p1 = exact::spoke_control(p0, samples[e].normal, p2, samples[f].normal);
+        let p = exact::bezier(p0, p1, p2, m.t);
+        out.positions[3 * i..3 * i + 3].copy_from_slice(&p);
+    }
 }
 
 /// The level-n grid of every domain.
