@@ -76,6 +76,16 @@ fn figure_one_ordering_of_uniform_limit_and_adaptive() {
         e.longest_edge_ratio < 0.5 * l.longest_edge_ratio && e.watertight,
         "{e:?}"
     );
+    // `bezier-spokes` follows the spokes but is coarse between them.
+    let b = fidelity(&mesh, &tuned, Method::BezierSpokes, 3, true);
+    assert!(
+        b.longest_edge_ratio > 2.0 * e.longest_edge_ratio && b.watertight,
+        "{b:?}\n{e:?}"
+    );
+    assert!(
+        b.max_normal_deviation_near_deg < l.max_normal_deviation_near_deg,
+        "{b:?}\n{l:?}"
+    );
     assert!(
         u.max_normal_deviation_near_deg > l.max_normal_deviation_near_deg,
         "{u:?}\n{l:?}"
