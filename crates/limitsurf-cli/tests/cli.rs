@@ -640,7 +640,7 @@ fn tessellate_and_compare() {
     assert!(o.status.success(), "{}", stderr(&o));
     let json: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
     let methods = json["methods"].as_array().unwrap();
-    assert_eq!(methods.len(), 5);
+    assert_eq!(methods.len(), 6);
     for m in methods {
         for field in [
             "method",
@@ -670,17 +670,6 @@ fn tessellate_and_compare() {
             s(&out),
         ]),
         &["best", "uniform"],
-    );
-    assert_bad_input(
-        &limitsurf(&[
-            "tessellate",
-            s(&mesh_path),
-            "--method",
-            "bezier-triangles",
-            "-o",
-            s(&out),
-        ]),
-        &["bezier-triangles", "not built yet"],
     );
     assert_bad_input(
         &limitsurf(&[

@@ -76,6 +76,12 @@ fn figure_one_ordering_of_uniform_limit_and_adaptive() {
         e.longest_edge_ratio < 0.5 * l.longest_edge_ratio && e.watertight,
         "{e:?}"
     );
+    // `bezier-triangles`: the margin (uniform at least 2× worse).
+    let t = fidelity(&mesh, &tuned, Method::BezierTriangles, 3, true);
+    assert!(
+        u.max_normal_deviation_deg >= 2.0 * t.max_normal_deviation_deg && t.watertight,
+        "{u:?}\n{t:?}"
+    );
     // `bezier-spokes` follows the spokes but is coarse between them.
     let b = fidelity(&mesh, &tuned, Method::BezierSpokes, 3, true);
     assert!(

@@ -17,10 +17,7 @@ fn schemes() -> Vec<(&'static str, Box<dyn Scheme>)> {
 }
 
 fn available() -> Vec<Method> {
-    Method::ALL
-        .into_iter()
-        .filter(|m| m.is_available())
-        .collect()
+    Method::ALL.to_vec()
 }
 
 fn size(mesh: &PolyMesh) -> f64 {
@@ -193,14 +190,10 @@ fn adaptive_refines_only_around_evs() {
     assert!(far_a <= far_u + 4 * 16 * 8, "{far_a} vs {far_u}");
 }
 
-/// Methods not built yet, and bad levels, are errors that say so.
+/// Bad levels are errors that say so.
 #[test]
 fn unavailable_methods_and_bad_levels_are_errors() {
     let mesh = shapes::cube();
-    for m in Method::ALL.into_iter().filter(|m| !m.is_available()) {
-        let e = tessellate(&mesh, &CatmullClark, m, &TessellateOptions::default()).unwrap_err();
-        assert!(e.to_string().contains("not built yet"), "{e}");
-    }
     let prism = shapes::prism(5);
     let e = tessellate(
         &prism,

@@ -32,7 +32,7 @@ pub struct SurfaceArgs {
 pub struct TessellateArgs {
     /// Mesh file (.obj, .ply, .off).
     pub mesh: PathBuf,
-    /// uniform, limit, adaptive, bezier-spokes, exact (bezier-triangles: not built yet).
+    /// uniform, limit, adaptive, bezier-spokes, exact or bezier-triangles.
     #[arg(long, short = 'm')]
     pub method: String,
     #[command(flatten)]
@@ -139,13 +139,8 @@ pub fn run_tessellate(args: &TessellateArgs) -> Result<()> {
 pub fn run_compare(args: &CompareArgs) -> Result<()> {
     let input = read_input(&args.mesh, &args.surface)?;
     let mut rows = Vec::new();
-    let mut missing = Vec::new();
     for method in Method::ALL {
-        if method.is_available() {
-            rows.push(run_method(&input, method)?.1);
-        } else {
-            missing.push(method.name());
-        }
+        rows.push(run_method(&input, method)?.1);
     }
     if args.json {
         let out = serde_json::json!({
@@ -153,7 +148,6 @@ pub fn run_compare(args: &CompareArgs) -> Result<()> {
             "scheme": input.scheme.name(),
             "levels": args.surface.levels,
             "methods": rows,
-            "not_built_yet": missing,
         });
         println!("{out}");
         return Ok(());
@@ -183,9 +177,6 @@ pub fn run_compare(args: &CompareArgs) -> Result<()> {
             if f.watertight { "yes" } else { "no" },
             f.seconds
         );
-    }
-    for m in missing {
-        println!("| {m} | not built yet | | | | | | | | | |");
     }
     Ok(())
 }

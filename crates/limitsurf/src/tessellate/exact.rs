@@ -37,22 +37,26 @@ pub(super) enum Style {
     /// and one triangle to the cell's far corner fill the sector. The spoke points are
     /// then moved onto the spokes' quadratic Bézier curves.
     Spokes,
+    /// The points of [`Style::Exact`], those inside the characteristic triangle of the
+    /// EV and the two spoke ends moved onto the sector's quadratic Bézier triangle.
+    Triangles,
 }
 
-/// A spoke point of [`Style::Spokes`]: in domain `domain`, at `point`, on the spoke
-/// from the EV at `ev` to `end`, at Bézier parameter `t`.
+/// A point that a Bézier method places itself: in domain `domain` at `point`, at
+/// barycentric coordinates `beta` of the sector's quadratic Bézier triangle, whose
+/// corners are the limit points at `corners` (the EV, then the spoke ends a and b).
+/// On a spoke (one coordinate zero) the triangle is that spoke's Bézier curve.
 #[derive(Debug, Clone, Copy, PartialEq)]
-pub(super) struct SpokePoint {
+pub(super) struct BezierPoint {
     pub domain: u32,
     pub point: (u64, u64),
-    pub ev: (u64, u64),
-    pub end: (u64, u64),
-    pub t: f64,
+    pub corners: [(u64, u64); 3],
+    pub beta: [f64; 3],
 }
 
 /// The sectors' patches, the cells left to the regular grid, and (for
 /// [`Style::Spokes`]) the spoke points to move onto the Bézier curves.
-pub(super) type Sectors = (Vec<Cell>, Vec<Patch>, Vec<SpokePoint>);
+pub(super) type Sectors = (Vec<Cell>, Vec<Patch>, Vec<BezierPoint>);
 
 /// The cells left to the regular grid and the sectors' patches.
 pub(super) fn exact_patches(
@@ -171,7 +175,7 @@ fn sector_patch(
     s: &Sector,
     spokes: &mut HashMap<PointKey, Vec<PointKey>>,
     style: Style,
-    moved: &mut Vec<SpokePoint>,
+    moved: &mut Vec<BezierPoint>,
 ) -> Result<Option<Patch>> {
     let frame = Frame {
         domains,
@@ -216,6 +220,24 @@ fn sector_patch(
     // outer boundary.
     let d = &domains.list[s.cell.domain as usize];
     let mut rings_ab: Vec<Vec<(u64, u64)>> = vec![vec![frame.fixed(0.0, 0.0)]];
+    let corners = [
+        frame.fixed(0.0, 0.0),
+        frame.fixed(1.0, 0.0),
+        frame.fixed(0.0, 1.0),
+    ];
+    let bezier_point = |point, beta| BezierPoint {
+        domain: s.cell.domain,
+        point,
+        corners,
+        beta,
+    };
+    // Barycentric coordinates in the characteristic triangle (0, χ_a, χ_b).
+    let det = end_a[0] * end_b[1] - end_a[1] * end_b[0];
+    let barycentric = |x: [f64; 2]| {
+        let ba = (x[0] * end_b[1] - x[1] * end_b[0]) / det;
+        let bb = (end_a[0] * x[1] - end_a[1] * x[0]) / det;
+        [1.0 - ba - bb, ba, bb]
+    };
     let arc = arc_lengths(&outer_chi);
     let total = *arc.last().unwrap_or(&0.0);
     for (j, &rho) in radii.iter().enumerate() {
@@ -224,21 +246,21 @@ fn sector_patch(
                 locate(d, s.cell.domain, spoke_a[j])?,
                 locate(d, s.cell.domain, spoke_b[j])?,
             );
-            let ev = frame.fixed(0.0, 0.0);
-            for (point, end) in [(a, frame.fixed(1.0, 0.0)), (b, frame.fixed(0.0, 1.0))] {
-                moved.push(SpokePoint {
-                    domain: s.cell.domain,
-                    point,
-                    ev,
-                    end,
-                    t: rho,
-                });
-            }
+            moved.push(bezier_point(a, [1.0 - rho, rho, 0.0]));
+            moved.push(bezier_point(b, [1.0 - rho, 0.0, rho]));
             rings_ab.push(vec![a, b]);
             continue;
         }
         let segments = ((rho * total / (gamma * spoke_len)).ceil() as usize).max(1);
-        let mut ring = vec![locate(d, s.cell.domain, spoke_a[j])?];
+        let (a, b) = (
+            locate(d, s.cell.domain, spoke_a[j])?,
+            locate(d, s.cell.domain, spoke_b[j])?,
+        );
+        if style == Style::Triangles {
+            moved.push(bezier_point(a, [1.0 - rho, rho, 0.0]));
+            moved.push(bezier_point(b, [1.0 - rho, 0.0, rho]));
+        }
+        let mut ring = vec![a];
         for i in 1..segments {
             let (target, guess) = along_outer(
                 &outer_chi,
@@ -251,12 +273,18 @@ fn sector_patch(
             let (gx, gy) = (guess.0 * shrink, guess.1 * shrink);
             let (px, py) = invert(&frame, x, (gx, gy))?;
             ring.push(frame.fixed(px, py));
+            let beta = barycentric(x);
+            if style == Style::Triangles && beta.iter().all(|&w| w >= 0.0) {
+                moved.push(bezier_point(frame.fixed(px, py), beta));
+            }
         }
-        ring.push(locate(d, s.cell.domain, spoke_b[j])?);
+        ring.push(b);
         rings_ab.push(ring);
     }
     match style {
-        Style::Exact => rings_ab.push(outer_xy.iter().map(|&(x, y)| frame.fixed(x, y)).collect()),
+        Style::Exact | Style::Triangles => {
+            rings_ab.push(outer_xy.iter().map(|&(x, y)| frame.fixed(x, y)).collect())
+        }
         Style::Spokes => rings_ab.push(vec![
             frame.fixed(1.0, 0.0),
             frame.fixed(1.0, 1.0),
@@ -457,9 +485,28 @@ pub(super) fn spoke_control(p0: [f64; 3], n0: [f64; 3], p2: [f64; 3], n2: [f64; 
 }
 
 /// The point at parameter `t` of the quadratic Bézier curve (p0, p1, p2).
-pub(super) fn bezier(p0: [f64; 3], p1: [f64; 3], p2: [f64; 3], t: f64) -> [f64; 3] {
+#[cfg(test)]
+fn bezier(p0: [f64; 3], p1: [f64; 3], p2: [f64; 3], t: f64) -> [f64; 3] {
     let s = 1.0 - t;
     std::array::from_fn(|k| s * s * p0[k] + 2.0 * s * t * p1[k] + t * t * p2[k])
+}
+
+/// The quadratic Bézier triangle with corners `p` (limit points, normals `n`) and edge
+/// control points from [`spoke_control`], at barycentric coordinates `beta`
+/// (`research/literature.md` §6.2): Σ 2/(i! j! k!) β₀ⁱ β₁ʲ β₂ᵏ b_ijk.
+pub(super) fn bezier_triangle(p: [[f64; 3]; 3], n: [[f64; 3]; 3], beta: [f64; 3]) -> [f64; 3] {
+    let c01 = spoke_control(p[0], n[0], p[1], n[1]);
+    let c02 = spoke_control(p[0], n[0], p[2], n[2]);
+    let c12 = spoke_control(p[1], n[1], p[2], n[2]);
+    let [a, b, c] = beta;
+    std::array::from_fn(|k| {
+        a * a * p[0][k]
+            + b * b * p[1][k]
+            + c * c * p[2][k]
+            + 2.0 * a * b * c01[k]
+            + 2.0 * a * c * c02[k]
+            + 2.0 * b * c * c12[k]
+    })
 }
 
 #[cfg(test)]

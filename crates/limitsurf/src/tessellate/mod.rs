@@ -27,8 +27,14 @@
 //!   curve (end points at the limit, middle control point on the intersection line of
 //!   the end tangent planes, closest to the chord); between two spokes a strip, and one
 //!   triangle to the level-n face's far corner (TR-689: "too coarse between spokes").
-//! * `bezier-triangles`: not built yet; asking for it is an
-//!   [`crate::Error::Unsupported`] error that says so.
+//! * [`Method::BezierTriangles`]: the polygonization of `exact`, its points inside the
+//!   characteristic triangle of the EV and the two spoke ends of a sector (and its
+//!   spoke points) moved onto the sector's quadratic Bézier triangle: corners the limit
+//!   points of the EV and of the two spoke ends (our reading of TR-689's "two adjacent
+//!   2-ring vertices": the level-n neighbours along the spokes), edge control points as
+//!   for `bezier-spokes`. Adjacent sectors share their spoke curves (C0); the points
+//!   beyond the triangle's far edge, out to the level-n face's boundary, stay on the
+//!   limit surface so that the join with the regular faces is exact.
 //!
 //! Normals are the exact limit normals at each vertex's (face, u, v) for every method
 //! (for `uniform` too: its vertices are not on the surface, but their parameters are).
@@ -90,18 +96,6 @@ impl Method {
     pub fn parse(text: &str) -> Option<Method> {
         Method::ALL.into_iter().find(|m| m.name() == text)
     }
-
-    /// True for the methods built so far.
-    pub fn is_available(self) -> bool {
-        matches!(
-            self,
-            Method::Uniform
-                | Method::Limit
-                | Method::Adaptive
-                | Method::Exact
-                | Method::BezierSpokes
-        )
-    }
 }
 
 /// Options of [`tessellate`].
@@ -144,12 +138,6 @@ pub fn tessellate(
     method: Method,
     options: &TessellateOptions,
 ) -> Result<TriMesh> {
-    if !method.is_available() {
-        return Err(Error::Unsupported(format!(
-            "method {} is not built yet; available: uniform, limit, adaptive, bezier-spokes, exact",
-            method.name()
-        )));
-    }
     let topology = Topology::new(mesh)?;
     let domains = Domains::new(&topology);
     let n = options.levels;
@@ -171,7 +159,7 @@ pub fn tessellate(
     let mut moved = Vec::new();
     let (cells, patches) = match method {
         Method::Adaptive => (refine_near_ev(&domains, &evaluator, cells, n)?, Vec::new()),
-        Method::Exact | Method::BezierSpokes => {
+        Method::Exact | Method::BezierSpokes | Method::BezierTriangles => {
             if n < 2 && domains.list.iter().any(|d| d.sub.is_some()) || n == 0 {
                 return Err(Error::invalid(
                     "levels",
@@ -179,10 +167,10 @@ pub fn tessellate(
                      level-n face touches at most one EV",
                 ));
             }
-            let style = if method == Method::Exact {
-                exact::Style::Exact
-            } else {
-                exact::Style::Spokes
+            let style = match method {
+                Method::Exact => exact::Style::Exact,
+                Method::BezierSpokes => exact::Style::Spokes,
+                _ => exact::Style::Triangles,
             };
             let (cells, patches, spokes) =
                 exact::exact_patches(&domains, &evaluator, cells, style)?;
@@ -194,21 +182,21 @@ pub fn tessellate(
     let param = triangulate(&domains, &cells, &patches);
     let samples = evaluate_vertices(&domains, &evaluator, &param)?;
     let mut out = TriMesh::from_param(&domains, &param, &samples, n);
-    move_onto_spoke_curves(&domains, &param, &samples, &moved, &mut out);
+    move_onto_bezier(&domains, &param, &samples, &moved, &mut out);
     if method == Method::Uniform {
         out.positions = refined_positions(mesh, &topology, scheme, options, &domains, &param)?;
     }
     Ok(out)
 }
 
-/// [`Method::BezierSpokes`]: spoke points onto their quadratic Bézier curves (end
-/// points and end normals the exact limit ones). Their normals stay the exact limit
-/// normals at their parameters.
-fn move_onto_spoke_curves(
+/// The Bézier methods: their points onto the sector's Bézier curves and triangles
+/// (corners and corner normals the exact limit ones). Their normals stay the exact
+/// limit normals at their parameters.
+fn move_onto_bezier(
     domains: &Domains,
     param: &ParamMesh,
     samples: &[crate::eval::LimitSample],
-    moved: &[exact::SpokePoint],
+    moved: &[exact::BezierPoint],
     out: &mut TriMesh,
 ) {
     if moved.is_empty() {
@@ -222,17 +210,17 @@ fn move_onto_spoke_curves(
         .collect();
     let key = |d: u32, (a, b): (u64, u64)| domains.list[d as usize].key(d, a, b);
     for m in moved {
-        let (Some(&i), Some(&e), Some(&f)) = (
-            id.get(&key(m.domain, m.point)),
-            id.get(&key(m.domain, m.ev)),
-            id.get(&key(m.domain, m.end)),
-        ) else {
+        let Some(&i) = id.get(&key(m.domain, m.point)) else {
             continue;
         };
-        let (p0, p2) = (samples[e].position, samples[f].position);
-        let p1 = exact::spoke_control(p0, samples[e].normal, p2, samples[f].normal);
-        let p = exact::bezier(p0, p1, p2, m.t);
-        out.positions[3 * i..3 * i + 3].copy_from_slice(&p);
+        let corners = m.corners.map(|c| id.get(&key(m.domain, c)).copied());
+        let [Some(c0), Some(c1), Some(c2)] = corners else {
+            continue;
+        };
+        let p = [c0, c1, c2].map(|c| samples[c].position);
+        let n = [c0, c1, c2].map(|c| samples[c].normal);
+        let q = exact::bezier_triangle(p, n, m.beta);
+        out.positions[3 * i..3 * i + 3].copy_from_slice(&q);
     }
 }
 
