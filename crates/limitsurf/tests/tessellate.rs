@@ -192,7 +192,7 @@ fn adaptive_refines_only_around_evs() {
 
 /// Bad levels are errors that say so.
 #[test]
-fn unavailable_methods_and_bad_levels_are_errors() {
+fn bad_levels_are_errors() {
     let mesh = shapes::cube();
     let prism = shapes::prism(5);
     let e = tessellate(
