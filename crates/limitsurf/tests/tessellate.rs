@@ -217,3 +217,24 @@ fn bad_levels_are_errors() {
     );
     assert_eq!(Method::parse("nope"), None);
 }
+
+/// Same input, same output, bit for bit (the parallel parts collect in order).
+#[test]
+fn output_is_deterministic() {
+    let mesh = shapes::fan(5, 3);
+    let tuned = Bounded::new(0.9).unwrap();
+    for method in Method::ALL {
+        let options = TessellateOptions::default().with_levels(2);
+        let a = tessellate(&mesh, &tuned, method, &options).unwrap();
+        let b = tessellate(&mesh, &tuned, method, &options).unwrap();
+        assert_eq!(a.triangles, b.triangles, "{}", method.name());
+        let bits = |t: &TriMesh| {
+            t.positions
+                .iter()
+                .chain(&t.normals)
+                .map(|x| x.to_bits())
+                .collect::<Vec<_>>()
+        };
+        assert_eq!(bits(&a), bits(&b), "{}", method.name());
+    }
+}
