@@ -15,6 +15,7 @@ use super::builder::{Cell, Patch};
 use super::domain::{Domains, PointKey, FULL};
 use crate::eval::Evaluator;
 use crate::{Error, Result};
+use rayon::prelude::*;
 use std::collections::HashMap;
 
 /// Most pieces an outer edge of a sector is divided into (as a power of two).
@@ -73,12 +74,36 @@ pub(super) fn exact_patches(
             None => rest.push(c),
         }
     }
+    // Each sector places the points of its first spoke (every spoke around an interior
+    // EV is the first spoke of exactly one sector), in parallel; then every sector reads
+    // both of its spokes from there, so the two sectors beside a spoke share its points.
+    let owned: Vec<Option<(PointKey, Vec<PointKey>)>> = sectors
+        .par_iter()
+        .map(|s| {
+            let frame = Frame::of(domains, evaluator, s);
+            let Some((_, radii)) = sector_radii(&frame)? else {
+                return Ok(None);
+            };
+            let keys = spoke_points(&frame, (1.0, 0.0), &radii, |t| (t, 0.0))?;
+            Ok(Some((frame.key(1.0, 0.0), keys)))
+        })
+        .collect::<Result<_>>()?;
     let mut spokes: HashMap<PointKey, Vec<PointKey>> = HashMap::new();
+    for (k, v) in owned.into_iter().flatten() {
+        spokes.entry(k).or_insert(v);
+    }
+    let built: Vec<Option<(Patch, Vec<BezierPoint>)>> = sectors
+        .par_iter()
+        .map(|s| sector_patch(domains, evaluator, s, &spokes, style))
+        .collect::<Result<_>>()?;
     let mut patches = Vec::with_capacity(sectors.len());
     let mut moved = Vec::new();
-    for s in &sectors {
-        match sector_patch(domains, evaluator, s, &mut spokes, style, &mut moved)? {
-            Some(p) => patches.push(p),
+    for (s, b) in sectors.iter().zip(built) {
+        match b {
+            Some((p, m)) => {
+                patches.push(p);
+                moved.extend(m);
+            }
             // No characteristic map here: the cell stays a plain cell.
             None => rest.push(s.cell),
         }
@@ -96,7 +121,17 @@ struct Frame<'a> {
     size: f64,
 }
 
-impl Frame<'_> {
+impl<'a> Frame<'a> {
+    fn of(domains: &'a Domains, evaluator: &'a Evaluator, s: &Sector) -> Self {
+        Frame {
+            domains,
+            evaluator,
+            domain: s.cell.domain,
+            corner: s.corner,
+            size: (FULL >> s.cell.level) as f64,
+        }
+    }
+
     /// Domain coordinates of frame point (x, y), as reals.
     fn ab(&self, x: f64, y: f64) -> (f64, f64) {
         let (f, s) = (FULL as f64, self.size);
@@ -173,31 +208,17 @@ fn sector_patch(
     domains: &Domains,
     evaluator: &Evaluator,
     s: &Sector,
-    spokes: &mut HashMap<PointKey, Vec<PointKey>>,
+    spokes: &HashMap<PointKey, Vec<PointKey>>,
     style: Style,
-    moved: &mut Vec<BezierPoint>,
-) -> Result<Option<Patch>> {
-    let frame = Frame {
-        domains,
-        evaluator,
-        domain: s.cell.domain,
-        corner: s.corner,
-        size: (FULL >> s.cell.level) as f64,
-    };
-    let Some((end_a, _)) = frame.chi(1.0, 0.0)? else {
+) -> Result<Option<(Patch, Vec<BezierPoint>)>> {
+    let frame = Frame::of(domains, evaluator, s);
+    let mut moved = Vec::new();
+    let Some((lambda, radii)) = sector_radii(&frame)? else {
         return Ok(None);
     };
-    let end_b = frame.chi_at(0.0, 1.0)?;
-    // λ from the map's own self-similarity along the spoke.
-    let lambda = norm(frame.chi_at(0.5, 0.0)?) / norm(end_a);
-    if !(lambda > 0.0 && lambda < 1.0) {
-        return Err(Error::Internal(format!(
-            "exact: λ = {lambda} from the characteristic map"
-        )));
-    }
     let gamma = (1.0 - lambda) / lambda;
-    let rings = (1.0 / gamma - 1e-9).ceil().max(1.0) as usize;
-    let radii: Vec<f64> = (1..rings).map(|j| j as f64 * gamma).collect();
+    let end_a = frame.chi_at(1.0, 0.0)?;
+    let end_b = frame.chi_at(0.0, 1.0)?;
     let spoke_len = 0.5 * (norm(end_a) + norm(end_b));
     // Outer boundary: x = 1 (y up) then y = 1 (x down), 2^q pieces each.
     let corner_f = frame.chi_at(1.0, 1.0)?;
@@ -213,8 +234,14 @@ fn sector_patch(
         .map(|&(x, y)| frame.chi_at(x, y))
         .collect::<Result<_>>()?;
     // Spoke points, shared with the sector across each spoke.
-    let spoke_a = spoke_points(&frame, (1.0, 0.0), &radii, spokes, |t| (t, 0.0))?;
-    let spoke_b = spoke_points(&frame, (0.0, 1.0), &radii, spokes, |t| (0.0, t))?;
+    let shared = |end: (f64, f64), at: fn(f64) -> (f64, f64)| -> Result<Vec<PointKey>> {
+        match spokes.get(&frame.key(end.0, end.1)) {
+            Some(keys) if keys.len() == radii.len() => Ok(keys.clone()),
+            _ => spoke_points(&frame, end, &radii, at),
+        }
+    };
+    let spoke_a = shared((1.0, 0.0), |t| (t, 0.0))?;
+    let spoke_b = shared((0.0, 1.0), |t| (0.0, t))?;
     let kappa = (1.0 / lambda).log2();
     // Rings of (a, b) points from spoke a to spoke b: the EV, then each radius, then the
     // outer boundary.
@@ -291,28 +318,41 @@ fn sector_patch(
             frame.fixed(0.0, 1.0),
         ]),
     }
-    Ok(Some(zip_rings(s.cell.domain, &rings_ab)))
+    Ok(Some((zip_rings(s.cell.domain, &rings_ab), moved)))
 }
 
 fn sub(a: [f64; 2], b: [f64; 2]) -> [f64; 2] {
     [a[0] - b[0], a[1] - b[1]]
 }
 
+/// λ of a sector's EV (from the map's own self-similarity along the spoke) and the
+/// ring radii γ, 2γ, … below 1; `None` where the EV has no characteristic map.
+fn sector_radii(frame: &Frame) -> Result<Option<(f64, Vec<f64>)>> {
+    let Some((end, _)) = frame.chi(1.0, 0.0)? else {
+        return Ok(None);
+    };
+    let lambda = norm(frame.chi_at(0.5, 0.0)?) / norm(end);
+    if !(lambda > 0.0 && lambda < 1.0) {
+        return Err(Error::Internal(format!(
+            "exact: λ = {lambda} from the characteristic map"
+        )));
+    }
+    let gamma = (1.0 - lambda) / lambda;
+    let rings = (1.0 / gamma - 1e-9).ceil().max(1.0) as usize;
+    Ok(Some((
+        lambda,
+        (1..rings).map(|j| j as f64 * gamma).collect(),
+    )))
+}
+
 /// The keys of the points at radii `radii` (fractions of the spoke) on the spoke from
-/// the EV to frame point `end`, computed by the first sector that needs them.
+/// the EV to frame point `end`.
 fn spoke_points(
     frame: &Frame,
     end: (f64, f64),
     radii: &[f64],
-    cache: &mut HashMap<PointKey, Vec<PointKey>>,
     at: impl Fn(f64) -> (f64, f64),
 ) -> Result<Vec<PointKey>> {
-    let end_key = frame.key(end.0, end.1);
-    if let Some(keys) = cache.get(&end_key) {
-        if keys.len() == radii.len() {
-            return Ok(keys.clone());
-        }
-    }
     let full = norm(frame.chi_at(end.0, end.1)?);
     let mut keys = Vec::with_capacity(radii.len());
     for &rho in radii {
@@ -330,7 +370,6 @@ fn spoke_points(
         let (x, y) = at(0.5 * (lo + hi));
         keys.push(frame.key(x, y));
     }
-    cache.insert(end_key, keys.clone());
     Ok(keys)
 }
 
