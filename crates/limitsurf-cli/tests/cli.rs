@@ -629,6 +629,47 @@ fn tessellate_and_compare() {
     );
     let json: serde_json::Value =
         serde_json::from_str(&std::fs::read_to_string(&stats).unwrap()).unwrap();
+    // Provenance feeds straight back into `eval`: the limit points are the vertices.
+    let provenance = dir.join("adaptive.uv");
+    let o = limitsurf(&[
+        "tessellate",
+        s(&mesh_path),
+        "--method",
+        "exact",
+        "--scheme",
+        "bounded:lambda=0.9",
+        "--levels",
+        "2",
+        "-o",
+        s(&out),
+        "--provenance",
+        s(&provenance),
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let exact = limitsurf::io::read_mesh(&out).unwrap();
+    let o = limitsurf(&[
+        "eval",
+        s(&mesh_path),
+        "--points",
+        s(&provenance),
+        "--scheme",
+        "bounded:lambda=0.9",
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let text = String::from_utf8(o.stdout).unwrap();
+    assert_eq!(text.lines().count(), exact.vertex_count());
+    for (i, line) in text.lines().enumerate() {
+        let p: Vec<f64> = line
+            .split(' ')
+            .take(3)
+            .map(|x| x.parse().unwrap())
+            .collect();
+        let q = exact.position(i);
+        assert!(
+            (0..3).all(|k| (p[k] - q[k]).abs() < 1e-12),
+            "vertex {i}: {p:?} vs {q:?}"
+        );
+    }
     assert_eq!(json["method"], "adaptive");
     assert_eq!(
         json["triangles"].as_u64().unwrap() as usize,

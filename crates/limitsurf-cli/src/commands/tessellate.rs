@@ -43,6 +43,10 @@ pub struct TessellateArgs {
     /// Also write the fidelity metrics as JSON.
     #[arg(long)]
     pub stats: Option<PathBuf>,
+    /// Also write each vertex's provenance, one `face u v` line per vertex in the
+    /// output's vertex order (the input format of `limitsurf eval`).
+    #[arg(long)]
+    pub provenance: Option<PathBuf>,
 }
 
 /// Arguments of `compare`.
@@ -117,6 +121,13 @@ pub fn run_tessellate(args: &TessellateArgs) -> Result<()> {
     let (t, f) = run_method(&input, method)?;
     limitsurf::io::write_mesh(&args.output, &t.to_polymesh())
         .with_context(|| format!("writing {}", args.output.display()))?;
+    if let Some(path) = &args.provenance {
+        let mut text = String::from("# face u v of each vertex of the tessellation\n");
+        for p in &t.provenance {
+            text.push_str(&format!("{} {:e} {:e}\n", p.face, p.u, p.v));
+        }
+        std::fs::write(path, text).with_context(|| format!("writing {}", path.display()))?;
+    }
     if let Some(path) = &args.stats {
         let text = serde_json::to_string_pretty(&f)?;
         std::fs::write(path, text + "\n").with_context(|| format!("writing {}", path.display()))?;
