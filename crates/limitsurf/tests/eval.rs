@@ -1,5 +1,9 @@
 //! The exactness contract of `limitsurf::eval` (module docs), one test per sentence.
 
+mod common;
+
+use common::rng::Lcg;
+
 use limitsurf::eval::{EvalOptions, Evaluator, LimitSample};
 use limitsurf::limit::LimitPlan;
 use limitsurf::mesh::{PolyMesh, Topology};
@@ -322,18 +326,6 @@ fn batches_equal_single_points() {
     let many = eval.evaluate_many(&points);
     for (p, s) in points.iter().zip(many) {
         assert_eq!(s.unwrap(), eval.evaluate(p.0, p.1, p.2).unwrap(), "{p:?}");
-    }
-}
-
-/// A small deterministic generator for test points.
-struct Lcg(u64);
-impl Lcg {
-    fn next(&mut self) -> f64 {
-        self.0 = self
-            .0
-            .wrapping_mul(6364136223846793005)
-            .wrapping_add(1442695040888963407);
-        (self.0 >> 11) as f64 / (1u64 << 53) as f64
     }
 }
 

@@ -6,25 +6,13 @@
 mod common;
 
 use common::oracle::{oracle_eval, require_oracle, scratch_file};
+use common::rng::Lcg;
 use limitsurf::eval::{EvalOptions, Evaluator, LimitSample};
 use limitsurf::mesh::{PolyMesh, Topology};
 use limitsurf::scheme::{BoundaryInterpolation, CatmullClark};
 use limitsurf::shapes;
 
 const TOL: f64 = 1e-12;
-
-/// A small deterministic generator of test coordinates in [0, 1).
-struct Lcg(u64);
-
-impl Lcg {
-    fn next(&mut self) -> f64 {
-        self.0 = self
-            .0
-            .wrapping_mul(6364136223846793005)
-            .wrapping_add(1442695040888963407);
-        (self.0 >> 11) as f64 / (1u64 << 53) as f64
-    }
-}
 
 fn dist(a: [f64; 3], b: [f64; 3]) -> f64 {
     ((a[0] - b[0]).powi(2) + (a[1] - b[1]).powi(2) + (a[2] - b[2]).powi(2)).sqrt()

@@ -346,6 +346,12 @@ impl Evaluator {
         out
     }
 
+    /// The sample of a B-spline patch of the isolated level with control points `pts`.
+    fn patch_sample(&self, pts: &[[f64; 3]; 16], s: f64, t: f64, jac: Jacobian) -> LimitSample {
+        let values = bspline::evaluate(pts, s, t);
+        sample_from([0.0; 3], &values, jac, 0, self.level as u32)
+    }
+
     /// Locate the point on the isolated level and descend through its region.
     fn descend(&self, face: usize, u: f64, v: f64) -> Result<Descent> {
         let (f, s, t, jac) = self.locate(face, u, v)?;
@@ -359,14 +365,7 @@ impl Evaluator {
                         self.positions[q + 2],
                     ]
                 });
-                let values = bspline::evaluate(&pts, s, t);
-                Ok(Descent::Done(sample_from(
-                    [0.0; 3],
-                    &values,
-                    jac,
-                    0,
-                    self.level as u32,
-                )))
+                Ok(Descent::Done(self.patch_sample(&pts, s, t, jac)))
             }
             FaceKind::Regular => Err(Error::Internal(format!(
                 "face {f} of the isolated level was never classified"
@@ -380,14 +379,7 @@ impl Evaluator {
                         slot.iter_mut().zip(q).for_each(|(a, b)| *a += w * b);
                     }
                 }
-                let values = bspline::evaluate(&pts, s, t);
-                Ok(Descent::Done(sample_from(
-                    [0.0; 3],
-                    &values,
-                    jac,
-                    0,
-                    self.level as u32,
-                )))
+                Ok(Descent::Done(self.patch_sample(&pts, s, t, jac)))
             }
             FaceKind::Region {
                 instance,

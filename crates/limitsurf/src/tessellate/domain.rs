@@ -104,7 +104,12 @@ impl Domain {
 
     /// The base face's (u, v) of domain point (a, b).
     pub fn uv(&self, a: u64, b: u64) -> (f64, f64) {
-        let (s, t) = (a as f64 / FULL as f64, b as f64 / FULL as f64);
+        self.uv_real(a as f64, b as f64)
+    }
+
+    /// The base face's (u, v) of a domain point given as reals.
+    pub fn uv_real(&self, a: f64, b: f64) -> (f64, f64) {
+        let (s, t) = (a / FULL as f64, b / FULL as f64);
         match self.sub {
             None => (s, t),
             Some(_) => (self.origin.0 + 0.5 * s, self.origin.1 + 0.5 * t),

@@ -157,8 +157,7 @@ impl<'a> Frame<'a> {
         let d = &self.domains.list[self.domain as usize];
         let (a, b) = self.ab(x, y);
         let scale = if d.sub.is_some() { 0.5 } else { 1.0 };
-        let (u, v) = d.uv(0, 0);
-        let (u, v) = (u + scale * a / FULL as f64, v + scale * b / FULL as f64);
+        let (u, v) = d.uv_real(a, b);
         let Some(s) = self.evaluator.characteristic_map(
             d.face as usize,
             u.clamp(0.0, f64::MAX),
