@@ -606,20 +606,7 @@ fn tessellate_and_compare() {
     shape("fan-8", &mesh_path);
     let out = dir.join("adaptive.obj");
     let stats = dir.join("adaptive.json");
-    let o = limitsurf(&[
-        "tessellate",
-        s(&mesh_path),
-        "--method",
-        "adaptive",
-        "--scheme",
-        "bounded:lambda=0.9",
-        "--levels",
-        "2",
-        "-o",
-        s(&out),
-        "--stats",
-        s(&stats),
-    ]);
+    let o = tessellate_fan(&mesh_path, "adaptive", &out, &["--stats", s(&stats)]);
     assert!(o.status.success(), "{}", stderr(&o));
     let written = limitsurf::io::read_mesh(&out).unwrap();
     assert!(written.face_sizes.iter().all(|&k| k == 3));
@@ -631,20 +618,7 @@ fn tessellate_and_compare() {
         serde_json::from_str(&std::fs::read_to_string(&stats).unwrap()).unwrap();
     // Provenance feeds straight back into `eval`: the limit points are the vertices.
     let provenance = dir.join("adaptive.uv");
-    let o = limitsurf(&[
-        "tessellate",
-        s(&mesh_path),
-        "--method",
-        "exact",
-        "--scheme",
-        "bounded:lambda=0.9",
-        "--levels",
-        "2",
-        "-o",
-        s(&out),
-        "--provenance",
-        s(&provenance),
-    ]);
+    let o = tessellate_fan(&mesh_path, "exact", &out, &["--provenance", s(&provenance)]);
     assert!(o.status.success(), "{}", stderr(&o));
     let exact = limitsurf::io::read_mesh(&out).unwrap();
     let o = limitsurf(&[
@@ -670,6 +644,28 @@ fn tessellate_and_compare() {
             "vertex {i}: {p:?} vs {q:?}"
         );
     }
+    // PLY output carries the same provenance as vertex properties `face u v`.
+    let ply = dir.join("exact.ply");
+    let o = tessellate_fan(&mesh_path, "exact", &ply, &[]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let sidecar: Vec<(u32, f64, f64)> = std::fs::read_to_string(&provenance)
+        .unwrap()
+        .lines()
+        .filter(|l| !l.starts_with('#'))
+        .map(|l| {
+            let w: Vec<&str> = l.split(' ').collect();
+            (
+                w[0].parse().unwrap(),
+                w[1].parse().unwrap(),
+                w[2].parse().unwrap(),
+            )
+        })
+        .collect();
+    assert_eq!(ply_provenance(&std::fs::read(&ply).unwrap()), sidecar);
+    assert_eq!(
+        limitsurf::io::read_mesh(&ply).unwrap().positions,
+        exact.positions
+    );
     assert_eq!(json["method"], "adaptive");
     assert_eq!(
         json["triangles"].as_u64().unwrap() as usize,
@@ -725,4 +721,65 @@ fn tessellate_and_compare() {
         ]),
         &["levels"],
     );
+}
+
+/// The `face u v` vertex properties of a binary little-endian PLY written by
+/// `tessellate` (after `x y z nx ny nz` doubles).
+fn ply_provenance(bytes: &[u8]) -> Vec<(u32, f64, f64)> {
+    let end = b"end_header\n";
+    let body = bytes.windows(end.len()).position(|w| w == end).unwrap() + end.len();
+    let header = String::from_utf8_lossy(&bytes[..body]);
+    let props: Vec<&str> = header
+        .lines()
+        .skip_while(|l| !l.starts_with("element vertex"))
+        .skip(1)
+        .take_while(|l| l.starts_with("property"))
+        .collect();
+    assert_eq!(
+        props,
+        [
+            "property double x",
+            "property double y",
+            "property double z",
+            "property double nx",
+            "property double ny",
+            "property double nz",
+            "property uint face",
+            "property double u",
+            "property double v",
+        ]
+    );
+    let count: usize = header
+        .lines()
+        .find_map(|l| l.strip_prefix("element vertex "))
+        .unwrap()
+        .parse()
+        .unwrap();
+    let f64_at = |at: usize| f64::from_le_bytes(bytes[at..at + 8].try_into().unwrap());
+    (0..count)
+        .map(|i| {
+            let at = body + i * 68 + 48;
+            let face = u32::from_le_bytes(bytes[at..at + 4].try_into().unwrap());
+            (face, f64_at(at + 4), f64_at(at + 12))
+        })
+        .collect()
+}
+
+/// `limitsurf tessellate MESH --method M --scheme bounded:lambda=0.9 --levels 2 -o OUT`
+/// with more arguments.
+fn tessellate_fan(mesh: &Path, method: &str, out: &Path, more: &[&str]) -> Output {
+    let mut args = vec![
+        "tessellate",
+        s(mesh),
+        "--method",
+        method,
+        "--scheme",
+        "bounded:lambda=0.9",
+        "--levels",
+        "2",
+        "-o",
+        s(out),
+    ];
+    args.extend_from_slice(more);
+    limitsurf(&args)
 }

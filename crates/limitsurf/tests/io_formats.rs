@@ -4,7 +4,7 @@
 
 use limitsurf::io::{
     read_mesh, read_mesh_bytes, read_obj, read_off, read_ply, write_mesh, write_mesh_to, write_obj,
-    write_off, write_ply, MeshFormat, PlyEncoding,
+    write_off, write_ply, write_ply_with, MeshFormat, PlyEncoding, PropertyValues, VertexProperty,
 };
 use limitsurf::mesh::PolyMesh;
 use limitsurf::Error;
@@ -136,6 +136,59 @@ fn ply_round_trip_all_encodings() {
                 &mesh,
                 &format!("ply {encoding:?}, normals {with_normals}"),
             );
+        }
+    }
+}
+
+/// Extra vertex properties are declared after the coordinates and normals, in every
+/// encoding; readers that do not know them (ours included) skip them; a property of the
+/// wrong length is not written.
+#[test]
+fn ply_extra_vertex_properties() {
+    let mesh = mixed_mesh(true);
+    let n = mesh.vertex_count();
+    let ids: Vec<u32> = (0..n as u32).map(|i| 7 * i).collect();
+    let weights: Vec<f64> = (0..n).map(|i| 1.0 / (i as f64 + 3.0)).collect();
+    let props = [
+        VertexProperty {
+            name: "face",
+            values: PropertyValues::Uint(&ids),
+        },
+        VertexProperty {
+            name: "w",
+            values: PropertyValues::Double(&weights),
+        },
+        VertexProperty {
+            name: "short",
+            values: PropertyValues::Double(&weights[1..]),
+        },
+    ];
+    for encoding in [
+        PlyEncoding::Ascii,
+        PlyEncoding::BinaryLittleEndian,
+        PlyEncoding::BinaryBigEndian,
+    ] {
+        let mut out = Vec::new();
+        write_ply_with(&mesh, &props, &mut out, encoding).expect("write");
+        let text = String::from_utf8_lossy(&out);
+        assert!(
+            text.contains(
+                "property double nz\nproperty uint face\nproperty double w\nelement face"
+            ),
+            "{encoding:?}"
+        );
+        assert_same(
+            &read_ply(&out).expect("read"),
+            &mesh,
+            &format!("{encoding:?}"),
+        );
+        if encoding == PlyEncoding::Ascii {
+            let first = text
+                .lines()
+                .skip_while(|l| *l != "end_header")
+                .nth(1)
+                .unwrap();
+            assert!(first.ends_with(&format!(" 0 {}", weights[0])), "{first}");
         }
     }
 }

@@ -117,3 +117,64 @@ fn figure_one_ordering_of_uniform_limit_and_adaptive() {
         cc[1]
     );
 }
+
+/// The goal, where the scheme's surface is smooth: on the Figure-1 shape at level
+/// 3, `exact` and `bezier-triangles` are as good inside the EV region as `uniform` is on
+/// regular surface (its triangles outside the EV regions under Catmull-Clark, 3.1°),
+/// with at most 1.3× its triangles. `bezier-triangles` approximates (10% slack) and is
+/// left out at λ = 0.8, where it reaches 4.3°; `exact` gets 5% there.
+#[test]
+fn exact_and_bezier_triangles_match_regular_fidelity_on_smooth_surfaces() {
+    let mesh = shapes::fan(8, 3);
+    let baseline = fidelity(&mesh, &CatmullClark, Method::Uniform, 3, true);
+    let regular = baseline.max_normal_deviation_regular_deg;
+    let both = [(Method::Exact, 1.0), (Method::BezierTriangles, 1.1)];
+    type Goals<'a> = &'a [(Method, f64)];
+    let schemes: Vec<(Box<dyn Scheme>, Goals)> = vec![
+        (Box::new(CatmullClark), &both),
+        (Box::new(Bounded::new(0.6).unwrap()), &both),
+        (Box::new(Bounded::new(0.7).unwrap()), &both),
+        (
+            Box::new(Bounded::new(0.8).unwrap()),
+            &[(Method::Exact, 1.05)],
+        ),
+    ];
+    for (scheme, methods) in &schemes {
+        for &(method, slack) in methods.iter() {
+            let f = fidelity(&mesh, scheme.as_ref(), method, 3, true);
+            assert!(
+                f.max_normal_deviation_near_deg <= slack * regular
+                    && 10 * f.triangles <= 13 * baseline.triangles,
+                "{}: {f:?} against {regular}°",
+                scheme.name()
+            );
+        }
+    }
+}
+
+/// Why the goal is out of reach at λ = 0.9: the 1-ring bounded family's surface itself
+/// ripples with a period of one level (its cup changes sign, `scheme analyze`). Along a
+/// spoke, over one level band, the normal's tilt from the EV's normal swings back and
+/// forth by degrees, where Catmull-Clark's grows monotonically. No polygonization with
+/// about one ring per level (TR-689's steps of γ) can follow that.
+#[test]
+fn the_bounded_family_ripples_along_the_spoke_at_lambda_0_9() {
+    let mesh = shapes::fan(8, 3);
+    let wobble = |scheme: &dyn Scheme| {
+        let surface = Evaluator::new(&mesh, scheme, &EvalOptions::default()).unwrap();
+        let axis = surface.evaluate(0, 0.0, 0.0).unwrap().normal;
+        let tilt: Vec<f64> = (0..=80)
+            .map(|j| {
+                let u = (-6.0 - j as f64 / 80.0).exp2();
+                let n = surface.evaluate(0, u, 0.0).unwrap().normal;
+                let dot: f64 = (0..3).map(|k| n[k] * axis[k]).sum();
+                dot.clamp(-1.0, 1.0).acos().to_degrees()
+            })
+            .collect();
+        let travel: f64 = tilt.windows(2).map(|w| (w[1] - w[0]).abs()).sum();
+        travel - (tilt[80] - tilt[0]).abs()
+    };
+    let (cc, tuned) = (wobble(&CatmullClark), wobble(&Bounded::new(0.9).unwrap()));
+    eprintln!("back-and-forth of the normal over one level: CC {cc:.3}°, bounded 0.9 {tuned:.3}°");
+    assert!(cc < 0.1 && tuned > 10.0, "CC {cc}, bounded 0.9 {tuned}");
+}

@@ -37,7 +37,8 @@ pub struct TessellateArgs {
     pub method: String,
     #[command(flatten)]
     pub surface: SurfaceArgs,
-    /// Output triangle mesh with normals (.obj, .ply, .off).
+    /// Output triangle mesh with normals (.obj, .ply, .off). PLY also carries each
+    /// vertex's provenance as the vertex properties `face`, `u` and `v`.
     #[arg(long, short = 'o')]
     pub output: PathBuf,
     /// Also write the fidelity metrics as JSON.
@@ -119,7 +120,7 @@ pub fn run_tessellate(args: &TessellateArgs) -> Result<()> {
     limitsurf::io::MeshFormat::from_path(&args.output)?;
     let input = read_input(&args.mesh, &args.surface)?;
     let (t, f) = run_method(&input, method)?;
-    limitsurf::io::write_mesh(&args.output, &t.to_polymesh())
+    t.write(&args.output)
         .with_context(|| format!("writing {}", args.output.display()))?;
     if let Some(path) = &args.provenance {
         let mut text = String::from("# face u v of each vertex of the tessellation\n");

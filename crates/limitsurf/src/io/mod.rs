@@ -25,7 +25,8 @@
 //! faces, and the per-vertex normals when [`PolyMesh::normals`] holds one per vertex
 //! (a normals array of the wrong length is not written). [`write_mesh`] writes PLY as
 //! `binary_little_endian` with `double` coordinates; [`write_ply`] offers all three
-//! encodings.
+//! encodings, and [`write_ply_with`] adds extra per-vertex properties (a tessellation's
+//! provenance `face u v`: `TriMesh::write`).
 //!
 //! # Robustness
 //!
@@ -40,7 +41,7 @@ mod ply;
 
 pub use obj::{read_obj, write_obj};
 pub use off::{read_off, write_off};
-pub use ply::{read_ply, write_ply, PlyEncoding};
+pub use ply::{read_ply, write_ply, write_ply_with, PlyEncoding, PropertyValues, VertexProperty};
 
 use crate::mesh::PolyMesh;
 use crate::{Error, Result};

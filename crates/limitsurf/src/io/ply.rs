@@ -4,8 +4,10 @@
 //! any scalar type, and the `face` element's `vertex_indices` (or `vertex_index`) list,
 //! of any integer count and index types. Ignored: `comment` and `obj_info` lines, every
 //! other property and every other element (skipped record by record in ASCII, by size in
-//! binary). Written: `double` coordinates (and normals), and a `uchar` (or `uint`, for
-//! faces of more than 255 corners) count with `uint` indices.
+//! binary). Written: `double` coordinates (and normals), any extra per-vertex
+//! properties the caller gives ([`VertexProperty`], e.g. a tessellation's provenance
+//! `face u v`), and a `uchar` (or `uint`, for faces of more than 255 corners) count
+//! with `uint` indices.
 //!
 //! Hostile headers: before anything is reserved, the element counts are checked against
 //! the bytes that follow the header, using each element's smallest possible record.
@@ -48,17 +50,56 @@ pub fn read_ply(bytes: &[u8]) -> Result<PolyMesh> {
     Ok(mesh)
 }
 
+/// An extra per-vertex property to write after the coordinates (and normals): its name
+/// and one value per vertex. A property whose length is not the vertex count is not
+/// written.
+#[derive(Debug, Clone, Copy)]
+pub struct VertexProperty<'a> {
+    pub name: &'a str,
+    pub values: PropertyValues<'a>,
+}
+
+/// The values of a [`VertexProperty`], written as PLY `uint` or `double`.
+#[derive(Debug, Clone, Copy)]
+pub enum PropertyValues<'a> {
+    Uint(&'a [u32]),
+    Double(&'a [f64]),
+}
+
+impl PropertyValues<'_> {
+    fn len(&self) -> usize {
+        match self {
+            PropertyValues::Uint(v) => v.len(),
+            PropertyValues::Double(v) => v.len(),
+        }
+    }
+}
+
 /// Write `mesh` as PLY in the given encoding.
 pub fn write_ply(
     mesh: &PolyMesh,
     w: &mut impl Write,
     encoding: PlyEncoding,
 ) -> std::io::Result<()> {
+    write_ply_with(mesh, &[], w, encoding)
+}
+
+/// Write `mesh` as PLY with extra per-vertex properties.
+pub fn write_ply_with(
+    mesh: &PolyMesh,
+    extra: &[VertexProperty],
+    w: &mut impl Write,
+    encoding: PlyEncoding,
+) -> std::io::Result<()> {
     let mut w = BufWriter::new(w);
     let normals = usable_normals(mesh);
+    let extra: Vec<&VertexProperty> = extra
+        .iter()
+        .filter(|p| p.values.len() == mesh.vertex_count())
+        .collect();
     // `uchar` counts are what most tools expect; only faces over 255 corners need `uint`.
     let uchar = mesh.faces().all(|f| f.len() <= 255);
-    write_header(&mut w, mesh, normals.is_some(), uchar, encoding)?;
+    write_header(&mut w, mesh, normals.is_some(), &extra, uchar, encoding)?;
     let ascii = encoding == PlyEncoding::Ascii;
     let big = encoding == PlyEncoding::BinaryBigEndian;
     let f64_bytes: fn(f64) -> [u8; 8] = if big {
@@ -77,6 +118,14 @@ pub fn write_ply(
             match ascii {
                 true => write!(w, "{}{}", if k == 0 { "" } else { " " }, Num(x))?,
                 false => w.write_all(&f64_bytes(x))?,
+            }
+        }
+        for p in &extra {
+            match (p.values, ascii) {
+                (PropertyValues::Uint(x), true) => write!(w, " {}", x[v])?,
+                (PropertyValues::Uint(x), false) => w.write_all(&u32_bytes(x[v]))?,
+                (PropertyValues::Double(x), true) => write!(w, " {}", Num(x[v]))?,
+                (PropertyValues::Double(x), false) => w.write_all(&f64_bytes(x[v]))?,
             }
         }
         if ascii {
@@ -105,6 +154,7 @@ fn write_header(
     w: &mut impl Write,
     mesh: &PolyMesh,
     normals: bool,
+    extra: &[&VertexProperty],
     uchar: bool,
     encoding: PlyEncoding,
 ) -> std::io::Result<()> {
@@ -122,6 +172,13 @@ fn write_header(
     };
     for name in names {
         writeln!(w, "property double {name}")?;
+    }
+    for p in extra {
+        let kind = match p.values {
+            PropertyValues::Uint(_) => "uint",
+            PropertyValues::Double(_) => "double",
+        };
+        writeln!(w, "property {kind} {}", p.name)?;
     }
     let count_type = if uchar { "uchar" } else { "uint" };
     writeln!(w, "element face {}", mesh.face_count())?;

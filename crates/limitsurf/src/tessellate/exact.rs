@@ -3,9 +3,12 @@
 //!
 //! In the map's plane (where rings scale by exactly λ per level and the spokes are
 //! straight rays of length 1 after normalisation) each sector — the level-n cell at the
-//! EV in one face — gets rings at radii ρ = γ, 2γ, … (γ = (1 − λ)/λ, the ratio of ring
-//! width to spoke): ring ρ is the cell's outer boundary scaled by ρ towards the EV,
-//! divided into pieces no longer than γ. The outer boundary itself is divided
+//! EV in one face — gets rings at radii ρ = h, 2h, … below 1, with h the largest step
+//! no longer than γ = (1 − λ)/λ (the ratio of ring width to spoke) that divides the
+//! spoke into equal steps: ring ρ is the cell's outer boundary scaled by ρ towards the
+//! EV, divided into pieces no longer than h. Consecutive rings are zipped by arc length
+//! along them, so that the triangles do not shear where the rings are divided
+//! differently. The outer boundary itself is divided
 //! dyadically (so that the regular cells beside it join by transition templates), the
 //! points on each spoke are placed once and shared by the two sectors beside it, and
 //! every point is mapped back to its face's (u, v) by Newton's method on the exact map
@@ -38,14 +41,17 @@ pub(super) enum Style {
     /// and one triangle to the cell's far corner fill the sector. The spoke points are
     /// then moved onto the spokes' quadratic Bézier curves.
     Spokes,
-    /// The points of [`Style::Exact`], those inside the characteristic triangle of the
-    /// EV and the two spoke ends moved onto the sector's quadratic Bézier triangle.
+    /// The points of [`Style::Exact`], those inside the cell moved onto TR-689's
+    /// quadratic Bézier triangles: two per sector, the EV with the spoke end a and the
+    /// cell's far corner, and the EV with that corner and spoke end b, so that together
+    /// they cover the cell. The cell's outer boundary stays exact (it is shared with
+    /// the regular cells beyond).
     Triangles,
 }
 
 /// A point that a Bézier method places itself: in domain `domain` at `point`, at
-/// barycentric coordinates `beta` of the sector's quadratic Bézier triangle, whose
-/// corners are the limit points at `corners` (the EV, then the spoke ends a and b).
+/// barycentric coordinates `beta` of a quadratic Bézier triangle whose corners are the
+/// limit points at `corners` (the EV, then two consecutive outer corners of the cell).
 /// On a spoke (one coordinate zero) the triangle is that spoke's Bézier curve.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub(super) struct BezierPoint {
@@ -215,14 +221,16 @@ fn sector_patch(
     let Some((lambda, radii)) = sector_radii(&frame)? else {
         return Ok(None);
     };
-    let gamma = (1.0 - lambda) / lambda;
+    // The radial step (γ = (1 − λ)/λ, or a little less so that the steps are equal):
+    // transverse pieces are no longer than it.
+    let step = radii.first().copied().unwrap_or(1.0);
     let end_a = frame.chi_at(1.0, 0.0)?;
     let end_b = frame.chi_at(0.0, 1.0)?;
     let spoke_len = 0.5 * (norm(end_a) + norm(end_b));
     // Outer boundary: x = 1 (y up) then y = 1 (x down), 2^q pieces each.
     let corner_f = frame.chi_at(1.0, 1.0)?;
     let longest = norm(sub(end_a, corner_f)).max(norm(sub(corner_f, end_b))) / spoke_len;
-    let q = ((longest / gamma).log2().ceil().max(0.0) as u32).min(MAX_OUTER_BITS);
+    let q = ((longest / step).log2().ceil().max(0.0) as u32).min(MAX_OUTER_BITS);
     let pieces = 1usize << q;
     let mut outer_xy: Vec<(f64, f64)> = (0..=pieces)
         .map(|i| (1.0, i as f64 / pieces as f64))
@@ -245,24 +253,43 @@ fn sector_patch(
     // Rings of (a, b) points from spoke a to spoke b: the EV, then each radius, then the
     // outer boundary.
     let d = &domains.list[s.cell.domain as usize];
-    let mut rings_ab: Vec<Vec<(u64, u64)>> = vec![vec![frame.fixed(0.0, 0.0)]];
-    let corners = [
+    let mut rings_ab: Vec<Ring> = vec![vec![(frame.fixed(0.0, 0.0), 0.0)]];
+    // TR-689's two Bézier triangles of the sector: the EV with two consecutive vertices
+    // of the cell's outer boundary, (EV, a, far corner) and (EV, far corner, b), so
+    // that together they cover the whole cell.
+    let (ev, at_a, at_f, at_b) = (
         frame.fixed(0.0, 0.0),
         frame.fixed(1.0, 0.0),
+        frame.fixed(1.0, 1.0),
         frame.fixed(0.0, 1.0),
+    );
+    let halves = [
+        ([ev, at_a, at_f], end_a, corner_f),
+        ([ev, at_f, at_b], corner_f, end_b),
     ];
-    let bezier_point = |point, beta| BezierPoint {
+    let bezier_point = |point, half: usize, beta| BezierPoint {
         domain: s.cell.domain,
         point,
-        corners,
+        corners: halves[half].0,
         beta,
     };
-    // Barycentric coordinates in the characteristic triangle (0, χ_a, χ_b).
-    let det = end_a[0] * end_b[1] - end_a[1] * end_b[0];
+    // The half whose characteristic triangle (0, χ₁, χ₂) holds x (the one where x's
+    // smallest barycentric coordinate is largest: points just outside both chords
+    // extrapolate the nearer triangle), and x's coordinates there.
     let barycentric = |x: [f64; 2]| {
-        let ba = (x[0] * end_b[1] - x[1] * end_b[0]) / det;
-        let bb = (end_a[0] * x[1] - end_a[1] * x[0]) / det;
-        [1.0 - ba - bb, ba, bb]
+        let coords = |(_, p, q): &([(u64, u64); 3], [f64; 2], [f64; 2])| {
+            let det = p[0] * q[1] - p[1] * q[0];
+            let bp = (x[0] * q[1] - x[1] * q[0]) / det;
+            let bq = (p[0] * x[1] - p[1] * x[0]) / det;
+            [1.0 - bp - bq, bp, bq]
+        };
+        let (first, second) = (coords(&halves[0]), coords(&halves[1]));
+        let least = |b: [f64; 3]| b.into_iter().fold(f64::INFINITY, f64::min);
+        if least(first) >= least(second) {
+            (0, first)
+        } else {
+            (1, second)
+        }
     };
     let arc = arc_lengths(&outer_chi);
     let total = *arc.last().unwrap_or(&0.0);
@@ -272,21 +299,21 @@ fn sector_patch(
                 locate(d, s.cell.domain, spoke_a[j])?,
                 locate(d, s.cell.domain, spoke_b[j])?,
             );
-            moved.push(bezier_point(a, [1.0 - rho, rho, 0.0]));
-            moved.push(bezier_point(b, [1.0 - rho, 0.0, rho]));
-            rings_ab.push(vec![a, b]);
+            moved.push(bezier_point(a, 0, [1.0 - rho, rho, 0.0]));
+            moved.push(bezier_point(b, 1, [1.0 - rho, 0.0, rho]));
+            rings_ab.push(vec![(a, 0.0), (b, 1.0)]);
             continue;
         }
-        let segments = ((rho * total / (gamma * spoke_len)).ceil() as usize).max(1);
+        let segments = ((rho * total / (step * spoke_len)).ceil() as usize).max(1);
         let (a, b) = (
             locate(d, s.cell.domain, spoke_a[j])?,
             locate(d, s.cell.domain, spoke_b[j])?,
         );
         if style == Style::Triangles {
-            moved.push(bezier_point(a, [1.0 - rho, rho, 0.0]));
-            moved.push(bezier_point(b, [1.0 - rho, 0.0, rho]));
+            moved.push(bezier_point(a, 0, [1.0 - rho, rho, 0.0]));
+            moved.push(bezier_point(b, 1, [1.0 - rho, 0.0, rho]));
         }
-        let mut ring = vec![a];
+        let mut ring = vec![(a, 0.0)];
         for i in 1..segments {
             let (target, guess) = along_outer(
                 &outer_chi,
@@ -298,23 +325,27 @@ fn sector_patch(
             let shrink = rho.powf(1.0 / kappa);
             let (gx, gy) = (guess.0 * shrink, guess.1 * shrink);
             let (px, py) = invert(&frame, x, (gx, gy))?;
-            ring.push(frame.fixed(px, py));
-            let beta = barycentric(x);
-            if style == Style::Triangles && beta.iter().all(|&w| w >= 0.0) {
-                moved.push(bezier_point(frame.fixed(px, py), beta));
+            ring.push((frame.fixed(px, py), i as f64 / segments as f64));
+            if style == Style::Triangles {
+                let (half, beta) = barycentric(x);
+                moved.push(bezier_point(frame.fixed(px, py), half, beta));
             }
         }
-        ring.push(b);
+        ring.push((b, 1.0));
         rings_ab.push(ring);
     }
     match style {
-        Style::Exact | Style::Triangles => {
-            rings_ab.push(outer_xy.iter().map(|&(x, y)| frame.fixed(x, y)).collect())
-        }
+        Style::Exact | Style::Triangles => rings_ab.push(
+            outer_xy
+                .iter()
+                .zip(&arc)
+                .map(|(&(x, y), &s)| (frame.fixed(x, y), s / total))
+                .collect(),
+        ),
         Style::Spokes => rings_ab.push(vec![
-            frame.fixed(1.0, 0.0),
-            frame.fixed(1.0, 1.0),
-            frame.fixed(0.0, 1.0),
+            (frame.fixed(1.0, 0.0), 0.0),
+            (frame.fixed(1.0, 1.0), arc[pieces] / total),
+            (frame.fixed(0.0, 1.0), 1.0),
         ]),
     }
     Ok(Some((zip_rings(s.cell.domain, &rings_ab), moved)))
@@ -325,7 +356,8 @@ fn sub(a: [f64; 2], b: [f64; 2]) -> [f64; 2] {
 }
 
 /// λ of a sector's EV (from the map's own self-similarity along the spoke) and the
-/// ring radii γ, 2γ, … below 1; `None` where the EV has no characteristic map.
+/// ring radii h, 2h, … below 1 (equal steps h ≤ γ); `None` where the EV has no
+/// characteristic map.
 fn sector_radii(frame: &Frame) -> Result<Option<(f64, Vec<f64>)>> {
     let Some((end, _)) = frame.chi(1.0, 0.0)? else {
         return Ok(None);
@@ -336,11 +368,13 @@ fn sector_radii(frame: &Frame) -> Result<Option<(f64, Vec<f64>)>> {
             "exact: λ = {lambda} from the characteristic map"
         )));
     }
+    // Equal steps no longer than γ: steps of exactly γ would leave a thin last band
+    // (at λ = 0.7, 0.43, 0.86 and then 0.14 to the boundary).
     let gamma = (1.0 - lambda) / lambda;
     let rings = (1.0 / gamma - 1e-9).ceil().max(1.0) as usize;
     Ok(Some((
         lambda,
-        (1..rings).map(|j| j as f64 * gamma).collect(),
+        (1..rings).map(|j| j as f64 / rings as f64).collect(),
     )))
 }
 
@@ -437,8 +471,14 @@ fn invert(frame: &Frame, target: [f64; 2], guess: (f64, f64)) -> Result<(f64, f6
     Ok((x.clamp(1e-12, 1.0 - 1e-12), y.clamp(1e-12, 1.0 - 1e-12)))
 }
 
-/// Triangles between consecutive rings (each from spoke a to spoke b), counter-clockwise.
-fn zip_rings(domain: u32, rings: &[Vec<(u64, u64)>]) -> Patch {
+/// A ring of points from spoke a to spoke b, each with its fraction of the way along
+/// (arc length in the characteristic map).
+type Ring = Vec<((u64, u64), f64)>;
+
+/// Triangles between consecutive rings, counter-clockwise. The strip between two rings
+/// advances on the ring whose next edge is centred earlier (by fraction of the way),
+/// which keeps the triangles from shearing where the rings are divided differently.
+fn zip_rings(domain: u32, rings: &[Ring]) -> Patch {
     let mut patch = Patch {
         domain,
         ..Default::default()
@@ -446,7 +486,7 @@ fn zip_rings(domain: u32, rings: &[Vec<(u64, u64)>]) -> Patch {
     let mut start = Vec::with_capacity(rings.len());
     for r in rings {
         start.push(patch.points.len() as u32);
-        patch.points.extend_from_slice(r);
+        patch.points.extend(r.iter().map(|&(p, _)| p));
     }
     for j in 1..rings.len() {
         let (inner, outer) = (&rings[j - 1], &rings[j]);
@@ -454,13 +494,17 @@ fn zip_rings(domain: u32, rings: &[Vec<(u64, u64)>]) -> Patch {
         let (a, b) = (inner.len() - 1, outer.len() - 1);
         let (mut i, mut k) = (0usize, 0usize);
         while i < a || k < b {
-            // Advance on the ring whose next point comes first by fraction of its length.
-            let next_inner = if a == 0 {
-                f64::INFINITY
+            let centre = |r: &Ring, at: usize| 0.5 * (r[at].1 + r[at + 1].1);
+            let next_inner = if i < a {
+                centre(inner, i)
             } else {
-                (i + 1) as f64 / a as f64
+                f64::INFINITY
             };
-            let next_outer = (k + 1) as f64 / b as f64;
+            let next_outer = if k < b {
+                centre(outer, k)
+            } else {
+                f64::INFINITY
+            };
             if k < b && (i == a || next_outer <= next_inner) {
                 patch
                     .triangles

@@ -1,10 +1,14 @@
-//! The output of a polygonization: triangles with per-vertex normals and provenance.
+//! The output of a polygonization: triangles with per-vertex normals and provenance,
+//! and its writer (provenance as PLY vertex properties).
 
 use super::builder::ParamMesh;
 use super::domain::{Domains, FULL};
 use crate::eval::LimitSample;
+use crate::io::{write_ply_with, PlyEncoding, PropertyValues, VertexProperty};
 use crate::mesh::PolyMesh;
+use crate::{Error, Result};
 use std::collections::HashMap;
+use std::path::Path;
 
 /// Where a vertex sits on the limit surface's parameterization.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -131,6 +135,39 @@ impl TriMesh {
             face_vertices: self.triangles.iter().flatten().copied().collect(),
             normals: Some(self.normals.clone()),
         }
+    }
+
+    /// Write the mesh by the path's extension (OBJ, PLY or OFF), with its normals. PLY
+    /// also carries each vertex's provenance as the vertex properties `face` (`uint`),
+    /// `u` and `v` (`double`); OBJ and OFF have no place for it.
+    pub fn write(&self, path: &Path) -> Result<()> {
+        let mesh = self.to_polymesh();
+        if crate::io::MeshFormat::from_path(path)? != crate::io::MeshFormat::Ply {
+            return crate::io::write_mesh(path, &mesh);
+        }
+        let face: Vec<u32> = self.provenance.iter().map(|p| p.face).collect();
+        let u: Vec<f64> = self.provenance.iter().map(|p| p.u).collect();
+        let v: Vec<f64> = self.provenance.iter().map(|p| p.v).collect();
+        let props = [
+            VertexProperty {
+                name: "face",
+                values: PropertyValues::Uint(&face),
+            },
+            VertexProperty {
+                name: "u",
+                values: PropertyValues::Double(&u),
+            },
+            VertexProperty {
+                name: "v",
+                values: PropertyValues::Double(&v),
+            },
+        ];
+        let io_error = |source| Error::Io {
+            path: path.display().to_string(),
+            source,
+        };
+        let mut file = std::fs::File::create(path).map_err(io_error)?;
+        write_ply_with(&mesh, &props, &mut file, PlyEncoding::BinaryLittleEndian).map_err(io_error)
     }
 
     /// How the triangles share their edges.

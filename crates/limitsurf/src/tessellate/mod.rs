@@ -18,8 +18,9 @@
 //!   (measured between exact limit points; about ⌈ln γ / ln λ⌉ steps, 21 at λ = 0.9),
 //!   at most [`MAX_EXTRA_LEVELS`] more; vertices at the limit.
 //! * [`Method::Exact`]: the level-n faces around each EV polygonized uniformly in the
-//!   characteristic-map domain (rings at steps of γ = (1 − λ)/λ of the spoke, pieces
-//!   no longer than γ along them; see `tessellate/exact.rs`), every vertex evaluated
+//!   characteristic-map domain (rings at equal steps of at most γ = (1 − λ)/λ of the
+//!   spoke, pieces no longer than the step along them; see `tessellate/exact.rs`). The
+//!   EV region is the level-n faces at the EV, not TR-689's 2-ring. Every vertex evaluated
 //!   exactly; elsewhere as `limit`. Where an EV has no characteristic map (its
 //!   subdominant eigenvalue is not real and double) its faces stay level-n cells.
 //! * [`Method::BezierSpokes`]: the EV sectors sampled only along their spokes, at the
@@ -27,14 +28,15 @@
 //!   curve (end points at the limit, middle control point on the intersection line of
 //!   the end tangent planes, closest to the chord); between two spokes a strip, and one
 //!   triangle to the level-n face's far corner (TR-689: "too coarse between spokes").
-//! * [`Method::BezierTriangles`]: the polygonization of `exact`, its points inside the
-//!   characteristic triangle of the EV and the two spoke ends of a sector (and its
-//!   spoke points) moved onto the sector's quadratic Bézier triangle: corners the limit
-//!   points of the EV and of the two spoke ends (our reading of TR-689's "two adjacent
-//!   2-ring vertices": the level-n neighbours along the spokes), edge control points as
-//!   for `bezier-spokes`. Adjacent sectors share their spoke curves (C0); the points
-//!   beyond the triangle's far edge, out to the level-n face's boundary, stay on the
-//!   limit surface so that the join with the regular faces is exact.
+//! * [`Method::BezierTriangles`]: the polygonization of `exact`, every point inside a
+//!   sector's cell moved onto one of TR-689's quadratic Bézier triangles. Their corners
+//!   are the limit points of the EV and of two consecutive vertices of the cell's outer
+//!   boundary (TR-689's "two adjacent vertices in the 2-ring ... so that the Bézier
+//!   triangles cover the entirety of the quadrilaterals"): (EV, spoke end a, far corner)
+//!   and (EV, far corner, spoke end b), split along the diagonal in the characteristic
+//!   map. Edge control points as for `bezier-spokes`. Adjacent triangles share their
+//!   edge curves (C0). The cell's outer boundary stays on the limit surface, since it is
+//!   shared with the regular faces.
 //!
 //! Normals are the exact limit normals at each vertex's (face, u, v) for every method
 //! (for `uniform` too: its vertices are not on the surface, but their parameters are).
