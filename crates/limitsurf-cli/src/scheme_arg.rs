@@ -58,3 +58,16 @@ pub fn parse_boundary(text: &str) -> Result<BoundaryInterpolation> {
         .into()
     })
 }
+
+/// Warn on standard error where `scheme`'s limit surface ripples, folds or is not smooth
+/// at a valence that `topology` has (`limitsurf::analysis::shape_warnings`).
+pub fn warn_about_shape(scheme: &dyn Scheme, topology: &limitsurf::mesh::Topology) {
+    let valences = limitsurf::analysis::extraordinary_valences(topology);
+    for w in limitsurf::analysis::shape_warnings(scheme, valences) {
+        let name = scheme.name();
+        eprintln!(
+            "limitsurf: warning: {name}: {w} (limitsurf scheme analyze --valence {} --scheme {name})",
+            w.valence()
+        );
+    }
+}

@@ -783,3 +783,36 @@ fn tessellate_fan(mesh: &Path, method: &str, out: &Path, more: &[&str]) -> Outpu
     args.extend_from_slice(more);
     limitsurf(&args)
 }
+
+/// A tuned scheme whose surface ripples at a valence of the mesh gets a warning naming
+/// the valence and the command that shows why; Catmull-Clark gets none.
+#[test]
+fn rippling_schemes_are_warned_about() {
+    let dir = scratch("ripples");
+    let mesh_path = dir.join("fan-8.obj");
+    shape("fan-8", &mesh_path);
+    let out = dir.join("refined.obj");
+    let run = |scheme: &str| {
+        let args = [
+            "refine",
+            s(&mesh_path),
+            "--levels",
+            "1",
+            "--scheme",
+            scheme,
+            "-o",
+            s(&out),
+        ];
+        let o = limitsurf(&args);
+        assert!(o.status.success(), "{}", stderr(&o));
+        stderr(&o)
+    };
+    let warned = run("bounded:lambda=0.9");
+    assert!(
+        warned.contains("warning")
+            && warned.contains("valence 8")
+            && warned.contains("scheme analyze"),
+        "{warned}"
+    );
+    assert!(!run("catmull-clark").contains("limitsurf: warning:"));
+}

@@ -177,4 +177,21 @@ fn the_bounded_family_ripples_along_the_spoke_at_lambda_0_9() {
     let (cc, tuned) = (wobble(&CatmullClark), wobble(&Bounded::new(0.9).unwrap()));
     eprintln!("back-and-forth of the normal over one level: CC {cc:.3}°, bounded 0.9 {tuned:.3}°");
     assert!(cc < 0.1 && tuned > 10.0, "CC {cc}, bounded 0.9 {tuned}");
+    // Finer rings follow the ripple, slowly: 4 rings per γ take `exact` from about 12°
+    // to about 8° at 1.9× `uniform`'s triangles, and leave the regular cells alone.
+    let tuned = Bounded::new(0.9).unwrap();
+    let surface = Evaluator::new(&mesh, &tuned, &EvalOptions::default()).unwrap();
+    let [one, four] = [1, 4].map(|density| {
+        let options = TessellateOptions::default()
+            .with_levels(3)
+            .with_ring_density(density);
+        let t = tessellate(&mesh, &tuned, Method::Exact, &options).unwrap();
+        measure(&t, &surface, "exact", 0.0, true).unwrap()
+    });
+    assert!(
+        four.max_normal_deviation_near_deg < 0.8 * one.max_normal_deviation_near_deg
+            && four.max_normal_deviation_regular_deg == one.max_normal_deviation_regular_deg
+            && four.triangles > one.triangles,
+        "{one:?}\n{four:?}"
+    );
 }

@@ -55,18 +55,34 @@ fn near_duplicates(t: &TriMesh, tol: f64) -> usize {
 
 /// A closed manifold input gives a closed manifold output (every edge of exactly two
 /// triangles, once each way; the Euler characteristic kept), an open one no bad edges;
-/// no two vertices coincide; normals are unit.
+/// no two vertices coincide; normals are unit. The characteristic-map methods also at 3
+/// rings per step of γ.
 #[test]
 fn every_method_is_crack_free_on_the_asset_suite() {
+    let runs: Vec<(Method, u32)> = available()
+        .into_iter()
+        .flat_map(|m| {
+            let dense = matches!(
+                m,
+                Method::Exact | Method::BezierSpokes | Method::BezierTriangles
+            );
+            [(m, 1), (m, 3)].into_iter().take(if dense { 2 } else { 1 })
+        })
+        .collect();
     for (name, mesh) in shapes::asset_suite() {
         let topology = Topology::new(&mesh).unwrap();
         let chi = topology.euler_characteristic();
         for (scheme_name, scheme) in schemes() {
-            for method in available() {
-                let options = TessellateOptions::default().with_levels(2);
+            for &(method, density) in &runs {
+                let options = TessellateOptions::default()
+                    .with_levels(2)
+                    .with_ring_density(density);
+                let what = format!(
+                    "{name} / {scheme_name} / {} / density {density}",
+                    method.name()
+                );
                 let t = tessellate(&mesh, scheme.as_ref(), method, &options)
-                    .unwrap_or_else(|e| panic!("{name} / {scheme_name} / {}: {e}", method.name()));
-                let what = format!("{name} / {scheme_name} / {}", method.name());
+                    .unwrap_or_else(|e| panic!("{what}: {e}"));
                 let edges = t.edge_counts();
                 assert_eq!(edges.bad, 0, "{what}: non-manifold or flipped edges");
                 if topology.is_closed() {
@@ -211,6 +227,16 @@ fn bad_levels_are_errors() {
     )
     .unwrap_err();
     assert!(e.is_user_error(), "{e}");
+    for density in [0, 17] {
+        let e = tessellate(
+            &mesh,
+            &CatmullClark,
+            Method::Exact,
+            &TessellateOptions::default().with_ring_density(density),
+        )
+        .unwrap_err();
+        assert!(e.is_user_error() && e.to_string().contains("γ"), "{e}");
+    }
     assert_eq!(
         Method::parse("bezier-triangles"),
         Some(Method::BezierTriangles)

@@ -43,6 +43,8 @@ pub fn run(args: &EvalArgs) -> Result<()> {
     let (points, lines) = parse_points(&text, &name)?;
     let mesh = limitsurf::io::read_mesh(&args.mesh)?;
     let mesh_name = args.mesh.display().to_string();
+    let topology = limitsurf::mesh::Topology::new(&mesh).map_err(|e| e.in_file(&mesh_name))?;
+    crate::scheme_arg::warn_about_shape(scheme.as_ref(), &topology);
     let evaluator =
         Evaluator::new(&mesh, scheme.as_ref(), &options).map_err(|e| e.in_file(&mesh_name))?;
     let samples = evaluator.evaluate_many(&points);

@@ -38,6 +38,7 @@ pub fn run(args: &RefineArgs) -> Result<()> {
     let mesh = limitsurf::io::read_mesh(&args.mesh)?;
     let name = args.mesh.display().to_string();
     let topology = Topology::new(&mesh).map_err(|e| e.in_file(&name))?;
+    crate::scheme_arg::warn_about_shape(scheme.as_ref(), &topology);
     let plan = RefinementPlan::new(&topology, scheme.as_ref(), args.levels, &options)?;
     let mut out = plan.refine(&mesh.positions)?;
     if args.limit {

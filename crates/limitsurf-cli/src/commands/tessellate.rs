@@ -25,6 +25,10 @@ pub struct SurfaceArgs {
     /// Boundary rule: edge-only or edge-and-corner.
     #[arg(long, default_value = "edge-only")]
     pub boundary: String,
+    /// Rings per step of γ = (1 − λ)/λ in exact, bezier-spokes and bezier-triangles
+    /// (1 to 16; 1 is TR-689's).
+    #[arg(long, default_value_t = 1)]
+    pub ring_density: u32,
 }
 
 /// Arguments of `tessellate`.
@@ -78,9 +82,11 @@ fn read_input(mesh: &Path, args: &SurfaceArgs) -> Result<Input> {
     let name = mesh.display().to_string();
     let mesh = limitsurf::io::read_mesh(mesh)?;
     let topology = Topology::new(&mesh).map_err(|e| e.in_file(&name))?;
+    crate::scheme_arg::warn_about_shape(scheme.as_ref(), &topology);
     let options = TessellateOptions::default()
         .with_levels(levels)
-        .with_boundary(boundary);
+        .with_boundary(boundary)
+        .with_ring_density(args.ring_density);
     let surface = Evaluator::new(
         &mesh,
         scheme.as_ref(),

@@ -13,6 +13,7 @@ mod local_matrix;
 pub(crate) mod patch;
 mod ring_tuner;
 mod scheme_file;
+mod shape_warning;
 mod spectrum;
 mod stencils;
 mod tuner;
@@ -25,6 +26,7 @@ pub use ring_tuner::{
 pub use scheme_file::{
     export_scheme, load_scheme, parse_scheme_file, write_scheme_file, FileFormat, ValenceReport,
 };
+pub use shape_warning::{extraordinary_valences, shape_warnings, ShapeWarning, RIPPLE_RATIO};
 pub use spectrum::{spectrum, Eigenvalue, Spectrum};
 pub use stencils::{eigen_stencils, EigenStencils};
 pub use tuner::{tune, Tuned, TUNE_RANGE};

@@ -59,6 +59,23 @@ pub(super) struct BezierPoint {
     pub point: (u64, u64),
     pub corners: [(u64, u64); 3],
     pub beta: [f64; 3],
+    /// How far the point stays on the exact surface instead (0: on the Bézier
+    /// triangle); see [`exact_weight`].
+    pub exact: f64,
+}
+
+/// Where the Bézier triangles hand over to the exact outer boundary of the cell, as a
+/// fraction of the spoke.
+const BLEND_FROM: f64 = 0.75;
+
+/// The weight of the exact surface at radius `rho` (fraction of the spoke) in
+/// `bezier-triangles`: 0 inside [`BLEND_FROM`], rising smoothly to 1 at the cell's outer
+/// boundary. The boundary is exact (the regular faces beyond share it) and the Bézier
+/// triangles are not, so without the blend the outermost ring would step between the
+/// two (TR-689 leaves this join open); a thin outer band then folds.
+fn exact_weight(rho: f64) -> f64 {
+    let t = ((rho - BLEND_FROM) / (1.0 - BLEND_FROM)).clamp(0.0, 1.0);
+    t * t * (3.0 - 2.0 * t)
 }
 
 /// The sectors' patches, the cells left to the regular grid, and (for
@@ -71,6 +88,7 @@ pub(super) fn exact_patches(
     evaluator: &Evaluator,
     cells: Vec<Cell>,
     style: Style,
+    density: u32,
 ) -> Result<Sectors> {
     let mut rest = Vec::with_capacity(cells.len());
     let mut sectors = Vec::new();
@@ -87,7 +105,7 @@ pub(super) fn exact_patches(
         .par_iter()
         .map(|s| {
             let frame = Frame::of(domains, evaluator, s);
-            let Some((_, radii)) = sector_radii(&frame)? else {
+            let Some((_, radii)) = sector_radii(&frame, density)? else {
                 return Ok(None);
             };
             let keys = spoke_points(&frame, (1.0, 0.0), &radii, |t| (t, 0.0))?;
@@ -100,7 +118,7 @@ pub(super) fn exact_patches(
     }
     let built: Vec<Option<(Patch, Vec<BezierPoint>)>> = sectors
         .par_iter()
-        .map(|s| sector_patch(domains, evaluator, s, &spokes, style))
+        .map(|s| sector_patch(domains, evaluator, s, &spokes, style, density))
         .collect::<Result<_>>()?;
     let mut patches = Vec::with_capacity(sectors.len());
     let mut moved = Vec::new();
@@ -215,10 +233,11 @@ fn sector_patch(
     s: &Sector,
     spokes: &HashMap<PointKey, Vec<PointKey>>,
     style: Style,
+    density: u32,
 ) -> Result<Option<(Patch, Vec<BezierPoint>)>> {
     let frame = Frame::of(domains, evaluator, s);
     let mut moved = Vec::new();
-    let Some((lambda, radii)) = sector_radii(&frame)? else {
+    let Some((lambda, radii)) = sector_radii(&frame, density)? else {
         return Ok(None);
     };
     // The radial step (γ = (1 − λ)/λ, or a little less so that the steps are equal):
@@ -230,7 +249,10 @@ fn sector_patch(
     // Outer boundary: x = 1 (y up) then y = 1 (x down), 2^q pieces each.
     let corner_f = frame.chi_at(1.0, 1.0)?;
     let longest = norm(sub(end_a, corner_f)).max(norm(sub(corner_f, end_b))) / spoke_len;
-    let q = ((longest / step).log2().ceil().max(0.0) as u32).min(MAX_OUTER_BITS);
+    // The outer boundary keeps density 1's pieces: the regular cells beside it join it
+    // by fans, which finer pieces would turn into slivers.
+    let outer_step = step * density as f64;
+    let q = ((longest / outer_step).log2().ceil().max(0.0) as u32).min(MAX_OUTER_BITS);
     let pieces = 1usize << q;
     let mut outer_xy: Vec<(f64, f64)> = (0..=pieces)
         .map(|i| (1.0, i as f64 / pieces as f64))
@@ -267,11 +289,16 @@ fn sector_patch(
         ([ev, at_a, at_f], end_a, corner_f),
         ([ev, at_f, at_b], corner_f, end_b),
     ];
-    let bezier_point = |point, half: usize, beta| BezierPoint {
+    let bezier_point = |point, half: usize, beta, rho: f64| BezierPoint {
         domain: s.cell.domain,
         point,
         corners: halves[half].0,
         beta,
+        exact: if style == Style::Triangles {
+            exact_weight(rho)
+        } else {
+            0.0
+        },
     };
     // The half whose characteristic triangle (0, χ₁, χ₂) holds x (the one where x's
     // smallest barycentric coordinate is largest: points just outside both chords
@@ -299,8 +326,8 @@ fn sector_patch(
                 locate(d, s.cell.domain, spoke_a[j])?,
                 locate(d, s.cell.domain, spoke_b[j])?,
             );
-            moved.push(bezier_point(a, 0, [1.0 - rho, rho, 0.0]));
-            moved.push(bezier_point(b, 1, [1.0 - rho, 0.0, rho]));
+            moved.push(bezier_point(a, 0, [1.0 - rho, rho, 0.0], rho));
+            moved.push(bezier_point(b, 1, [1.0 - rho, 0.0, rho], rho));
             rings_ab.push(vec![(a, 0.0), (b, 1.0)]);
             continue;
         }
@@ -310,8 +337,8 @@ fn sector_patch(
             locate(d, s.cell.domain, spoke_b[j])?,
         );
         if style == Style::Triangles {
-            moved.push(bezier_point(a, 0, [1.0 - rho, rho, 0.0]));
-            moved.push(bezier_point(b, 1, [1.0 - rho, 0.0, rho]));
+            moved.push(bezier_point(a, 0, [1.0 - rho, rho, 0.0], rho));
+            moved.push(bezier_point(b, 1, [1.0 - rho, 0.0, rho], rho));
         }
         let mut ring = vec![(a, 0.0)];
         for i in 1..segments {
@@ -328,7 +355,7 @@ fn sector_patch(
             ring.push((frame.fixed(px, py), i as f64 / segments as f64));
             if style == Style::Triangles {
                 let (half, beta) = barycentric(x);
-                moved.push(bezier_point(frame.fixed(px, py), half, beta));
+                moved.push(bezier_point(frame.fixed(px, py), half, beta, rho));
             }
         }
         ring.push((b, 1.0));
@@ -356,9 +383,9 @@ fn sub(a: [f64; 2], b: [f64; 2]) -> [f64; 2] {
 }
 
 /// λ of a sector's EV (from the map's own self-similarity along the spoke) and the
-/// ring radii h, 2h, … below 1 (equal steps h ≤ γ); `None` where the EV has no
-/// characteristic map.
-fn sector_radii(frame: &Frame) -> Result<Option<(f64, Vec<f64>)>> {
+/// ring radii h, 2h, … below 1 (equal steps h ≤ γ / `density`); `None` where the EV
+/// has no characteristic map.
+fn sector_radii(frame: &Frame, density: u32) -> Result<Option<(f64, Vec<f64>)>> {
     let Some((end, _)) = frame.chi(1.0, 0.0)? else {
         return Ok(None);
     };
@@ -371,7 +398,7 @@ fn sector_radii(frame: &Frame) -> Result<Option<(f64, Vec<f64>)>> {
     // Equal steps no longer than γ: steps of exactly γ would leave a thin last band
     // (at λ = 0.7, 0.43, 0.86 and then 0.14 to the boundary).
     let gamma = (1.0 - lambda) / lambda;
-    let rings = (1.0 / gamma - 1e-9).ceil().max(1.0) as usize;
+    let rings = (density as f64 / gamma - 1e-9).ceil().max(1.0) as usize;
     Ok(Some((
         lambda,
         (1..rings).map(|j| j as f64 / rings as f64).collect(),
@@ -525,7 +552,10 @@ fn zip_rings(domain: u32, rings: &[Ring]) -> Patch {
 /// curve from the EV's limit point `p0` to a spoke end's limit point `p2`, tangent to
 /// both limit tangent planes (normals `n0`, `n2`): its middle control point is the point
 /// of the planes' intersection line closest to the chord, or the chord's midpoint when
-/// the planes are parallel.
+/// the planes are parallel, and also when that point is no Hermite control point: when
+/// it projects outside the chord (the curve would need an inflection) or lies farther
+/// from it than half the chord's length (end tangents beyond 45°). There the quadratic
+/// would overshoot and fold the triangles beside it; a straight spoke cannot.
 pub(super) fn spoke_control(p0: [f64; 3], n0: [f64; 3], p2: [f64; 3], n2: [f64; 3]) -> [f64; 3] {
     let dot = |a: [f64; 3], b: [f64; 3]| a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
     let cross = |a: [f64; 3], b: [f64; 3]| {
@@ -563,7 +593,14 @@ pub(super) fn spoke_control(p0: [f64; 3], n0: [f64; 3], p2: [f64; 3], n2: [f64; 
     } else {
         0.0
     };
-    lin(x0, t, d)
+    let control = lin(x0, t, d);
+    let offset = lin(control, -1.0, p0);
+    let along = dot(offset, chord) / c;
+    let across = lin(offset, -along, chord);
+    if !(0.0..=1.0).contains(&along) || dot(across, across) > 0.25 * c {
+        return mid;
+    }
+    control
 }
 
 /// The point at parameter `t` of the quadratic Bézier curve (p0, p1, p2).
@@ -611,6 +648,15 @@ mod tests {
         // Parallel planes: the chord's midpoint.
         let c = spoke_control([0.0; 3], [0.0, 0.0, 1.0], [2.0, 0.0, 0.0], [0.0, 0.0, 1.0]);
         assert_eq!(c, [1.0, 0.0, 0.0]);
+        // An inflection (the planes meet beyond the chord's end) and end tangents
+        // steeper than 45°: the midpoint too.
+        let tilt = |a: f64| [-a.sin(), 0.0, a.cos()];
+        let c = spoke_control([0.0; 3], tilt(0.3), [2.0, 0.0, 0.0], tilt(0.1));
+        assert_eq!(c, [1.0, 0.0, 0.0]);
+        let c = spoke_control([0.0; 3], tilt(-1.0), [2.0, 0.0, 0.0], tilt(1.0));
+        assert_eq!(c, [1.0, 0.0, 0.0]);
+        let c = spoke_control([0.0; 3], tilt(-0.5), [2.0, 0.0, 0.0], tilt(0.5));
+        assert!((c[2] + 0.5f64.tan()).abs() < 1e-12 && (c[0] - 1.0).abs() < 1e-12);
         assert_eq!(
             bezier([0.0; 3], [1.0, 1.0, 0.0], [2.0, 0.0, 0.0], 0.5),
             [1.0, 0.5, 0.0]

@@ -108,13 +108,22 @@ pub struct TessellateOptions {
     pub levels: u32,
     /// Boundary rule. Default: [`BoundaryInterpolation::EdgeOnly`].
     pub boundary: BoundaryInterpolation,
+    /// Rings per step of γ = (1 − λ)/λ of the spoke in the characteristic-map methods
+    /// (`exact`, `bezier-spokes`, `bezier-triangles`), 1 to [`MAX_RING_DENSITY`].
+    /// Default: 1 (TR-689's steps of γ); more follows surfaces that turn within one
+    /// level, at more triangles.
+    pub ring_density: u32,
 }
+
+/// Most rings per step of γ.
+pub const MAX_RING_DENSITY: u32 = 16;
 
 impl Default for TessellateOptions {
     fn default() -> Self {
         TessellateOptions {
             levels: 3,
             boundary: BoundaryInterpolation::default(),
+            ring_density: 1,
         }
     }
 }
@@ -123,6 +132,12 @@ impl TessellateOptions {
     /// These options with `levels` uniform levels.
     pub fn with_levels(mut self, levels: u32) -> Self {
         self.levels = levels;
+        self
+    }
+
+    /// These options with `density` rings per step of γ.
+    pub fn with_ring_density(mut self, density: u32) -> Self {
+        self.ring_density = density;
         self
     }
 
@@ -143,6 +158,15 @@ pub fn tessellate(
     let topology = Topology::new(mesh)?;
     let domains = Domains::new(&topology);
     let n = options.levels;
+    if !(1..=MAX_RING_DENSITY).contains(&options.ring_density) {
+        return Err(Error::invalid(
+            "ring density",
+            format!(
+                "{} rings per step of γ: give 1 to {MAX_RING_DENSITY}",
+                options.ring_density
+            ),
+        ));
+    }
     if n == 0 && domains.list.iter().any(|d| d.sub.is_some()) {
         return Err(Error::invalid(
             "levels",
@@ -175,7 +199,7 @@ pub fn tessellate(
                 _ => exact::Style::Triangles,
             };
             let (cells, patches, spokes) =
-                exact::exact_patches(&domains, &evaluator, cells, style)?;
+                exact::exact_patches(&domains, &evaluator, cells, style, options.ring_density)?;
             moved = spokes;
             (cells, patches)
         }
@@ -222,7 +246,10 @@ fn move_onto_bezier(
         let p = [c0, c1, c2].map(|c| samples[c].position);
         let n = [c0, c1, c2].map(|c| samples[c].normal);
         let q = exact::bezier_triangle(p, n, m.beta);
-        out.positions[3 * i..3 * i + 3].copy_from_slice(&q);
+        let e = samples[i].position;
+        let w = m.exact;
+        let blended: [f64; 3] = std::array::from_fn(|k| q[k] + w * (e[k] - q[k]));
+        out.positions[3 * i..3 * i + 3].copy_from_slice(&blended);
     }
 }
 
