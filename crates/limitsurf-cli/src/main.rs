@@ -6,6 +6,7 @@
 
 mod commands;
 mod exit;
+mod pictures;
 mod scheme_arg;
 
 use clap::{Parser, Subcommand};
@@ -32,6 +33,8 @@ enum Command {
     Tessellate(commands::tessellate::TessellateArgs),
     /// Run every polygonization method and print their fidelity.
     Compare(commands::tessellate::CompareArgs),
+    /// Render a mesh or one of its polygonizations to PNG.
+    Render(commands::render::RenderArgs),
     /// Write one of the built-in procedural test meshes.
     Shape(commands::shape::ShapeArgs),
     /// Analyse a subdivision scheme at an extraordinary vertex.
@@ -49,6 +52,7 @@ fn main() -> ExitCode {
         Command::Refine(args) => commands::refine::run(&args),
         Command::Eval(args) => commands::eval::run(&args),
         Command::Shape(args) => commands::shape::run(&args),
+        Command::Render(args) => commands::render::run(&args),
         Command::Tessellate(args) => commands::tessellate::run_tessellate(&args),
         Command::Compare(args) => commands::tessellate::run_compare(&args),
         Command::Scheme(args) => commands::scheme::run(&args),

@@ -816,3 +816,60 @@ fn rippling_schemes_are_warned_about() {
     );
     assert!(!run("catmull-clark").contains("limitsurf: warning:"));
 }
+
+/// `render` works on every mesh of the asset suite, read as OBJ, PLY or OFF, as the
+/// control mesh and as a polygonization, with and without edges and colour maps; bad
+/// requests exit 2 and say what is wrong.
+#[test]
+fn render_the_asset_suite() {
+    let dir = scratch("render");
+    let formats = ["obj", "ply", "off"];
+    for (i, (name, _)) in limitsurf::shapes::asset_suite().iter().enumerate() {
+        let mesh = dir.join(format!("{name}.{}", formats[i % 3]));
+        shape(name, &mesh);
+        let out = dir.join(format!("{name}.png"));
+        let small = ["--width", "96", "--height", "72", "--supersample", "1"];
+        let mut args = vec!["render", s(&mesh), "-o", s(&out), "--edges"];
+        args.extend(small);
+        let o = limitsurf(&args);
+        assert!(o.status.success(), "{name}: {}", stderr(&o));
+        let png = std::fs::read(&out).unwrap();
+        assert_eq!(&png[1..4], b"PNG", "{name}");
+        let mut args = vec![
+            "render",
+            s(&mesh),
+            "-o",
+            s(&out),
+            "--method",
+            "exact",
+            "--levels",
+            "2",
+            "--color",
+            "deviation",
+            "--view",
+            "close-up",
+        ];
+        args.extend(small);
+        let o = limitsurf(&args);
+        assert!(o.status.success(), "{name}: {}", stderr(&o));
+    }
+    let mesh = dir.join("cube.obj");
+    let out = dir.join("bad.png");
+    for (bad, says) in [
+        (vec!["--view", "sideways"], "view"),
+        (vec!["--color", "deviation"], "needs --method"),
+        (vec!["--shading", "phong"], "shading"),
+        (vec!["--supersample", "0"], "supersample"),
+        (vec!["--method", "exact", "--color", "hue"], "colour map"),
+    ] {
+        let mut args = vec!["render", s(&mesh), "-o", s(&out)];
+        args.extend(bad);
+        let o = limitsurf(&args);
+        assert_eq!(o.status.code(), Some(2), "{args:?}");
+        assert!(stderr(&o).contains(says), "{args:?}: {}", stderr(&o));
+    }
+    let nan = dir.join("nan.obj");
+    std::fs::write(&nan, "v 0 0 0\nv 1 0 nan\nv 0 1 0\nf 1 2 3\n").unwrap();
+    let o = limitsurf(&["render", s(&nan), "-o", s(&out)]);
+    assert_eq!(o.status.code(), Some(2), "{}", stderr(&o));
+}

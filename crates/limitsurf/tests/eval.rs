@@ -669,3 +669,25 @@ fn the_characteristic_map_is_self_similar_with_straight_spokes() {
         assert!(eval.characteristic_map(far, 0.5, 0.5).unwrap().is_none());
     }
 }
+
+/// Curvatures from the fundamental forms: a grid whose control points sample the
+/// parabolic cylinder z = a x² + b has a limit surface z = a x² + const (cubic B-splines
+/// reproduce quadratics), so K = 0 and H = a (with the +z normal) at x = 0.
+#[test]
+fn curvatures_of_a_parabolic_cylinder() {
+    let mut mesh = shapes::grid(8, 8);
+    let a = 0.3;
+    for p in mesh.positions.chunks_exact_mut(3) {
+        p[2] = a * (p[0] - 4.0).powi(2) + 1.0;
+    }
+    let surface = Evaluator::new(&mesh, &CatmullClark, &EvalOptions::default()).unwrap();
+    // Face (3, 3)'s far corner is x = 4.
+    let s = surface.evaluate(3 * 8 + 3, 1.0, 0.5).unwrap();
+    assert!((s.position[0] - 4.0).abs() < 1e-12, "{:?}", s.position);
+    let (k, h) = s.curvatures();
+    assert!(k.abs() < 1e-12 && (h - a).abs() < 1e-12, "K {k}, H {h}");
+    let ev = shapes::fan(8, 3);
+    let surface = Evaluator::new(&ev, &CatmullClark, &EvalOptions::default()).unwrap();
+    let (k, h) = surface.evaluate(0, 0.0, 0.0).unwrap().curvatures();
+    assert!(k.is_nan() && h.is_nan());
+}

@@ -195,3 +195,59 @@ fn the_bounded_family_ripples_along_the_spoke_at_lambda_0_9() {
         "{one:?}\n{four:?}"
     );
 }
+
+/// Uniform refinement: the spoke/edge ratio grows by 2λ per level (TR-689 §1), the
+/// polar artifact's cause; λ = 0.611 for Catmull-Clark at valence 8.
+#[test]
+fn spokes_outgrow_regular_edges_by_two_lambda_per_level() {
+    let mesh = shapes::figure_one(8, 4);
+    for (scheme, lambda) in [
+        (Box::new(CatmullClark) as Box<dyn Scheme>, 0.611117),
+        (Box::new(Bounded::new(0.9).unwrap()), 0.9),
+    ] {
+        let r = limitsurf::metrics::spoke_ratios(&mesh, scheme.as_ref(), 0, 6).unwrap();
+        assert_eq!(r.len(), 7);
+        let growth = r[6].ratio / r[5].ratio;
+        assert!(
+            (growth / (2.0 * lambda) - 1.0).abs() < 0.03,
+            "{}: {growth} vs {}",
+            scheme.name(),
+            2.0 * lambda
+        );
+    }
+}
+
+/// Curvature along the spoke from the EV, exactly, on the Figure-1 shape (whose data
+/// curvature is K = 2): bounded and near 2 for λ = 0.6; diverging for Catmull-Clark at
+/// valence 8 (μ/λ² > 1); bounded in scale but rippling through zero within every level
+/// for λ = 0.9.
+#[test]
+fn curvature_along_rays_shows_bounded_diverging_and_rippling_schemes() {
+    use limitsurf::mesh::Topology;
+    use limitsurf::metrics::{curvature_along_ray, RayDirection};
+    let mesh = shapes::figure_one(8, 4);
+    let topology = Topology::new(&mesh).unwrap();
+    let face = (0..topology.face_count())
+        .find(|&f| topology.face(f).contains(&0))
+        .unwrap();
+    // K at the 13 samples nearest the EV (levels 13 to 7, two samples per level).
+    let near = |scheme: &dyn Scheme| -> Vec<f64> {
+        let surface = Evaluator::new(&mesh, scheme, &EvalOptions::default()).unwrap();
+        let ray =
+            curvature_along_ray(&surface, &topology, 0, face, RayDirection::Spoke, 12, 25).unwrap();
+        assert!(ray.windows(2).all(|w| w[0].distance < w[1].distance));
+        ray.iter().take(13).map(|s| s.gaussian).collect()
+    };
+    let bounded = near(&Bounded::new(0.6).unwrap());
+    assert!(
+        bounded.iter().all(|k| (1.5..2.5).contains(k)),
+        "{bounded:?}"
+    );
+    let cc = near(&CatmullClark);
+    assert!(cc[0].abs() > 10.0 * cc[12].abs(), "{cc:?}");
+    let rippling = near(&Bounded::new(0.9).unwrap());
+    assert!(
+        rippling.windows(2).all(|w| w[0] * w[1] < 0.0),
+        "{rippling:?}"
+    );
+}

@@ -264,3 +264,20 @@ fn output_is_deterministic() {
         assert_eq!(bits(&a), bits(&b), "{}", method.name());
     }
 }
+
+/// The polygon edges of `uniform` are the level-n quads' edges (no diagonals: a closed
+/// quad mesh has twice as many edges as faces); the sectors of `exact` are triangles,
+/// so all their edges count.
+#[test]
+fn polygon_edges_leave_out_the_diagonals() {
+    let cube = shapes::cube();
+    let options = TessellateOptions::default().with_levels(2);
+    let t = tessellate(&cube, &CatmullClark, Method::Uniform, &options).unwrap();
+    let quads = t.triangles.len() / 2;
+    assert_eq!(t.polygon_edges().len(), 2 * quads);
+    let e = tessellate(&cube, &CatmullClark, Method::Exact, &options).unwrap();
+    let all = e.edge_counts().manifold;
+    let drawn = e.polygon_edges().len();
+    assert!(drawn < all && drawn > all / 2, "{drawn} of {all}");
+    assert!(e.polygon_edges().windows(2).all(|w| w[0] < w[1]));
+}

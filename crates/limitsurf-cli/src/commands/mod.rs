@@ -3,6 +3,7 @@
 pub mod eval;
 pub mod info;
 pub mod refine;
+pub mod render;
 pub mod scheme;
 pub mod shape;
 pub mod tessellate;

@@ -109,7 +109,7 @@ fn run_method(input: &Input, method: Method) -> Result<(TriMesh, Fidelity)> {
     Ok((t, f))
 }
 
-fn parse_method(text: &str) -> Result<Method> {
+pub fn parse_method(text: &str) -> Result<Method> {
     Method::parse(text).ok_or_else(|| {
         let names: Vec<&str> = Method::ALL.iter().map(|m| m.name()).collect();
         Error::invalid(

@@ -94,6 +94,33 @@ pub struct LimitSample {
     pub at_irregular_vertex: bool,
 }
 
+impl LimitSample {
+    /// Gaussian curvature K and mean curvature H (positive where the surface bends
+    /// towards its normal), from the first and second fundamental forms of the
+    /// derivatives. NaN at an irregular vertex itself (no second derivatives there) and
+    /// where the parameterization is singular.
+    pub fn curvatures(&self) -> (f64, f64) {
+        if self.at_irregular_vertex {
+            return (f64::NAN, f64::NAN);
+        }
+        let dot = |a: [f64; 3], b: [f64; 3]| a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+        let (e, f, g) = (
+            dot(self.du, self.du),
+            dot(self.du, self.dv),
+            dot(self.dv, self.dv),
+        );
+        let n = self.normal;
+        let (l, m, nn) = (dot(self.duu, n), dot(self.duv, n), dot(self.dvv, n));
+        let det = e * g - f * f;
+        if det.is_nan() || det <= 1e-300 * (e * g).max(1e-300) {
+            return (f64::NAN, f64::NAN);
+        }
+        let k = (l * nn - m * m) / det;
+        let h = (e * nn - 2.0 * f * m + g * l) / (2.0 * det);
+        (k, h)
+    }
+}
+
 /// How a face of the isolated level is evaluated.
 #[derive(Debug, Clone, Copy, PartialEq)]
 enum FaceKind {

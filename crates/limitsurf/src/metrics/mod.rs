@@ -12,6 +12,16 @@
 //!   median edge elsewhere (1 or less: no long spokes);
 //! * counts, watertightness (edges used by one triangle, or by more than two or twice
 //!   the same way), and the seconds the polygonization took (given by the caller).
+//!
+//! Also: Gaussian and mean curvature along rays from an EV, from exact evaluation
+//! ([`curvature_along_ray`]), and the spoke/edge ratio of uniform refinement level by
+//! level ([`spoke_ratios`]), the polar artifact's cause.
+
+mod rays;
+mod spokes;
+
+pub use rays::{curvature_along_ray, RayDirection, RaySample};
+pub use spokes::{spoke_ratios, SpokeRatio};
 
 use crate::eval::Evaluator;
 use crate::tessellate::TriMesh;
@@ -55,21 +65,7 @@ pub fn measure(
     seconds: f64,
     expected_boundary: bool,
 ) -> Result<Fidelity> {
-    // The centroid and the three edge midpoints of every triangle, in one batch.
-    let points: Vec<(usize, f64, f64)> = mesh
-        .triangles
-        .par_iter()
-        .enumerate()
-        .flat_map_iter(|(i, _)| sample_points(mesh, i))
-        .collect();
-    let exact = surface.evaluate_many(&points);
-    let exact: Vec<crate::eval::LimitSample> = exact.into_iter().collect::<Result<_>>()?;
-    let per_triangle: Vec<TriangleFidelity> = mesh
-        .triangles
-        .par_iter()
-        .zip(exact.par_chunks_exact(4))
-        .map(|(t, e)| triangle_fidelity(mesh, t, e))
-        .collect();
+    let per_triangle = per_triangle(mesh, surface)?;
     let mut all = Stats::default();
     let mut near = Stats::default();
     let mut regular = Stats::default();
@@ -112,6 +108,34 @@ pub fn measure(
         watertight: edges.bad == 0 && (expected_boundary || edges.boundary == 0),
         seconds,
     })
+}
+
+/// Each triangle's normal deviation in degrees (as in [`measure`]: against the exact
+/// limit normal at its centroid's parameters), in triangle order; for colour maps.
+pub fn normal_deviations(mesh: &TriMesh, surface: &Evaluator) -> Result<Vec<f64>> {
+    Ok(per_triangle(mesh, surface)?
+        .into_iter()
+        .map(|f| f.deviation.to_degrees())
+        .collect())
+}
+
+/// The fidelity of every triangle: the centroid and the three edge midpoints of every
+/// triangle evaluated in one batch.
+fn per_triangle(mesh: &TriMesh, surface: &Evaluator) -> Result<Vec<TriangleFidelity>> {
+    let points: Vec<(usize, f64, f64)> = mesh
+        .triangles
+        .par_iter()
+        .enumerate()
+        .flat_map_iter(|(i, _)| sample_points(mesh, i))
+        .collect();
+    let exact = surface.evaluate_many(&points);
+    let exact: Vec<crate::eval::LimitSample> = exact.into_iter().collect::<Result<_>>()?;
+    Ok(mesh
+        .triangles
+        .par_iter()
+        .zip(exact.par_chunks_exact(4))
+        .map(|(t, e)| triangle_fidelity(mesh, t, e))
+        .collect())
 }
 
 #[derive(Debug, Default, Clone, Copy)]

@@ -91,6 +91,31 @@ pub fn fan(n: usize, m: usize) -> PolyMesh {
     PolyMesh::from_faces(&p, &fan_faces(&g, n, m, true))
 }
 
+/// TR-689's Figure-1 shape, round: the quads of [`fan`] moved onto a polar grid (ring
+/// `r` of `m` at radius r/m, the points of a ring evenly spaced in angle) and lifted onto
+/// z = x² + ½ y², so that the outline is a circle rather than a star and the EV region
+/// at every level is surrounded by regular rings.
+pub fn figure_one(n: usize, m: usize) -> PolyMesh {
+    let (n, m) = (n.max(3), m.max(1));
+    let g = fan_grid(n, m, 2.0 * PI, true);
+    let mut p = vec![[0.0, 0.0, 0.0]; g.planar.len()];
+    for (&(s, a, b), &i) in &g.index {
+        let ring = a.max(b);
+        // Position along the ring within the sector: from spoke s (b = 0) up to the
+        // sector's far corner (a = b = ring) and on to spoke s + 1 (a = 0).
+        let along = if b <= a {
+            b as f64
+        } else {
+            (2 * ring - a) as f64
+        };
+        let theta = 2.0 * PI * (s as f64 + along / (2 * ring) as f64) / n as f64;
+        let r = ring as f64 / m as f64;
+        let (x, y) = (r * theta.cos(), r * theta.sin());
+        p[i as usize] = [x, y, x * x + 0.5 * y * y];
+    }
+    PolyMesh::from_faces(&p, &fan_faces(&g, n, m, true))
+}
+
 /// A half disc of `k` sectors around a boundary vertex with `k` faces.
 pub fn boundary_fan(k: usize, m: usize) -> PolyMesh {
     let (k, m) = (k.max(1), m.max(1));

@@ -8,7 +8,7 @@ mod fan;
 mod octagons;
 mod solids;
 
-pub use fan::{boundary_fan, fan, pole};
+pub use fan::{boundary_fan, fan, figure_one, pole};
 pub use octagons::octagon_torus;
 pub use solids::{cube, grid, octahedron, prism, pyramid, tetrahedron, torus};
 
@@ -29,6 +29,7 @@ pub fn asset_suite() -> Vec<(String, PolyMesh)> {
         ("pyramid-7".to_string(), pyramid(7)),
         ("fan-8".to_string(), fan(8, 3)),
         ("fan-3".to_string(), fan(3, 3)),
+        ("figure-1".to_string(), figure_one(8, 4)),
         ("boundary-fan-1".to_string(), boundary_fan(1, 3)),
         ("boundary-fan-3".to_string(), boundary_fan(3, 3)),
         ("boundary-fan-5".to_string(), boundary_fan(5, 2)),

@@ -73,6 +73,10 @@ pub struct ParamMesh {
     /// Each triangle's corners in its own domain's coordinates (a shared vertex's
     /// [`ParamVertex`] may name it from another domain).
     pub triangle_corners: Vec<[(u64, u64); 3]>,
+    /// The polygon each triangle belongs to: one per cell (its two triangles, or its
+    /// transition fan), one per patch triangle. The edges between different polygons
+    /// are the polygonization's own edges; the others are triangulation diagonals.
+    pub triangle_polygon: Vec<u32>,
 }
 
 /// Triangles a method places itself inside one domain (over points of that domain);
@@ -140,11 +144,13 @@ pub fn triangulate(domains: &Domains, cells: &[Cell], patches: &[Patch]) -> Para
             ring
         })
         .collect();
-    let push = |mesh: &mut ParamMesh, domain: u32, t: [(u32, (u64, u64)); 3]| {
+    let push = |mesh: &mut ParamMesh, domain: u32, t: [(u32, (u64, u64)); 3], polygon: u32| {
         mesh.triangles.push(t.map(|x| x.0));
         mesh.triangle_corners.push(t.map(|x| x.1));
         mesh.triangle_domain.push(domain);
+        mesh.triangle_polygon.push(polygon);
     };
+    let mut polygons = 0u32;
     for p in patches {
         let ids: Vec<u32> = p
             .points
@@ -156,13 +162,15 @@ pub fn triangulate(domains: &Domains, cells: &[Cell], patches: &[Patch]) -> Para
                 &mut mesh,
                 p.domain,
                 t.map(|k| (ids[k as usize], p.points[k as usize])),
+                polygons,
             );
+            polygons += 1;
         }
     }
     for (c, ring) in cells.iter().zip(&boundaries) {
         if ring.len() == 4 {
-            push(&mut mesh, c.domain, [ring[0], ring[1], ring[2]]);
-            push(&mut mesh, c.domain, [ring[0], ring[2], ring[3]]);
+            push(&mut mesh, c.domain, [ring[0], ring[1], ring[2]], polygons);
+            push(&mut mesh, c.domain, [ring[0], ring[2], ring[3]], polygons);
         } else {
             let h = c.size() / 2;
             let at = (c.a + h, c.b + h);
@@ -177,9 +185,11 @@ pub fn triangulate(domains: &Domains, cells: &[Cell], patches: &[Patch]) -> Para
                     &mut mesh,
                     c.domain,
                     [centre, ring[k], ring[(k + 1) % ring.len()]],
+                    polygons,
                 );
             }
         }
+        polygons += 1;
     }
     mesh
 }

@@ -37,6 +37,9 @@ pub struct TriMesh {
     /// Per triangle: true inside the region of an extraordinary vertex (the level-n faces
     /// around it, i.e. the corner cells of side 2⁻ⁿ of its faces' domains).
     pub near_ev: Vec<bool>,
+    /// The polygon of each triangle (a level-n or adaptive cell, or one triangle of a
+    /// characteristic-map sector): see [`TriMesh::polygon_edges`].
+    pub triangle_polygon: Vec<u32>,
 }
 
 /// Counts of a triangle mesh's edges by the number of triangles using them.
@@ -110,6 +113,7 @@ impl TriMesh {
             triangles: param.triangles.clone(),
             provenance,
             near_ev,
+            triangle_polygon: param.triangle_polygon.clone(),
         }
     }
 
@@ -168,6 +172,35 @@ impl TriMesh {
         };
         let mut file = std::fs::File::create(path).map_err(io_error)?;
         write_ply_with(&mesh, &props, &mut file, PlyEncoding::BinaryLittleEndian).map_err(io_error)
+    }
+
+    /// The edges of the polygonization's own polygons, each once as (lower, higher)
+    /// vertex index, sorted: triangle edges between two polygons, or on the boundary.
+    /// The diagonals that split a quad cell and the spokes of a transition fan are left
+    /// out, so `uniform` and `limit` show the level-n quads, as TR-689's figures do.
+    pub fn polygon_edges(&self) -> Vec<[u32; 2]> {
+        let mut sides: HashMap<[u32; 2], (u32, u32)> = HashMap::new();
+        for (t, &polygon) in self.triangles.iter().zip(&self.triangle_polygon) {
+            for k in 0..3 {
+                let (a, b) = (t[k], t[(k + 1) % 3]);
+                let e = [a.min(b), a.max(b)];
+                let entry = sides.entry(e).or_insert((polygon, 0));
+                if entry.0 != polygon {
+                    entry.1 += 1;
+                } else {
+                    entry.1 += 2;
+                }
+            }
+        }
+        // Seen once (2), or by two different polygons (2 + 1): an edge to draw. Seen
+        // twice by the same polygon (4): a diagonal.
+        let mut edges: Vec<[u32; 2]> = sides
+            .into_iter()
+            .filter(|&(_, (_, count))| count != 4)
+            .map(|(e, _)| e)
+            .collect();
+        edges.sort_unstable();
+        edges
     }
 
     /// How the triangles share their edges.

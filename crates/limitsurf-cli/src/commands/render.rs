@@ -1,0 +1,152 @@
+//! `limitsurf render MESH [--method M] [--scheme S] [--levels N] [--view V]
+//! [--shading flat|smooth] [--edges] [--color deviation|curvature] -o OUT.png`.
+
+use crate::commands::tessellate::SurfaceArgs;
+use crate::pictures::{self, Colouring};
+use crate::scheme_arg::{parse_boundary, parse_scheme, warn_about_shape};
+use anyhow::{Context, Result};
+use clap::Args;
+use limitsurf::eval::{EvalOptions, Evaluator};
+use limitsurf::mesh::Topology;
+use limitsurf::tessellate::{tessellate, TessellateOptions};
+use limitsurf_render::{render, RenderOptions, Shading, View};
+use std::path::PathBuf;
+
+/// Arguments of `render`.
+#[derive(Debug, Args)]
+pub struct RenderArgs {
+    /// Mesh file (.obj, .ply, .off).
+    pub mesh: PathBuf,
+    /// Polygonization to render (uniform, limit, adaptive, bezier-spokes, exact,
+    /// bezier-triangles); without it, the control mesh itself.
+    #[arg(long)]
+    pub method: Option<String>,
+    #[command(flatten)]
+    pub surface: SurfaceArgs,
+    /// three-quarter, top, side, or close-up (on the first extraordinary vertex).
+    #[arg(long, default_value = "three-quarter")]
+    pub view: String,
+    /// flat (one normal per triangle: shows facets) or smooth (the vertex normals).
+    /// Default: smooth for a polygonization, flat for the control mesh.
+    #[arg(long)]
+    pub shading: Option<String>,
+    /// Draw the polygon edges (the polygons, not the diagonals that split them).
+    #[arg(long)]
+    pub edges: bool,
+    /// Colour map: deviation (each triangle's normal deviation from the exact limit
+    /// normal) or curvature (Gaussian curvature of the exact limit); needs --method.
+    #[arg(long, alias = "colour")]
+    pub color: Option<String>,
+    /// Image width in pixels.
+    #[arg(long, default_value_t = 800)]
+    pub width: u32,
+    /// Image height in pixels.
+    #[arg(long, default_value_t = 600)]
+    pub height: u32,
+    /// Samples per pixel along each axis (1 to 8).
+    #[arg(long, default_value_t = 3)]
+    pub supersample: u32,
+    /// Output PNG.
+    #[arg(long, short = 'o')]
+    pub output: PathBuf,
+}
+
+/// Run `render`.
+pub fn run(args: &RenderArgs) -> Result<()> {
+    let default_shading = if args.method.is_some() {
+        "smooth"
+    } else {
+        "flat"
+    };
+    let shading = match args.shading.as_deref().unwrap_or(default_shading) {
+        "flat" => Shading::Flat,
+        "smooth" => Shading::Smooth,
+        s => {
+            return Err(limitsurf::Error::invalid(
+                "--shading",
+                format!("unknown shading {s:?}; flat or smooth"),
+            )
+            .into())
+        }
+    };
+    let colouring = args.color.as_deref().map(Colouring::parse).transpose()?;
+    let method = args
+        .method
+        .as_deref()
+        .map(crate::commands::tessellate::parse_method)
+        .transpose()?;
+    if colouring.is_some() && method.is_none() {
+        return Err(limitsurf::Error::invalid("--color", "a colour map needs --method").into());
+    }
+    let scheme = parse_scheme(&args.surface.scheme)?;
+    let boundary = parse_boundary(&args.surface.boundary)?;
+    let name = args.mesh.display().to_string();
+    let mesh = limitsurf::io::read_mesh(&args.mesh)?;
+    let topology = Topology::new(&mesh).map_err(|e| e.in_file(&name))?;
+    warn_about_shape(scheme.as_ref(), &topology);
+    let needs_surface = method.is_some() || args.view == "close-up";
+    let surface = needs_surface
+        .then(|| {
+            Evaluator::new(
+                &mesh,
+                scheme.as_ref(),
+                &EvalOptions::default().with_boundary(boundary),
+            )
+        })
+        .transpose()
+        .map_err(|e| e.in_file(&name))?;
+    let view = match (args.view.as_str(), &surface) {
+        ("three-quarter", _) => View::ThreeQuarter,
+        ("top", _) => View::Top,
+        ("side", _) => View::Side,
+        ("close-up", Some(s)) => {
+            let v = pictures::focus_vertex(&topology);
+            let levels = args.surface.levels;
+            pictures::close_up(&mesh, &topology, scheme.as_ref(), s, v, levels, 2.5)?
+        }
+        (v, _) => {
+            return Err(limitsurf::Error::invalid(
+                "--view",
+                format!("unknown view {v:?}; one of {}", View::NAMES.join(", ")),
+            )
+            .into())
+        }
+    };
+    let tessellation = TessellateOptions::default()
+        .with_levels(args.surface.levels)
+        .with_boundary(boundary)
+        .with_ring_density(args.surface.ring_density);
+    let polygons = method
+        .map(|m| tessellate(&mesh, scheme.as_ref(), m, &tessellation))
+        .transpose()?;
+    let mut scene = match &polygons {
+        None => pictures::control_mesh(&mesh),
+        Some(t) => pictures::polygonization(t),
+    };
+    let mut options = RenderOptions::default()
+        .with_size(args.width, args.height)
+        .with_supersample(args.supersample)
+        .with_shading(shading)
+        .with_edges(args.edges)
+        .with_view(view);
+    if let (Some(c), Some(t), Some(s)) = (colouring, &polygons, &surface) {
+        let (values, scale) = pictures::colour_values(c, t, s)?;
+        scene.values = values;
+        options = options.with_scale(scale);
+    }
+    let image = render(&scene, &options)?;
+    image
+        .save(&args.output)
+        .with_context(|| format!("writing {}", args.output.display()))?;
+    eprintln!(
+        "limitsurf: wrote {} ({}×{}, {} triangles{})",
+        args.output.display(),
+        image.width,
+        image.height,
+        scene.triangles.len(),
+        method
+            .map(|m| format!(", {}", m.name()))
+            .unwrap_or_default()
+    );
+    Ok(())
+}
