@@ -33,6 +33,8 @@ enum Command {
     Tessellate(commands::tessellate::TessellateArgs),
     /// Run every polygonization method and print their fidelity.
     Compare(commands::tessellate::CompareArgs),
+    /// Reproduce TR-689's Figure 1: pictures, fidelity tables and plots.
+    Demo(commands::demo::DemoArgs),
     /// Render a mesh or one of its polygonizations to PNG.
     Render(commands::render::RenderArgs),
     /// Write one of the built-in procedural test meshes.
@@ -53,6 +55,7 @@ fn main() -> ExitCode {
         Command::Eval(args) => commands::eval::run(&args),
         Command::Shape(args) => commands::shape::run(&args),
         Command::Render(args) => commands::render::run(&args),
+        Command::Demo(args) => commands::demo::run(&args),
         Command::Tessellate(args) => commands::tessellate::run_tessellate(&args),
         Command::Compare(args) => commands::tessellate::run_compare(&args),
         Command::Scheme(args) => commands::scheme::run(&args),

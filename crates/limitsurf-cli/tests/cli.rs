@@ -873,3 +873,82 @@ fn render_the_asset_suite() {
     let o = limitsurf(&["render", s(&nan), "-o", s(&out)]);
     assert_eq!(o.status.code(), Some(2), "{}", stderr(&o));
 }
+
+/// `demo` writes the Figure-1 pictures (one per method and the composites), the
+/// fidelity tables as JSON (the shape of `compare --json`) and Markdown, and the plots.
+#[test]
+fn demo_writes_pictures_tables_and_plots() {
+    let dir = scratch("demo");
+    let o = limitsurf(&["demo", "-o", s(&dir)]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let listed: Vec<PathBuf> = String::from_utf8(o.stdout.clone())
+        .unwrap()
+        .lines()
+        .map(PathBuf::from)
+        .collect();
+    let png: Vec<&PathBuf> = listed
+        .iter()
+        .filter(|p| p.extension().is_some_and(|e| e == "png"))
+        .collect();
+    assert!(png.len() >= 7 + 4, "{listed:?}");
+    for p in &png {
+        let bytes = std::fs::read(p).unwrap();
+        assert_eq!(&bytes[1..4], b"PNG", "{}", p.display());
+    }
+    for name in [
+        "method-uniform.png",
+        "method-bezier-triangles.png",
+        "figure-1-lambda-0.9.png",
+        "figure-1-tuned.png",
+        "spectrum-lambda-0.9.png",
+        "curvature-lambda-0.9.png",
+        "fidelity-lambda-0.9.png",
+        "spoke-ratio.png",
+        "fidelity.md",
+    ] {
+        assert!(
+            listed.contains(&dir.join(name)),
+            "{name} missing from {listed:?}"
+        );
+    }
+    let json: serde_json::Value = serde_json::from_str(
+        &std::fs::read_to_string(dir.join("fidelity-lambda-0.9.json")).unwrap(),
+    )
+    .unwrap();
+    assert_eq!(json["scheme"], "bounded:lambda=0.9");
+    assert_eq!(json["methods"].as_array().unwrap().len(), 6);
+    assert!(json["methods"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .all(|m| m["watertight"] == true));
+    let md = std::fs::read_to_string(dir.join("fidelity.md")).unwrap();
+    assert!(
+        md.contains("| bezier-triangles |") && md.contains("tuned"),
+        "{md}"
+    );
+    assert!(stderr(&o).contains("[ 8/8]"), "{}", stderr(&o));
+}
+
+/// `scheme analyze --plot` and `compare --plot` write PNGs.
+#[test]
+fn analyze_and_compare_plots() {
+    let dir = scratch("plots");
+    let spectrum = dir.join("spectrum.png");
+    let o = limitsurf(&[
+        "scheme",
+        "analyze",
+        "--valence",
+        "5",
+        "--plot",
+        s(&spectrum),
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert_eq!(&std::fs::read(&spectrum).unwrap()[1..4], b"PNG");
+    let mesh = dir.join("fan-8.obj");
+    shape("fan-8", &mesh);
+    let fidelity = dir.join("fidelity.png");
+    let o = limitsurf(&["compare", s(&mesh), "--levels", "1", "--plot", s(&fidelity)]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert_eq!(&std::fs::read(&fidelity).unwrap()[1..4], b"PNG");
+}

@@ -24,7 +24,7 @@ pub(crate) struct Light {
 impl Light {
     pub fn new(base: [f32; 3], scale: Option<colormap::ColorScale>, per_triangle: bool) -> Light {
         Light {
-            key: unit([-0.5, 0.7, -1.0]).unwrap_or([0.0, 0.0, -1.0]),
+            key: unit([-0.8, 0.7, -0.7]).unwrap_or([0.0, 0.0, -1.0]),
             fill: unit([0.6, -0.3, -1.0]).unwrap_or([0.0, 0.0, -1.0]),
             base,
             scale,
@@ -66,6 +66,6 @@ pub(crate) fn shade(t: &ScreenTriangle, b1: f32, b2: f32, light: &Light, smooth:
     };
     let diffuse = 0.16 + 0.64 * dot(n, light.key).max(0.0) + 0.22 * dot(n, light.fill).max(0.0);
     let half = unit(add(light.key, view)).unwrap_or(view);
-    let specular = 0.22 * dot(n, half).max(0.0).powi(48);
+    let specular = 0.18 * dot(n, half).max(0.0).powi(24);
     base.map(|c| (c as f64 * diffuse + specular) as f32)
 }

@@ -1,5 +1,7 @@
 //! One module per sub-command.
 
+pub mod demo;
+pub mod demo_plots;
 pub mod eval;
 pub mod info;
 pub mod refine;

@@ -1,7 +1,7 @@
 //! `limitsurf scheme analyze --valence N [--scheme S] [--reach one-ring|two-ring] [--json]`.
 
 use crate::scheme_arg::parse_scheme;
-use anyhow::Result;
+use anyhow::{Context, Result};
 use clap::{Args, Subcommand};
 use limitsurf::analysis::{analyze, characteristic, tune, Analysis, Characteristic, Curvature};
 use limitsurf::scheme::Reach;
@@ -80,6 +80,10 @@ pub struct AnalyzeArgs {
     /// Print one JSON object instead of text.
     #[arg(long)]
     pub json: bool,
+    /// Also plot the spectrum (of the 2-ring matrix: eigenvalues in the complex plane
+    /// and sorted moduli, λ and μ marked) to this PNG.
+    #[arg(long)]
+    pub plot: Option<std::path::PathBuf>,
 }
 
 /// Run `scheme ...`.
@@ -120,6 +124,15 @@ fn analyze_command(args: &AnalyzeArgs) -> Result<()> {
         println!("{}", serde_json::to_string(&v)?);
     } else {
         print!("{}{}", text(&a, &scheme.name()), characteristic_text(&c));
+    }
+    if let Some(path) = &args.plot {
+        let png = crate::commands::demo_plots::spectrum_plot(
+            scheme.as_ref(),
+            args.valence,
+            &scheme.name(),
+        )?;
+        std::fs::write(path, png).with_context(|| format!("writing {}", path.display()))?;
+        eprintln!("limitsurf: wrote {}", path.display());
     }
     Ok(())
 }

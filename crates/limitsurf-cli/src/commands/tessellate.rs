@@ -64,6 +64,10 @@ pub struct CompareArgs {
     /// Print one JSON object instead of the table.
     #[arg(long)]
     pub json: bool,
+    /// Also plot max and RMS normal deviation against triangles for the six methods
+    /// to this PNG.
+    #[arg(long)]
+    pub plot: Option<PathBuf>,
 }
 
 /// What both commands read: the mesh, its name, the scheme and the options.
@@ -160,6 +164,17 @@ pub fn run_compare(args: &CompareArgs) -> Result<()> {
     for method in Method::ALL {
         rows.push(run_method(&input, method)?.1);
     }
+    if let Some(path) = &args.plot {
+        let title = format!(
+            "{} under {}, level {}",
+            args.mesh.display(),
+            input.scheme.name(),
+            args.surface.levels
+        );
+        let png = crate::commands::demo_plots::fidelity_rows_plot(&rows, &title)?;
+        std::fs::write(path, png).with_context(|| format!("writing {}", path.display()))?;
+        eprintln!("limitsurf: wrote {}", path.display());
+    }
     if args.json {
         let out = serde_json::json!({
             "mesh": args.mesh.display().to_string(),
@@ -176,13 +191,18 @@ pub fn run_compare(args: &CompareArgs) -> Result<()> {
         input.scheme.name(),
         args.surface.levels
     );
-    println!(
-        "| method | triangles | vertices | max dev ° | rms dev ° | max dev near EVs ° | max dev elsewhere ° | max distance | longest edge ratio near EVs | watertight | seconds |"
+    print!("{}", fidelity_markdown(&rows));
+    Ok(())
+}
+
+/// The fidelity rows as a Markdown table (the one `compare` prints).
+pub fn fidelity_markdown(rows: &[Fidelity]) -> String {
+    let mut out = String::from(
+        "| method | triangles | vertices | max dev ° | rms dev ° | max dev near EVs ° | max dev elsewhere ° | max distance | longest edge ratio near EVs | watertight | seconds |\n|---|---:|---:|---:|---:|---:|---:|---:|---:|---|---:|\n",
     );
-    println!("|---|---:|---:|---:|---:|---:|---:|---:|---:|---|---:|");
-    for f in &rows {
-        println!(
-            "| {} | {} | {} | {:.3} | {:.3} | {:.3} | {:.3} | {:.2e} | {:.2} | {} | {:.3} |",
+    for f in rows {
+        out += &format!(
+            "| {} | {} | {} | {:.3} | {:.3} | {:.3} | {:.3} | {:.2e} | {:.2} | {} | {:.3} |\n",
             f.method,
             f.triangles,
             f.vertices,
@@ -196,5 +216,5 @@ pub fn run_compare(args: &CompareArgs) -> Result<()> {
             f.seconds
         );
     }
-    Ok(())
+    out
 }

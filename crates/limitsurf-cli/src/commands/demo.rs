@@ -1,0 +1,303 @@
+//! `limitsurf demo [-o DIR]`: TR-689's Figure 1, reproduced and measured.
+//!
+//! Builds the Figure-1 shape (valence-8 EV at the centre of z = x² + ½ y², a round
+//! fan of 8 × 4 × 4 quads), polygonizes it with all six methods at level 3 under the
+//! bounded-curvature scheme at λ = 0.9 (TR-689's worked example) and under the tuned
+//! table value for valence 8, and writes:
+//! * one picture per method in TR-689's layout (rendered surface, polygon edges,
+//!   close-up on the EV), and a composite of all methods per scheme;
+//! * the fidelity tables as JSON (the shape of `compare --json`) and Markdown;
+//! * the plots: spectra, curvature along rays, fidelity against triangle count, and the
+//!   spoke/edge ratio against (λ/½)ⁿ.
+
+use crate::commands::tessellate::fidelity_markdown;
+use crate::pictures;
+use anyhow::{Context, Result};
+use clap::Args;
+use limitsurf::eval::{EvalOptions, Evaluator};
+use limitsurf::mesh::{PolyMesh, Topology};
+use limitsurf::metrics::{measure, Fidelity};
+use limitsurf::scheme::{Bounded, Scheme};
+use limitsurf::tessellate::{tessellate, Method, TessellateOptions, TriMesh};
+use limitsurf_render::{render, Image, RenderOptions, Shading, View};
+use std::path::{Path, PathBuf};
+use std::time::Instant;
+
+/// Arguments of `demo`.
+#[derive(Debug, Args)]
+pub struct DemoArgs {
+    /// Output directory (created if missing).
+    #[arg(long, short = 'o', default_value = "demo-out")]
+    pub output: PathBuf,
+}
+
+/// Uniform levels of every polygonization in the demo.
+pub const LEVELS: u32 = 3;
+/// Valence and rings of the Figure-1 shape.
+const VALENCE: usize = 8;
+const RINGS: usize = 4;
+
+/// One scheme's run: its name for files, its polygonizations and their fidelity.
+struct Run {
+    slug: &'static str,
+    title: String,
+    scheme: Box<dyn Scheme>,
+    surface: Evaluator,
+    polygons: Vec<(Method, TriMesh)>,
+    fidelity: Vec<Fidelity>,
+}
+
+/// Progress on standard error, one line per step.
+struct Progress {
+    step: usize,
+    total: usize,
+    clock: Instant,
+}
+
+impl Progress {
+    fn say(&mut self, what: &str) {
+        self.step += 1;
+        eprintln!(
+            "[{:>2}/{}] {:>5.1} s  {what}",
+            self.step,
+            self.total,
+            self.clock.elapsed().as_secs_f64()
+        );
+    }
+}
+
+/// Run `demo`.
+pub fn run(args: &DemoArgs) -> Result<()> {
+    let dir = &args.output;
+    std::fs::create_dir_all(dir).with_context(|| format!("creating {}", dir.display()))?;
+    let mut progress = Progress {
+        step: 0,
+        total: 8,
+        clock: Instant::now(),
+    };
+    let mut written = Vec::new();
+    progress.say("building the Figure-1 shape");
+    let mesh = limitsurf::shapes::figure_one(VALENCE, RINGS);
+    let shape_path = dir.join("figure-1.obj");
+    limitsurf::io::write_mesh(&shape_path, &mesh)?;
+    written.push(shape_path);
+    let topology = Topology::new(&mesh)?;
+    let ev = pictures::focus_vertex(&topology);
+    let mut runs = Vec::new();
+    for (slug, scheme, title) in schemes()? {
+        progress.say(&format!("polygonizing with all six methods under {title}"));
+        runs.push(polygonize(&mesh, slug, scheme, title)?);
+    }
+    progress.say("rendering one picture per method (λ = 0.9)");
+    let main = &runs[0];
+    let views = Views::of(&mesh, &topology, main, ev)?;
+    for (method, t) in &main.polygons {
+        let panels = method_panels(t, &views, 480, 360)?;
+        let title = format!("{} — {}, level {LEVELS}", method.name(), main.title);
+        let image = tr689_row(Some(&title), &panels);
+        written.push(save(&image, dir, &format!("method-{}.png", method.name()))?);
+    }
+    progress.say("composing the Figure-1 composites");
+    for run in &runs {
+        let views = Views::of(&mesh, &topology, run, ev)?;
+        let mut rows = Vec::new();
+        for (method, t) in &run.polygons {
+            let panels = method_panels(t, &views, 320, 240)?;
+            rows.push(tr689_row(Some(&figure_label(*method)), &panels));
+        }
+        let mut header = Image::filled(rows[0].width, 44, [255; 3]);
+        limitsurf_render::text::draw(
+            &mut header,
+            &format!(
+                "TR-689 Figure 1: {} at valence {VALENCE}, level {LEVELS}",
+                run.title
+            ),
+            12,
+            8,
+            26.0,
+            [0, 0, 0],
+        );
+        rows.insert(0, header);
+        let image = Image::stack(&rows, 6);
+        written.push(save(&image, dir, &format!("figure-1-{}.png", run.slug))?);
+    }
+    progress.say("writing the fidelity tables");
+    written.extend(write_tables(dir, &runs)?);
+    progress.say("plotting spectra, curvature, fidelity and spoke ratios");
+    written.extend(crate::commands::demo_plots::write_plots(
+        dir,
+        &mesh,
+        &topology,
+        ev,
+        &runs_for_plots(&runs),
+    )?);
+    progress.say("done");
+    eprintln!(
+        "limitsurf demo: wrote {} files to {}:",
+        written.len(),
+        dir.display()
+    );
+    for p in &written {
+        println!("{}", p.display());
+    }
+    Ok(())
+}
+
+/// A scheme of the demo: its file-name slug, the scheme, its title.
+type DemoScheme = (&'static str, Box<dyn Scheme>, String);
+
+/// The schemes of the demo: TR-689's λ = 0.9 and the tuner's value at valence 8.
+fn schemes() -> Result<Vec<DemoScheme>> {
+    let tuned = Bounded::tuned();
+    let lambda =
+        limitsurf::analysis::analyze(&tuned, VALENCE, limitsurf::scheme::Reach::TwoRing)?.lambda;
+    Ok(vec![
+        (
+            "lambda-0.9",
+            Box::new(Bounded::new(0.9)?) as Box<dyn Scheme>,
+            "bounded curvature, λ = 0.9".to_string(),
+        ),
+        (
+            "tuned",
+            Box::new(tuned),
+            format!("bounded curvature, tuned λ = {lambda:.4}"),
+        ),
+    ])
+}
+
+fn polygonize(
+    mesh: &PolyMesh,
+    slug: &'static str,
+    scheme: Box<dyn Scheme>,
+    title: String,
+) -> Result<Run> {
+    let surface = Evaluator::new(mesh, scheme.as_ref(), &EvalOptions::default())?;
+    let options = TessellateOptions::default().with_levels(LEVELS);
+    let mut polygons = Vec::new();
+    let mut fidelity = Vec::new();
+    for method in Method::ALL {
+        let clock = Instant::now();
+        let t = tessellate(mesh, scheme.as_ref(), method, &options)?;
+        let seconds = clock.elapsed().as_secs_f64();
+        fidelity.push(measure(&t, &surface, method.name(), seconds, true)?);
+        polygons.push((method, t));
+    }
+    Ok(Run {
+        slug,
+        title,
+        scheme,
+        surface,
+        polygons,
+        fidelity,
+    })
+}
+
+/// The views of TR-689's layout: the rendered surface and the polygon edges around the
+/// EV (4.5 times its level-n faces), and the close-up (2 times).
+struct Views {
+    around: View,
+    close: View,
+}
+
+impl Views {
+    fn of(mesh: &PolyMesh, topology: &Topology, run: &Run, ev: usize) -> Result<Views> {
+        let scheme = run.scheme.as_ref();
+        Ok(Views {
+            around: pictures::close_up(mesh, topology, scheme, &run.surface, ev, LEVELS, 4.5)?,
+            close: pictures::close_up(mesh, topology, scheme, &run.surface, ev, LEVELS, 2.0)?,
+        })
+    }
+}
+
+/// The rendered surface around the EV, its polygon edges over flat shading, and a
+/// close-up of the EV region. The rendered surface is what a renderer given only the
+/// polygons shows: smooth shading with normals averaged from the triangles around each
+/// vertex (given the exact limit normals, every method would shade alike).
+fn method_panels(t: &TriMesh, views: &Views, w: u32, h: u32) -> Result<[Image; 3]> {
+    let scene = pictures::polygonization(t);
+    let base = RenderOptions::default().with_size(w, h);
+    let polygons_only = limitsurf_render::Scene {
+        normals: None,
+        ..scene.clone()
+    };
+    let surface = render(&polygons_only, &base.clone().with_view(views.around))?;
+    let flat = base.with_shading(Shading::Flat).with_edges(true);
+    let edges = render(&scene, &flat.clone().with_view(views.around))?;
+    let close = render(&scene, &flat.with_view(views.close))?;
+    Ok([surface, edges, close])
+}
+
+fn tr689_row(title: Option<&str>, panels: &[Image; 3]) -> Image {
+    Image::figure(
+        title,
+        &[
+            ("rendered surface", &panels[0]),
+            ("polygon edges", &panels[1]),
+            ("close-up at the EV", &panels[2]),
+        ],
+        8,
+    )
+}
+
+/// TR-689's panel letters (its (e) is both `exact`'s mesh and the Bézier triangles).
+fn figure_label(method: Method) -> String {
+    let letter = match method {
+        Method::Uniform => "(a)",
+        Method::Limit => "(b)",
+        Method::Adaptive => "(c)",
+        Method::BezierSpokes => "(d)",
+        Method::Exact => "(e)",
+        Method::BezierTriangles => "(f)",
+    };
+    format!("{letter} {}", method.name())
+}
+
+fn save(image: &Image, dir: &Path, name: &str) -> Result<PathBuf> {
+    let path = dir.join(name);
+    image.save(&path)?;
+    Ok(path)
+}
+
+/// `fidelity-<scheme>.json` in the shape of `compare --json`, and `fidelity.md`.
+fn write_tables(dir: &Path, runs: &[Run]) -> Result<Vec<PathBuf>> {
+    let mut out = Vec::new();
+    let mut md = format!(
+        "# Figure-1 fidelity\n\nValence-{VALENCE} EV at the centre of z = x² + ½ y² (`shapes::figure_one({VALENCE}, {RINGS})`), \
+         level {LEVELS}, written by `limitsurf demo`. Normal deviation: each triangle's normal against the exact limit \
+         normal at its centroid's parameters; distance: parametric.\n"
+    );
+    for run in runs {
+        let json = serde_json::json!({
+            "mesh": "figure-1.obj",
+            "scheme": run.scheme.name(),
+            "levels": LEVELS,
+            "methods": run.fidelity,
+        });
+        let path = dir.join(format!("fidelity-{}.json", run.slug));
+        std::fs::write(&path, serde_json::to_string_pretty(&json)? + "\n")
+            .with_context(|| format!("writing {}", path.display()))?;
+        out.push(path);
+        md += &format!(
+            "\n## {} (`{}`)\n\n{}",
+            run.title,
+            run.scheme.name(),
+            fidelity_markdown(&run.fidelity)
+        );
+    }
+    let path = dir.join("fidelity.md");
+    std::fs::write(&path, md).with_context(|| format!("writing {}", path.display()))?;
+    out.push(path);
+    Ok(out)
+}
+
+/// What the plots need of each run.
+fn runs_for_plots(runs: &[Run]) -> Vec<crate::commands::demo_plots::PlotRun<'_>> {
+    runs.iter()
+        .map(|r| crate::commands::demo_plots::PlotRun {
+            slug: r.slug,
+            title: &r.title,
+            scheme: r.scheme.as_ref(),
+            surface: &r.surface,
+        })
+        .collect()
+}
