@@ -92,7 +92,7 @@ pub fn run(args: &DemoArgs) -> Result<()> {
     let main = &runs[0];
     let views = Views::of(&mesh, &topology, main, ev)?;
     for (method, t) in &main.polygons {
-        let panels = method_panels(t, &views, 480, 360)?;
+        let panels = method_panels(t, &views, 400, 300)?;
         let title = format!("{} — {}, level {LEVELS}", method.name(), main.title);
         let image = tr689_row(Some(&title), &panels);
         written.push(save(&image, dir, &format!("method-{}.png", method.name()))?);
