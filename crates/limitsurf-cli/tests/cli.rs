@@ -860,6 +860,10 @@ fn render_the_asset_suite() {
         (vec!["--color", "deviation"], "needs --method"),
         (vec!["--shading", "phong"], "shading"),
         (vec!["--supersample", "0"], "supersample"),
+        (
+            vec!["--view", "close-up", "--focus", "8"],
+            "vertex 8 does not exist",
+        ),
         (vec!["--method", "exact", "--color", "hue"], "colour map"),
     ] {
         let mut args = vec!["render", s(&mesh), "-o", s(&out)];

@@ -23,9 +23,12 @@ pub struct RenderArgs {
     pub method: Option<String>,
     #[command(flatten)]
     pub surface: SurfaceArgs,
-    /// three-quarter, top, side, or close-up (on the first extraordinary vertex).
+    /// three-quarter, top, side, or close-up (on --focus).
     #[arg(long, default_value = "three-quarter")]
     pub view: String,
+    /// The base vertex a close-up looks at. Default: the first extraordinary vertex.
+    #[arg(long)]
+    pub focus: Option<usize>,
     /// flat (one normal per triangle: shows facets) or smooth (the vertex normals).
     /// Default: smooth for a polygonization, flat for the control mesh.
     #[arg(long)]
@@ -100,7 +103,20 @@ pub fn run(args: &RenderArgs) -> Result<()> {
         ("top", _) => View::Top,
         ("side", _) => View::Side,
         ("close-up", Some(s)) => {
-            let v = pictures::focus_vertex(&topology);
+            let v = match args.focus {
+                Some(v) if v >= topology.vertex_count() => {
+                    return Err(limitsurf::Error::invalid(
+                        "--focus",
+                        format!(
+                            "vertex {v} does not exist; the mesh has {}",
+                            topology.vertex_count()
+                        ),
+                    )
+                    .into())
+                }
+                Some(v) => v,
+                None => pictures::focus_vertex(&topology),
+            };
             let levels = args.surface.levels;
             pictures::close_up(&mesh, &topology, scheme.as_ref(), s, v, levels, 2.5)?
         }
