@@ -4,9 +4,8 @@ use plotters::style::RGBColor;
 
 use crate::axis::{padded_linear, padded_log};
 use crate::canvas::{render, series_style, Canvas, Marker};
-use crate::frame::{
-    figure_title, layout_with_legend, AxisKind, LegendEntry, PanelText, Rect, Sample,
-};
+use crate::frame::{figure_title, AxisKind, PanelText, Rect};
+use crate::legend::{layout_with_legend, LegendEntry, Sample};
 use crate::{check_positive, PlotError, PlotSize};
 
 /// One measurement: a method's mesh with this many triangles deviates this much from the

@@ -72,6 +72,7 @@ mod canvas;
 mod curvature;
 mod fidelity;
 mod frame;
+mod legend;
 mod raster;
 mod spectrum;
 mod spoke;

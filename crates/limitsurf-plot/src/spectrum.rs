@@ -3,10 +3,8 @@
 use plotters::style::RGBColor;
 
 use crate::canvas::{render, Canvas, HAlign, Marker, VAlign};
-use crate::frame::{
-    draw_row_legend, figure_title, layout_panel, row_legend_height, AxisKind, LegendEntry,
-    PanelText, Rect, Sample,
-};
+use crate::frame::{figure_title, layout_panel, AxisKind, PanelText, Rect};
+use crate::legend::{draw_row_legend, row_legend_height, LegendEntry, Sample};
 use crate::{PlotError, PlotSize};
 
 /// Spectrum of a subdivision scheme's local subdivision matrix at an extraordinary vertex.

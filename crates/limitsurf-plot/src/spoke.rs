@@ -3,9 +3,8 @@
 
 use crate::axis::padded_log;
 use crate::canvas::{render, series_style, Canvas};
-use crate::frame::{
-    figure_title, layout_with_legend, AxisKind, LegendEntry, PanelText, Rect, Sample,
-};
+use crate::frame::{figure_title, AxisKind, PanelText, Rect};
+use crate::legend::{layout_with_legend, LegendEntry, Sample};
 use crate::{check_positive, check_series, PlotError, PlotSize, Series};
 
 /// Spoke/edge length ratio against subdivision level, measured against a prediction such
