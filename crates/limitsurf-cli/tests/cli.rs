@@ -956,3 +956,27 @@ fn analyze_and_compare_plots() {
     assert!(o.status.success(), "{}", stderr(&o));
     assert_eq!(&std::fs::read(&fidelity).unwrap()[1..4], b"PNG");
 }
+
+/// A method that refuses the input is reported and the others still run: on the cube
+/// at level 1 every face touches an EV, so `adaptive` has no regular edge to refine to.
+#[test]
+fn compare_reports_a_refusing_method_and_goes_on() {
+    let dir = scratch("refusal");
+    let mesh = dir.join("cube.obj");
+    shape("cube", &mesh);
+    let o = limitsurf(&["compare", s(&mesh), "--levels", "1", "--json"]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let json: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+    assert_eq!(json["methods"].as_array().unwrap().len(), 5);
+    let refused = json["refused"].as_array().unwrap();
+    assert_eq!(refused.len(), 1);
+    assert_eq!(refused[0]["method"], "adaptive");
+    assert!(refused[0]["error"]
+        .as_str()
+        .unwrap()
+        .contains("regular edge"));
+    let o = limitsurf(&["compare", s(&mesh), "--levels", "1"]);
+    assert!(String::from_utf8(o.stdout)
+        .unwrap()
+        .contains("adaptive refused:"));
+}

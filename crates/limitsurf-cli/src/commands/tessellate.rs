@@ -161,8 +161,26 @@ pub fn run_tessellate(args: &TessellateArgs) -> Result<()> {
 pub fn run_compare(args: &CompareArgs) -> Result<()> {
     let input = read_input(&args.mesh, &args.surface)?;
     let mut rows = Vec::new();
+    // A method that refuses this input (e.g. `adaptive` where every face touches an
+    // EV) is reported and skipped; the others still run. Internal errors still stop.
+    let mut refused: Vec<(Method, String)> = Vec::new();
     for method in Method::ALL {
-        rows.push(run_method(&input, method)?.1);
+        match run_method(&input, method) {
+            Ok((_, f)) => rows.push(f),
+            Err(e) if is_refusal(&e) => refused.push((method, format!("{e:#}"))),
+            Err(e) => return Err(e),
+        }
+    }
+    if rows.is_empty() {
+        let why: Vec<String> = refused
+            .iter()
+            .map(|(m, e)| format!("{}: {e}", m.name()))
+            .collect();
+        return Err(Error::invalid(
+            "compare",
+            format!("every method refused: {}", why.join("; ")),
+        )
+        .into());
     }
     if let Some(path) = &args.plot {
         let title = format!(
@@ -181,6 +199,10 @@ pub fn run_compare(args: &CompareArgs) -> Result<()> {
             "scheme": input.scheme.name(),
             "levels": args.surface.levels,
             "methods": rows,
+            "refused": refused
+                .iter()
+                .map(|(m, e)| serde_json::json!({ "method": m.name(), "error": e }))
+                .collect::<Vec<_>>(),
         });
         println!("{out}");
         return Ok(());
@@ -192,7 +214,15 @@ pub fn run_compare(args: &CompareArgs) -> Result<()> {
         args.surface.levels
     );
     print!("{}", fidelity_markdown(&rows));
+    for (m, e) in &refused {
+        println!("{} refused: {e}", m.name());
+    }
     Ok(())
+}
+
+/// Whether `e` is the library refusing the input (the user's to act on).
+fn is_refusal(e: &anyhow::Error) -> bool {
+    e.downcast_ref::<Error>().is_some_and(|e| e.is_user_error())
 }
 
 /// The fidelity rows as a Markdown table (the one `compare` prints).
