@@ -908,6 +908,7 @@ fn demo_writes_pictures_tables_and_plots() {
         "curvature-lambda-0.9.png",
         "fidelity-lambda-0.9.png",
         "spoke-ratio.png",
+        "deviation-lambda-0.9.png",
         "fidelity.md",
     ] {
         assert!(
@@ -931,7 +932,7 @@ fn demo_writes_pictures_tables_and_plots() {
         md.contains("| bezier-triangles |") && md.contains("tuned"),
         "{md}"
     );
-    assert!(stderr(&o).contains("[ 8/8]"), "{}", stderr(&o));
+    assert!(stderr(&o).contains("[ 9/9]"), "{}", stderr(&o));
 }
 
 /// `scheme analyze --plot` and `compare --plot` write PNGs.

@@ -4,7 +4,7 @@
 use crate::image::Image;
 use crate::text;
 
-/// Control colours at equal steps of the map, linear RGB in [0, 1].
+/// Control colours at equal steps of the map, sRGB in [0, 1].
 const STOPS: [[f32; 3]; 7] = [
     [0.27, 0.00, 0.33],
     [0.26, 0.24, 0.52],
@@ -15,8 +15,8 @@ const STOPS: [[f32; 3]; 7] = [
     [0.99, 0.91, 0.15],
 ];
 
-/// The colour at `t` ∈ [0, 1] (clamped; NaN maps to grey).
-pub fn colour(t: f64) -> [f32; 3] {
+/// The sRGB colour at `t` ∈ [0, 1] (clamped; NaN maps to grey).
+pub fn srgb(t: f64) -> [f32; 3] {
     if !t.is_finite() {
         return [0.6, 0.6, 0.6];
     }
@@ -24,6 +24,12 @@ pub fn colour(t: f64) -> [f32; 3] {
     let i = (x.floor() as usize).min(STOPS.len() - 2);
     let w = x - i as f32;
     std::array::from_fn(|k| STOPS[i][k] + w * (STOPS[i + 1][k] - STOPS[i][k]))
+}
+
+/// The colour at `t` in linear RGB, for shading (the renderer encodes its output as
+/// sRGB, so a lit colour of 1 comes out as [`srgb`]'s).
+pub fn colour(t: f64) -> [f32; 3] {
+    srgb(t).map(|c| c.powf(2.2))
 }
 
 /// The range a colour map spans and what it shows.
@@ -84,7 +90,7 @@ pub fn color_bar(scale: &ColorScale, height: u32) -> Image {
     let span = bottom.saturating_sub(top).max(1);
     for y in top..bottom {
         let t = 1.0 - (y - top) as f64 / span as f64;
-        let c = colour(t).map(|x| (x * 255.0).round() as u8);
+        let c = srgb(t).map(|x| (x * 255.0).round() as u8);
         img.fill_rect(pad as i64, y as i64, bar_w, 1, c);
     }
     for (i, tick) in ticks.iter().enumerate() {

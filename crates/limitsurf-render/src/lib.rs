@@ -179,9 +179,6 @@ impl RenderOptions {
     }
 }
 
-/// Width of the colour-bar panel at the right of images with a colour map.
-const BAR_WIDTH: u32 = 130;
-
 /// Render `scene` with `options`.
 pub fn render(scene: &Scene, options: &RenderOptions) -> Result<Image, RenderError> {
     scene.validate()?;
@@ -196,11 +193,12 @@ pub fn render(scene: &Scene, options: &RenderOptions) -> Result<Image, RenderErr
             .clone()
             .unwrap_or_else(|| ColorScale::of("value", v, 0.99))
     });
-    let bar = if scale.is_some() && options.width > 2 * BAR_WIDTH {
-        BAR_WIDTH
-    } else {
-        0
-    };
+    // The colour bar, sized to its labels, at the right; left out of narrow images.
+    let bar_image = scale
+        .as_ref()
+        .map(|s| colormap::color_bar(s, (options.height * 3 / 4).max(64)))
+        .filter(|b| options.width >= 2 * b.width + 16);
+    let bar = bar_image.as_ref().map_or(0, |b| b.width);
     let view_w = options.width - bar;
     let (centre, radius) = scene.bounds();
     let aspect = view_w as f64 / options.height as f64;
@@ -246,15 +244,14 @@ pub fn render(scene: &Scene, options: &RenderOptions) -> Result<Image, RenderErr
         height: options.height,
         rgb,
     };
-    match (scale, bar) {
-        (Some(s), b) if b > 0 => {
+    match bar_image {
+        Some(b) => {
             let mut out = Image::filled(options.width, options.height, options.background);
             out.blit(&view, 0, 0);
-            let bar_img = colormap::color_bar(&s, (options.height * 3 / 4).max(64));
-            out.blit(&bar_img, view_w as i64, (options.height / 8) as i64);
+            out.blit(&b, view_w as i64, (options.height / 8) as i64);
             Ok(out)
         }
-        _ => Ok(view),
+        None => Ok(view),
     }
 }
 

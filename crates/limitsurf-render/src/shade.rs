@@ -53,6 +53,7 @@ pub(crate) fn shade(t: &ScreenTriangle, b1: f32, b2: f32, light: &Light, smooth:
     if dot(n, view) < 0.0 {
         n = scale(n, -1.0);
     }
+    let mapped = light.scale.is_some();
     let base = match &light.scale {
         Some(s) => {
             let value = if light.per_triangle {
@@ -64,6 +65,11 @@ pub(crate) fn shade(t: &ScreenTriangle, b1: f32, b2: f32, light: &Light, smooth:
         }
         None => light.base,
     };
+    // With a colour map the colours must read true: more ambient, no highlight.
+    if mapped {
+        let diffuse = 0.55 + 0.45 * dot(n, light.key).max(0.0);
+        return base.map(|c| (c as f64 * diffuse) as f32);
+    }
     let diffuse = 0.16 + 0.64 * dot(n, light.key).max(0.0) + 0.22 * dot(n, light.fill).max(0.0);
     let half = unit(add(light.key, view)).unwrap_or(view);
     let specular = 0.18 * dot(n, half).max(0.0).powi(24);

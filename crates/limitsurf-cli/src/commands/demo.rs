@@ -5,7 +5,8 @@
 //! bounded-curvature scheme at λ = 0.9 (TR-689's worked example) and under the tuned
 //! table value for valence 8, and writes:
 //! * one picture per method in TR-689's layout (rendered surface, polygon edges,
-//!   close-up on the EV), and a composite of all methods per scheme;
+//!   close-up on the EV), a composite of all methods per scheme, and every method
+//!   coloured by its normal deviation;
 //! * the fidelity tables as JSON (the shape of `compare --json`) and Markdown;
 //! * the plots: spectra, curvature along rays, fidelity against triangle count, and the
 //!   spoke/edge ratio against (λ/½)ⁿ.
@@ -72,7 +73,7 @@ pub fn run(args: &DemoArgs) -> Result<()> {
     std::fs::create_dir_all(dir).with_context(|| format!("creating {}", dir.display()))?;
     let mut progress = Progress {
         step: 0,
-        total: 8,
+        total: 9,
         clock: Instant::now(),
     };
     let mut written = Vec::new();
@@ -121,6 +122,8 @@ pub fn run(args: &DemoArgs) -> Result<()> {
         let image = Image::stack(&rows, 6);
         written.push(save(&image, dir, &format!("figure-1-{}.png", run.slug))?);
     }
+    progress.say("colouring each method by its normal deviation (λ = 0.9)");
+    written.push(deviation_figure(dir, main, &views)?);
     progress.say("writing the fidelity tables");
     written.extend(write_tables(dir, &runs)?);
     progress.say("plotting spectra, curvature, fidelity and spoke ratios");
@@ -237,6 +240,53 @@ fn tr689_row(title: Option<&str>, panels: &[Image; 3]) -> Image {
         ],
         8,
     )
+}
+
+/// Every method around the EV, each triangle coloured by its normal deviation from the
+/// exact limit normal, on one scale (0° to the largest deviation near the EV of the
+/// accurate methods, so that `uniform`'s and `limit`'s saturate): where each one errs.
+fn deviation_figure(dir: &Path, run: &Run, views: &Views) -> Result<PathBuf> {
+    let top = run
+        .fidelity
+        .iter()
+        .filter(|f| !matches!(f.method.as_str(), "uniform" | "limit"))
+        .map(|f| f.max_normal_deviation_near_deg)
+        .fold(1.0f64, f64::max);
+    let scale = limitsurf_render::ColorScale {
+        label: "normal deviation (°)".into(),
+        min: 0.0,
+        max: top,
+    };
+    let mut panels = Vec::new();
+    for (method, t) in &run.polygons {
+        let (values, _) = pictures::colour_values(pictures::Colouring::Deviation, t, &run.surface)?;
+        let mut scene = pictures::polygonization(t);
+        scene.values = values;
+        let options = RenderOptions::default()
+            .with_size(460, 300)
+            .with_shading(Shading::Flat)
+            .with_view(views.around)
+            .with_scale(scale.clone());
+        panels.push((figure_label(*method), render(&scene, &options)?));
+    }
+    let row = |r: &[(String, Image)]| {
+        let refs: Vec<(&str, &Image)> = r.iter().map(|(l, i)| (l.as_str(), i)).collect();
+        Image::figure(None, &refs, 8)
+    };
+    let mut header = Image::filled(3 * 468 + 8, 44, [255; 3]);
+    limitsurf_render::text::draw(
+        &mut header,
+        &format!(
+            "Normal deviation from the exact limit, {}, level {LEVELS}",
+            run.title
+        ),
+        12,
+        8,
+        24.0,
+        [0, 0, 0],
+    );
+    let image = Image::stack(&[header, row(&panels[..3]), row(&panels[3..])], 4);
+    save(&image, dir, &format!("deviation-{}.png", run.slug))
 }
 
 /// TR-689's panel letters (its (e) is both `exact`'s mesh and the Bézier triangles).
