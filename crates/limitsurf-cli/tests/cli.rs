@@ -872,6 +872,9 @@ fn render_the_asset_suite() {
         assert_eq!(o.status.code(), Some(2), "{args:?}");
         assert!(stderr(&o).contains(says), "{args:?}: {}", stderr(&o));
     }
+    let o = limitsurf(&["render", s(&mesh), "-o", s(&dir.join("cube.jpg"))]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(stderr(&o).contains("PNG"), "{}", stderr(&o));
     let nan = dir.join("nan.obj");
     std::fs::write(&nan, "v 0 0 0\nv 1 0 nan\nv 0 1 0\nf 1 2 3\n").unwrap();
     let o = limitsurf(&["render", s(&nan), "-o", s(&out)]);

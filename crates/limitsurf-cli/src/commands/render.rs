@@ -72,6 +72,20 @@ pub fn run(args: &RenderArgs) -> Result<()> {
             .into())
         }
     };
+    let png = args
+        .output
+        .extension()
+        .is_some_and(|e| e.eq_ignore_ascii_case("png"));
+    if !png {
+        return Err(limitsurf::Error::invalid(
+            "-o",
+            format!(
+                "{}: render writes PNG; name the file .png",
+                args.output.display()
+            ),
+        )
+        .into());
+    }
     let colouring = args.color.as_deref().map(Colouring::parse).transpose()?;
     let method = args
         .method
