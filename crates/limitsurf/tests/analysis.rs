@@ -150,3 +150,24 @@ fn bounded_family_characteristic_maps_match_the_literature() {
     let c = characteristic(&Bounded::new(0.6).unwrap(), 8).unwrap();
     assert!(c.cup.one_sign && c.cup.ratio < 1.5, "{:?}", c.cup);
 }
+
+/// The 1-ring's shape in the characteristic map: √2 on the regular grid, above 1 for
+/// Catmull-Clark, a star (below 1) for the 1-ring bounded family at λ = 0.9, whose
+/// surface ripples.
+#[test]
+fn ring_shape_of_the_characteristic_map() {
+    use limitsurf::analysis::characteristic;
+    use limitsurf::scheme::{Bounded, CatmullClark};
+    let regular = characteristic(&CatmullClark, 4).unwrap().ring_shape;
+    assert!((regular - 2f64.sqrt()).abs() < 1e-9, "{regular}");
+    for n in [3, 5, 8, 12] {
+        let cc = characteristic(&CatmullClark, n).unwrap().ring_shape;
+        let tuned = characteristic(&Bounded::new(0.9).unwrap(), n)
+            .unwrap()
+            .ring_shape;
+        assert!(
+            cc > 1.2 && tuned < 0.8,
+            "valence {n}: CC {cc}, bounded 0.9 {tuned}"
+        );
+    }
+}

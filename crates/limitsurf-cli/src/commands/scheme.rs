@@ -118,6 +118,7 @@ fn analyze_command(args: &AnalyzeArgs) -> Result<()> {
             "injective": c.injective,
             "winding": c.winding,
             "jacobian_range": c.jacobian_range,
+            "ring_shape": c.ring_shape,
             "samples_per_patch_side": limitsurf::analysis::SAMPLES,
         });
         v["curvature"] = json!({ "cup": c.cup, "saddles": c.saddles });
@@ -213,12 +214,15 @@ fn curvature_text(c: &Curvature) -> String {
 fn characteristic_text(c: &Characteristic) -> String {
     format!(
         "  characteristic map   {}, {} (winding {}, Jacobian from {:.4} to {:.4} of its largest)\n  \
+         1-ring shape         face/edge radius {:.4}{}\n  \
          cup curvature        {}\n  saddle curvature     {}\n                       {}\n",
         if c.regular { "regular" } else { "NOT regular" },
         if c.injective { "injective" } else { "NOT injective" },
         c.winding,
         c.jacobian_range[0],
         c.jacobian_range[1],
+        c.ring_shape,
+        if c.ring_shape < 1.0 { " (a star: face points inside the edge points)" } else { "" },
         curvature_text(&c.cup),
         curvature_text(&c.saddles[0]),
         curvature_text(&c.saddles[1]),

@@ -59,6 +59,13 @@ pub struct Characteristic {
     pub cup: Curvature,
     /// The two saddles (frequency ±2 μ eigenfunctions).
     pub saddles: [Curvature; 2],
+    /// The 1-ring's shape in the characteristic map: the mean distance of the face
+    /// points f_i from the centre over that of the edge points e_i (exact: from the λ
+    /// eigenvectors). √2 on the regular grid, 1.28 for Catmull-Clark at valence 8.
+    /// Below 1 the new ring is a star, its face points inside its edge points, and the
+    /// map's Jacobian varies strongly within each level: 0.71 for `bounded:lambda=0.9`
+    /// at valence 8, whose surface ripples.
+    pub ring_shape: f64,
 }
 
 /// Analyse the characteristic map of `scheme` at valence `n`.
@@ -77,8 +84,24 @@ pub fn characteristic_of(scheme: &dyn Scheme, a: &Analysis) -> Result<Characteri
         modes.saddles[0].clone(),
         modes.saddles[1].clone(),
     ];
+    let ring_shape = ring_shape(n, &fields[0], &fields[1]);
     let samples = sample_ring(scheme, n, &fields)?;
-    Ok(summarise(n, &samples))
+    Ok(Characteristic {
+        ring_shape,
+        ..summarise(n, &samples)
+    })
+}
+
+/// Mean |χ(f_i) − χ(v)| over mean |χ(e_i) − χ(v)| ([`Characteristic::ring_shape`]).
+fn ring_shape(n: usize, x: &[f64], y: &[f64]) -> f64 {
+    let r = |k: usize| (x[k] - x[0]).hypot(y[k] - y[0]);
+    let edges: f64 = (1..=n).map(r).sum();
+    let faces: f64 = (n + 1..=2 * n).map(r).sum();
+    if edges > 0.0 {
+        faces / edges
+    } else {
+        f64::NAN
+    }
 }
 
 /// Real eigenfunctions (over the 2-ring, in the order of [`Reach::TwoRing`]).
@@ -285,6 +308,7 @@ fn summarise(n: usize, samples: &[Sample]) -> Characteristic {
         injective: regular && winding.abs() == 1,
         cup: k(2),
         saddles: [k(3), k(4)],
+        ring_shape: f64::NAN,
     }
 }
 
