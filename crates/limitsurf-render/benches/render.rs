@@ -3,28 +3,11 @@
 //! `cargo bench -p limitsurf-render --bench render`.
 
 use criterion::{criterion_group, criterion_main, Criterion, Throughput};
-use limitsurf_render::{render, RenderOptions, Scene, Shading, Values, View};
+use limitsurf_render::{render, RenderOptions, Shading, Values, View};
 
-fn saddle(n: usize) -> Scene {
-    let mut p = Vec::new();
-    for j in 0..=n {
-        for i in 0..=n {
-            let (x, y) = (
-                2.0 * i as f64 / n as f64 - 1.0,
-                2.0 * j as f64 / n as f64 - 1.0,
-            );
-            p.push([x, y, 0.5 * (x * x - y * y)]);
-        }
-    }
-    let id = |i: usize, j: usize| (j * (n + 1) + i) as u32;
-    let mut faces = Vec::new();
-    for j in 0..n {
-        for i in 0..n {
-            faces.extend([id(i, j), id(i + 1, j), id(i + 1, j + 1), id(i, j + 1)]);
-        }
-    }
-    Scene::from_polygons(p, &vec![4; n * n], &faces)
-}
+#[path = "../tests/common/mod.rs"]
+mod common;
+use common::saddle;
 
 fn bench(c: &mut Criterion) {
     let scene = saddle(160);
