@@ -348,6 +348,8 @@ fn runs_for_plots(runs: &[Run]) -> Vec<crate::commands::demo_plots::PlotRun<'_>>
             title: &r.title,
             scheme: r.scheme.as_ref(),
             surface: &r.surface,
+            fidelity: &r.fidelity,
+            level: LEVELS,
         })
         .collect()
 }

@@ -21,6 +21,9 @@ pub struct PlotRun<'a> {
     pub title: &'a str,
     pub scheme: &'a dyn Scheme,
     pub surface: &'a Evaluator,
+    /// The six methods' fidelity, already measured at level `level`.
+    pub fidelity: &'a [Fidelity],
+    pub level: u32,
 }
 
 /// Levels of the spoke-ratio plot.
@@ -45,11 +48,13 @@ pub fn write_plots(
         out.push(write(dir, &format!("curvature-{}.png", run.slug), &png)?);
     }
     if let Some(first) = runs.first() {
+        let known = (first.level, first.fidelity);
         let png = fidelity_plot(
             mesh,
             first.scheme,
             first.surface,
             &FIDELITY_LEVELS,
+            known,
             first.title,
         )?;
         out.push(write(dir, &format!("fidelity-{}.png", first.slug), &png)?);
@@ -121,16 +126,22 @@ pub fn curvature_plot(
     Ok(curvature_png(&plot, PlotSize::new(1100, 550))?)
 }
 
-/// Max and RMS normal deviation against triangle count, six methods at `levels`.
+/// Max and RMS normal deviation against triangle count, six methods at `levels`; the
+/// rows of `known.0` are `known.1`, measured already.
 pub fn fidelity_plot(
     mesh: &PolyMesh,
     scheme: &dyn Scheme,
     surface: &Evaluator,
     levels: &[u32],
+    known: (u32, &[Fidelity]),
     title: &str,
 ) -> Result<Vec<u8>> {
     let mut rows: Vec<Fidelity> = Vec::new();
     for &n in levels {
+        if n == known.0 {
+            rows.extend_from_slice(known.1);
+            continue;
+        }
         let options = TessellateOptions::default().with_levels(n);
         for method in Method::ALL {
             let t = tessellate(mesh, scheme, method, &options)?;
