@@ -59,6 +59,7 @@
 //! ```
 
 pub mod analysis;
+pub mod design;
 pub mod error;
 pub mod eval;
 pub mod io;

@@ -183,7 +183,7 @@ fn the_built_in_table_is_the_tuners_result() {
     }
     let scheme = Bounded::tuned();
     assert_eq!(scheme.name(), "bounded");
-    assert!((scheme.lambda_at(8).unwrap() - 0.603291).abs() < 1e-12);
+    assert!((scheme.lambda_at(8).unwrap() - 0.603028).abs() < 1e-12);
     let e = scheme.lambda_at(20).unwrap_err().to_string();
     assert!(e.contains("not 20") && e.contains("bounded:lambda="), "{e}");
 }

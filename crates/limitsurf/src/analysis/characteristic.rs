@@ -4,9 +4,10 @@
 //! Definitions (`research/literature.md` §2.3, §5.1, §7):
 //! * the characteristic map is the limit surface of the 2-ring control net whose
 //!   points are the real frequency-1 λ-eigenvectors (x = cosine mode, y = sine mode);
-//! * the characteristic ring is its image over the 3n regular bicubic patches that one
-//!   step of subdivision creates around the EV (three per sector), sampled on a
-//!   `SAMPLES × SAMPLES` grid of each patch;
+//! * the characteristic ring is its image over the annulus [0, 1]² ∖ [0, ½)² of each
+//!   quad at the EV, evaluated from the level-2 net ([`super::annulus`]: exact for every
+//!   scheme of 2-ring reach, checked against the evaluator), sampled on a
+//!   `SAMPLES × SAMPLES` grid of each of its 12 level-2 quads per sector;
 //! * regular: the Jacobian det ∂(x, y)/∂(u, v) has one sign at every sample;
 //!   winding: the loop through the sector centres (centre of the middle patch of each
 //!   sector) winds once around the EV; injective = regular and winding ±1 (a check on
@@ -18,16 +19,13 @@
 //!   surface has at the EV for data that excite that mode; they do not depend on the
 //!   ring (level) chosen.
 
-use super::patch::{control_grid, evaluate};
+use super::annulus::{Annulus, AnnulusPoint};
 use super::{analyze, Analysis};
 use crate::mesh::Topology;
-use crate::refine::{gather, RefineOptions, RefinementPlan};
+use crate::refine::{gather, ChildLayout, RefineOptions, RefinementPlan};
 use crate::scheme::{Reach, Scheme};
 use crate::{Error, Result};
 use std::f64::consts::PI;
-
-/// Samples per patch side.
-pub const SAMPLES: usize = 9;
 
 /// The curvature of one eigenfunction over the characteristic ring.
 #[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
@@ -181,63 +179,138 @@ fn frequency(space: &[Vec<f64>], n: usize, m: usize) -> Option<(Vec<f64>, Vec<f6
     (norm > 1e-6 * (n * n) as f64).then_some((c, s))
 }
 
-/// Per sample: the five fields' values and derivatives [f, f_u, f_v, f_uu, f_uv, f_vv],
-/// with the sector it belongs to and whether it is a sector centre.
+/// Per sample: the five fields' values and derivatives [f, f_s, f_t, f_ss, f_st, f_tt]
+/// with respect to sector coordinates, with where it lies.
 struct Sample {
-    sector: usize,
-    centre: bool,
+    at: AnnulusPoint,
     f: [[f64; 6]; 5],
 }
 
-fn sample_ring(scheme: &dyn Scheme, n: usize, fields: &[Vec<f64>; 5]) -> Result<Vec<Sample>> {
-    let mesh = crate::shapes::fan(n, 2);
-    let options = crate::mesh::TopologyOptions::default().with_max_valence(n.max(4));
-    let parent = Topology::with_options(&mesh, &options)?;
-    let plan = RefinementPlan::new(&parent, scheme, 1, &RefineOptions::default())?;
+/// The fan the ring is sampled on: [`crate::shapes::fan`]`(n, 3)`, whose EV (vertex 0)
+/// has a regular 2-ring and a third ring beyond it.
+pub const RING_FAN_SIZE: usize = 3;
+
+/// [`crate::shapes::fan`]`(n, 3)` with `fields` (weights over the EV's 2-ring in the
+/// order of [`Reach::TwoRing`]) as its x, y and z coordinates on the 2-ring and zero
+/// beyond: the control net whose limit over the EV's quads is the eigenfunctions' (the
+/// third ring does not reach those quads).
+pub fn eigen_fan(n: usize, fields: [&[f64]; 3]) -> Result<crate::mesh::PolyMesh> {
+    let mut mesh = crate::shapes::fan(n, RING_FAN_SIZE);
+    let parent = Topology::with_options(&mesh, &fan_options(n))?;
     let hood = gather(&parent, 0, Reach::TwoRing).ok_or_else(|| missing("2-ring"))?;
-    let mut levels = Vec::new();
-    for chunk in [[0, 1, 2], [3, 4, 2]] {
-        let mut pos = vec![0.0; 3 * parent.vertex_count()];
-        for (k, &p) in hood.points.iter().enumerate() {
-            for (d, &field) in chunk.iter().enumerate() {
-                pos[3 * p as usize + d] = fields[field][k];
-            }
+    mesh.positions.iter_mut().for_each(|p| *p = 0.0);
+    for (k, &p) in hood.points.iter().enumerate() {
+        for (d, field) in fields.iter().enumerate() {
+            mesh.positions[3 * p as usize + d] = field[k];
         }
-        levels.push(plan.refine_positions(&pos)?);
     }
-    let child = plan.topology(1);
+    Ok(mesh)
+}
+
+fn fan_options(n: usize) -> crate::mesh::TopologyOptions {
+    crate::mesh::TopologyOptions::default().with_max_valence(n.max(4))
+}
+
+/// One sample of the characteristic ring, addressed as the evaluator addresses points.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct RingSample {
+    /// Base face of [`crate::shapes::fan`]`(n, 3)` (the EV quad of the sample's sector).
+    pub face: usize,
+    /// Parameters in that face (DESIGN.md §3).
+    pub u: f64,
+    /// Parameters in that face.
+    pub v: f64,
+    /// Values of the five eigenfunctions: χ_x, χ_y, the cup, the two saddles.
+    pub values: [f64; 5],
+}
+
+/// Every sample of the characteristic ring of `scheme` at valence `n`, with the
+/// eigenfunctions' values there. The eigenvectors are those of
+/// [`characteristic_fields`]; put on the 2-ring by [`eigen_fan`], their limit surface at
+/// (face, u, v) is these values.
+pub fn ring_samples(scheme: &dyn Scheme, n: usize) -> Result<Vec<RingSample>> {
+    let fields = characteristic_fields(scheme, n)?;
+    let samples = sample_ring(scheme, n, &fields)?;
+    let mesh = crate::shapes::fan(n, RING_FAN_SIZE);
+    let parent = Topology::with_options(&mesh, &fan_options(n))?;
     let ring = parent.ring(0);
-    let mut out = Vec::new();
-    for (sector, (&f, &c)) in ring.faces.iter().zip(ring.corners).enumerate() {
-        let base = parent.face_offsets()[f as usize];
-        for step in 1..4u32 {
-            let q = (base + (c + step) % 4) as usize;
-            let grid = control_grid(child, q).ok_or_else(|| missing("regular ring patch"))?;
-            let values =
-                |level: &Vec<f64>, d: usize| grid.map(|row| row.map(|p| level[3 * p as usize + d]));
-            let grids = [
-                values(&levels[0], 0),
-                values(&levels[0], 1),
-                values(&levels[0], 2),
-                values(&levels[1], 0),
-                values(&levels[1], 1),
-            ];
-            for j in 0..SAMPLES {
-                for i in 0..SAMPLES {
-                    let (u, v) = (
-                        (i as f64 + 0.5) / SAMPLES as f64,
-                        (j as f64 + 0.5) / SAMPLES as f64,
-                    );
-                    out.push(Sample {
-                        sector,
-                        centre: step == 2 && i == SAMPLES / 2 && j == SAMPLES / 2,
-                        f: grids.map(|g| evaluate(&g, u, v)),
-                    });
-                }
-            }
-        }
-    }
-    Ok(out)
+    samples
+        .iter()
+        .map(|s| {
+            let sector = s.at.sector;
+            let face = ring.faces[sector] as usize;
+            let corner = ring.corners[sector] as usize;
+            let spoke = parent.other_end(ring.edges[sector] as usize, 0);
+            let (u, v) = face_parameters(parent.face(face), corner, spoke, s.at.st);
+            Ok(RingSample {
+                face,
+                u,
+                v,
+                values: s.f.map(|f| f[0]),
+            })
+        })
+        .collect()
+}
+
+/// The five real eigenvectors the characteristic analysis uses (over the 2-ring, in the
+/// order of [`Reach::TwoRing`]): χ_x, χ_y (frequency 1, λ), the cup (frequency 0, μ)
+/// and the two saddles (frequency 2, μ).
+pub fn characteristic_fields(scheme: &dyn Scheme, n: usize) -> Result<[Vec<f64>; 5]> {
+    let modes = Modes::of(&*analyze(scheme, n, Reach::TwoRing)?)?;
+    let [s1, s2] = modes.saddles;
+    Ok([modes.x, modes.y, modes.cup, s1, s2])
+}
+
+/// Face (u, v) of sector coordinates `st` in a quad whose corner `corner` is the EV and
+/// one of whose neighbours of that corner is `spoke` (the sector's first spoke end).
+fn face_parameters(face: &[u32], corner: usize, spoke: u32, st: [f64; 2]) -> (f64, f64) {
+    const UV: [[f64; 2]; 4] = [[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]];
+    let (next, prev) = ((corner + 1) % 4, (corner + 3) % 4);
+    let (a, b) = if face[next] == spoke {
+        (next, prev)
+    } else {
+        (prev, next)
+    };
+    let o = UV[corner];
+    let along = |k: usize, d: usize| UV[k][d] - o[d];
+    (
+        o[0] + st[0] * along(a, 0) + st[1] * along(b, 0),
+        o[1] + st[0] * along(a, 1) + st[1] * along(b, 1),
+    )
+}
+
+/// The fields refined twice by the scheme itself, sampled over the annulus
+/// ([`super::annulus`]: exact for every scheme of 2-ring reach).
+fn sample_ring(scheme: &dyn Scheme, n: usize, fields: &[Vec<f64>; 5]) -> Result<Vec<Sample>> {
+    let zero = vec![0.0; fields[0].len()];
+    let meshes = [
+        eigen_fan(n, [&fields[0], &fields[1], &fields[2]])?,
+        eigen_fan(n, [&fields[3], &fields[4], &zero])?,
+    ];
+    let parent = Topology::with_options(&meshes[0], &fan_options(n))?;
+    let plan = RefinementPlan::new(&parent, scheme, 2, &RefineOptions::default())?;
+    let ev = ChildLayout::of(plan.topology(1))
+        .vertex_point(ChildLayout::of(&parent).vertex_point(0) as usize);
+    let annulus =
+        Annulus::around(plan.topology(2), ev).ok_or_else(|| missing("level-2 annulus"))?;
+    let levels: Vec<Vec<f64>> = meshes
+        .iter()
+        .map(|m| plan.refine_positions(&m.positions))
+        .collect::<Result<_>>()?;
+    let field = |k: usize| {
+        let (level, d) = (&levels[k / 3], k % 3);
+        annulus.sample(n, |p| level[3 * p as usize + d])
+    };
+    let sampled: Vec<Vec<[f64; 6]>> = [0, 1, 2, 3, 4].map(field).into();
+    Ok(annulus
+        .points()
+        .into_iter()
+        .enumerate()
+        .map(|(k, at)| Sample {
+            at,
+            f: [0, 1, 2, 3, 4].map(|f| sampled[f][k]),
+        })
+        .collect())
 }
 
 /// Gaussian curvature det Hess_{x,y} z from (u, v) derivatives.
@@ -288,8 +361,8 @@ fn summarise(n: usize, samples: &[Sample]) -> Characteristic {
     let regular = jmin > 0.0 || jmax < 0.0;
     let mut centres: Vec<(usize, f64, f64)> = samples
         .iter()
-        .filter(|s| s.centre)
-        .map(|s| (s.sector, s.f[0][0], s.f[1][0]))
+        .filter(|s| s.at.centre)
+        .map(|s| (s.at.sector, s.f[0][0], s.f[1][0]))
         .collect();
     centres.sort_by_key(|c| c.0);
     let winding = winding_number(&centres);

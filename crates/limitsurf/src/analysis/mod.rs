@@ -8,17 +8,24 @@
 //! spectra of Catmull-Clark and the bounded family (the tests compare them with the
 //! closed forms to 1e-12). Results are cached per (scheme name, valence, reach).
 
+pub(crate) mod annulus;
 mod characteristic;
 mod local_matrix;
+pub(crate) mod nelder_mead;
 pub(crate) mod patch;
 mod ring_tuner;
 mod scheme_file;
+mod sector_grid;
 mod shape_warning;
 mod spectrum;
 mod stencils;
 mod tuner;
 
-pub use characteristic::{characteristic, characteristic_of, Characteristic, Curvature, SAMPLES};
+pub use annulus::{AnnulusPoint, SAMPLES};
+pub use characteristic::{
+    characteristic, characteristic_fields, characteristic_of, eigen_fan, ring_samples,
+    Characteristic, Curvature, RingSample, RING_FAN_SIZE,
+};
 pub use local_matrix::{local_matrix, LocalMatrix};
 pub use ring_tuner::{
     bounded_ring, standard_ring_stencils, tune_ring, tune_ring_with, RingTuned, MAX_EVALUATIONS,

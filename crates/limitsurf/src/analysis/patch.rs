@@ -1,54 +1,5 @@
-//! Regular bicubic B-spline patches of a quad mesh: gathering the 4 × 4 control grid of
-//! a quad whose corners are all regular, and evaluating the patch with derivatives.
-
-use crate::mesh::Topology;
-
-/// The 16 control points of the patch of face `f`, row-major with `grid[j][i]` at
-/// (u, v) = (i − 1, j − 1) in units of the face; face corner 0 at (1, 1), corner 1 at
-/// (2, 1), corner 3 at (1, 2). `None` unless every corner of `f` is an interior
-/// valence-4 vertex surrounded by quads.
-pub fn control_grid(t: &Topology, f: usize) -> Option<[[u32; 4]; 4]> {
-    let face = t.face(f);
-    if face.len() != 4 {
-        return None;
-    }
-    // Grid position and local axes (towards the next corner, towards the previous one).
-    type Frame = ((i32, i32), (i32, i32), (i32, i32));
-    const FRAMES: [Frame; 4] = [
-        ((1, 1), (1, 0), (0, 1)),
-        ((2, 1), (0, 1), (-1, 0)),
-        ((2, 2), (-1, 0), (0, -1)),
-        ((1, 2), (0, -1), (1, 0)),
-    ];
-    let mut grid = [[u32::MAX; 4]; 4];
-    for (k, &(g, a, b)) in FRAMES.iter().enumerate() {
-        let v = face[k];
-        let ring = t.ring(v as usize);
-        if ring.boundary || ring.valence() != 4 {
-            return None;
-        }
-        let j = ring.faces.iter().position(|&x| x as usize == f)?;
-        let at = |d: (i32, i32)| ((g.0 + d.0) as usize, (g.1 + d.1) as usize);
-        let far_end = |m: usize| t.other_end(ring.edges[(j + m) % 4] as usize, v);
-        let far_corner = |m: usize| {
-            let q = t.face(ring.faces[(j + m) % 4] as usize);
-            (q.len() == 4).then(|| q[(ring.corners[(j + m) % 4] as usize + 2) % 4])
-        };
-        let set = |grid: &mut [[u32; 4]; 4], (i, jj): (usize, usize), p: u32| grid[jj][i] = p;
-        set(&mut grid, at((0, 0)), v);
-        set(&mut grid, at(a), far_end(0));
-        set(&mut grid, at(b), far_end(1));
-        set(&mut grid, at((-a.0, -a.1)), far_end(2));
-        set(&mut grid, at((-b.0, -b.1)), far_end(3));
-        set(&mut grid, at((b.0 - a.0, b.1 - a.1)), far_corner(1)?);
-        set(&mut grid, at((-a.0 - b.0, -a.1 - b.1)), far_corner(2)?);
-        set(&mut grid, at((a.0 - b.0, a.1 - b.1)), far_corner(3)?);
-    }
-    grid.iter()
-        .flatten()
-        .all(|&p| p != u32::MAX)
-        .then_some(grid)
-}
+//! Regular bicubic B-spline patches: evaluating a scalar patch of a 4 × 4 control grid
+//! with its first and second derivatives.
 
 /// Uniform cubic B-spline basis at `t` and its first two derivatives.
 pub(crate) fn basis(t: f64) -> [[f64; 4]; 3] {

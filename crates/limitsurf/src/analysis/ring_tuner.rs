@@ -9,6 +9,7 @@
 //! over the ring (a nearly singular map makes K blow up and would game the objective),
 //! or whose 2-ring block would bring an eigenvalue up to μ, scores infinity. The search stops after [`MAX_EVALUATIONS`] evaluations.
 
+use super::nelder_mead::nelder_mead;
 use super::{analyze_uncached, characteristic_of, local_matrix};
 use crate::scheme::bounded_ring::{RingStencils, RING_PARAMETERS};
 use crate::scheme::{Bounded, BoundedRing, CatmullClark, Reach};
@@ -119,68 +120,4 @@ pub fn tune_ring_with(n: usize, lambda: f64, budget: usize) -> Result<RingTuned>
         objective,
         largest_other,
     })
-}
-
-type Point = [f64; RING_PARAMETERS];
-
-/// Minimise `f` from `start` with initial simplex size `step`.
-fn nelder_mead(
-    f: impl Fn(&Point) -> Result<f64>,
-    start: Point,
-    step: f64,
-    budget: usize,
-) -> Result<(Point, f64)> {
-    let mut simplex: Vec<(Point, f64)> = Vec::with_capacity(RING_PARAMETERS + 1);
-    simplex.push((start, f(&start)?));
-    for k in 0..RING_PARAMETERS {
-        let mut p = start;
-        p[k] += step;
-        simplex.push((p, f(&p)?));
-    }
-    let mut evaluations = simplex.len();
-    let combine = |a: &Point, b: &Point, t: f64| -> Point {
-        std::array::from_fn(|i| a[i] + t * (b[i] - a[i]))
-    };
-    while evaluations < budget {
-        simplex.sort_by(|a, b| a.1.total_cmp(&b.1));
-        let worst = simplex[RING_PARAMETERS];
-        let centroid: Point = std::array::from_fn(|i| {
-            simplex[..RING_PARAMETERS]
-                .iter()
-                .map(|s| s.0[i])
-                .sum::<f64>()
-                / RING_PARAMETERS as f64
-        });
-        let reflected = combine(&centroid, &worst.0, -1.0);
-        let fr = f(&reflected)?;
-        evaluations += 1;
-        if fr < simplex[0].1 {
-            let expanded = combine(&centroid, &worst.0, -2.0);
-            let fe = f(&expanded)?;
-            evaluations += 1;
-            simplex[RING_PARAMETERS] = if fe < fr {
-                (expanded, fe)
-            } else {
-                (reflected, fr)
-            };
-        } else if fr < simplex[RING_PARAMETERS - 1].1 {
-            simplex[RING_PARAMETERS] = (reflected, fr);
-        } else {
-            let contracted = combine(&centroid, &worst.0, 0.5);
-            let fc = f(&contracted)?;
-            evaluations += 1;
-            if fc < worst.1 {
-                simplex[RING_PARAMETERS] = (contracted, fc);
-            } else {
-                let best = simplex[0].0;
-                for s in simplex.iter_mut().skip(1) {
-                    s.0 = combine(&best, &s.0, 0.5);
-                    s.1 = f(&s.0)?;
-                    evaluations += 1;
-                }
-            }
-        }
-    }
-    simplex.sort_by(|a, b| a.1.total_cmp(&b.1));
-    Ok(simplex[0])
 }

@@ -1,0 +1,133 @@
+//! Completing the matrix: the smallest change to Catmull-Clark's 2-ring matrix that
+//! has the designed eigenvectors.
+//!
+//! With X = [1, χ_x, χ_y, cup, saddle_re, saddle_im] ((6n + 1) × 6) and
+//! Λ = diag(1, λ, λ, μ, μ, μ), A = A_CC + (XΛ − A_CC X) X⁺ is the smallest change in the
+//! Frobenius norm with A X = X Λ. It keeps the symmetries of X and A_CC and row sums
+//! of 1 (the constant vector is a column). Its other eigenvalues are those of
+//! (I − P) A_CC (I − P), P = X X⁺, which the caller checks against μ.
+//!
+//! The cup's EV value never reaches the annulus (the EV is in none of the annulus's
+//! nets, two levels down), but it changes the matrix, so it is chosen to minimise
+//! ‖ΔA‖_F. (A multiple of the constant vector is not free: Catmull-Clark's outer rules
+//! scale it by 1 where the 2-ring scales it by μ, so it changes the cup's shape.)
+
+use super::fit::solve;
+use crate::analysis::nelder_mead::nelder_mead;
+use crate::analysis::{local_matrix, LocalMatrix};
+use crate::scheme::{CatmullClark, Reach};
+use crate::{Error, Result};
+
+/// The completed matrix and how far it is from Catmull-Clark's.
+#[derive(Debug, Clone)]
+pub(crate) struct Completed {
+    pub(crate) matrix: LocalMatrix,
+    /// max |A − A_CC| over all entries.
+    pub(crate) max_change: f64,
+    /// ‖A − A_CC‖_F.
+    pub(crate) change_norm: f64,
+}
+
+/// Complete the matrix of valence `n` for the columns `[χ_x, χ_y, cup, s_re, s_im]`
+/// (the cup without its EV value) with eigenvalues λ and μ.
+pub(crate) fn complete(
+    n: usize,
+    lambda: f64,
+    mu: f64,
+    columns: [Vec<f64>; 5],
+) -> Result<Completed> {
+    let cc = local_matrix(&CatmullClark, n, Reach::TwoRing)?;
+    let size = cc.size;
+    let apply = |x: &[f64]| -> Vec<f64> {
+        (0..size)
+            .map(|i| (0..size).map(|j| cc.get(i, j) * x[j]).sum())
+            .collect()
+    };
+    let ones = vec![1.0; size];
+    let mut ev = vec![0.0; size];
+    ev[0] = 1.0;
+    let [cx, cy, cup, sr, si] = columns;
+    let fixed = [ones.clone(), cx, cy, sr, si];
+    let images: Vec<Vec<f64>> = fixed.iter().map(|x| apply(x)).collect();
+    let (cup_image, ev_image) = (apply(&cup), apply(&ev));
+    let eigen = [1.0, lambda, lambda, mu, mu];
+    // The cup column with EV value k: cup + k·δ_EV, and its A_CC image.
+    let cup_column = |k: &[f64; 1]| -> (Vec<f64>, Vec<f64>) {
+        let col = (0..size).map(|i| cup[i] + k[0] * ev[i]).collect();
+        let img = (0..size)
+            .map(|i| cup_image[i] + k[0] * ev_image[i])
+            .collect();
+        (col, img)
+    };
+    let assemble = |k: &[f64; 1]| -> ([Vec<f64>; 6], [Vec<f64>; 6]) {
+        let (col, img) = cup_column(k);
+        let x = [
+            fixed[0].clone(),
+            fixed[1].clone(),
+            fixed[2].clone(),
+            col.clone(),
+            fixed[3].clone(),
+            fixed[4].clone(),
+        ];
+        let mut r: [Vec<f64>; 6] = Default::default();
+        let values = [eigen[0], eigen[1], eigen[2], mu, eigen[3], eigen[4]];
+        let imgs = [
+            &images[0], &images[1], &images[2], &img, &images[3], &images[4],
+        ];
+        for c in 0..6 {
+            r[c] = (0..size)
+                .map(|i| values[c] * x[c][i] - imgs[c][i])
+                .collect();
+        }
+        (x, r)
+    };
+    let dot = |a: &[f64], b: &[f64]| a.iter().zip(b).map(|(x, y)| x * y).sum::<f64>();
+    let gram = |x: &[Vec<f64>; 6]| -> [[f64; 6]; 6] {
+        std::array::from_fn(|i| std::array::from_fn(|j| dot(&x[i], &x[j])))
+    };
+    // G⁻¹ Rᵀ column by column: ΔA = R G⁻¹ Xᵀ, ‖ΔA‖²_F = tr(G⁻¹ RᵀR).
+    let inverse_times = |g: [[f64; 6]; 6], b: [f64; 6]| solve(g, b);
+    let norm2 = |k: &[f64; 1]| -> Result<f64> {
+        let (x, r) = assemble(k);
+        let g = gram(&x);
+        let rr = gram(&r);
+        let mut trace = 0.0;
+        for j in 0..6 {
+            let col = inverse_times(g, std::array::from_fn(|i| rr[i][j])).ok_or_else(singular)?;
+            trace += col[j];
+        }
+        Ok(trace)
+    };
+    let (knobs, _) = nelder_mead(norm2, [0.0], 0.1, 100)?;
+    let (x, r) = assemble(&knobs);
+    let g = gram(&x);
+    // ΔA = R (G⁻¹ Xᵀ): row i of ΔA is Σ_c R[c][i] (G⁻¹ Xᵀ)[c][·].
+    let mut coef = vec![[0.0; 6]; size];
+    for (j, c) in coef.iter_mut().enumerate() {
+        *c = inverse_times(g, std::array::from_fn(|k| x[k][j])).ok_or_else(singular)?;
+    }
+    let mut data = cc.data.clone();
+    let (mut max_change, mut change2) = (0.0f64, 0.0);
+    for i in 0..size {
+        for j in 0..size {
+            let d: f64 = (0..6).map(|c| r[c][i] * coef[j][c]).sum();
+            data[i * size + j] += d;
+            max_change = max_change.max(d.abs());
+            change2 += d * d;
+        }
+    }
+    Ok(Completed {
+        matrix: LocalMatrix {
+            valence: n,
+            reach: Reach::TwoRing,
+            size,
+            data,
+        },
+        max_change,
+        change_norm: change2.sqrt(),
+    })
+}
+
+fn singular() -> Error {
+    Error::Unsupported("bounded-2ring: the designed eigenvectors are linearly dependent".into())
+}
