@@ -1,6 +1,7 @@
 //! Parsing `--scheme` and `--boundary` (DESIGN.md §7).
 
 use anyhow::{bail, Result};
+use limitsurf::design::BoundedTwoRing;
 use limitsurf::scheme::{BoundaryInterpolation, Bounded, CatmullClark, Scheme};
 
 /// The scheme named on the command line.
@@ -8,7 +9,15 @@ pub fn parse_scheme(text: &str) -> Result<Box<dyn Scheme>> {
     match text {
         "catmull-clark" | "cc" => Ok(Box::new(CatmullClark)),
         "bounded" => Ok(Box::new(Bounded::tuned())),
-        t if t.starts_with("bounded:") => Ok(Box::new(parse_bounded(&t["bounded:".len()..])?)),
+        "bounded-2ring" => Ok(Box::new(BoundedTwoRing::tuned())),
+        t if t.starts_with("bounded-2ring:") => Ok(Box::new(BoundedTwoRing::new(parse_lambda(
+            &t["bounded-2ring:".len()..],
+            "bounded-2ring",
+        )?)?)),
+        t if t.starts_with("bounded:") => Ok(Box::new(Bounded::new(parse_lambda(
+            &t["bounded:".len()..],
+            "bounded",
+        )?)?)),
         t if t.starts_with("file:") => {
             let path = std::path::Path::new(&t["file:".len()..]);
             let (scheme, reports) = limitsurf::analysis::load_scheme(path)?;
@@ -27,25 +36,24 @@ pub fn parse_scheme(text: &str) -> Result<Box<dyn Scheme>> {
             "--scheme",
             format!(
                 "unknown scheme '{t}'; expected catmull-clark (alias cc), bounded, \
-                 bounded:lambda=X or file:PATH"
+                 bounded:lambda=X, bounded-2ring, bounded-2ring:lambda=X or file:PATH"
             )
         )),
     }
 }
 
-/// `lambda=X` (the only parameter of the bounded family for now).
-fn parse_bounded(params: &str) -> Result<Bounded> {
+/// `lambda=X` (the only parameter of the bounded families).
+fn parse_lambda(params: &str, family: &str) -> Result<f64> {
     let bad = |why: String| limitsurf::Error::invalid("--scheme", why);
     let Some(value) = params.strip_prefix("lambda=") else {
         return Err(bad(format!(
-            "unknown bounded-scheme parameter '{params}'; expected bounded:lambda=X"
+            "unknown {family} parameter '{params}'; expected {family}:lambda=X"
         ))
         .into());
     };
-    let lambda: f64 = value
+    Ok(value
         .parse()
-        .map_err(|_| bad(format!("lambda '{value}' is not a number")))?;
-    Ok(Bounded::new(lambda)?)
+        .map_err(|_| bad(format!("lambda '{value}' is not a number")))?)
 }
 
 /// The boundary rule named on the command line.

@@ -4,6 +4,7 @@ use crate::scheme_arg::parse_scheme;
 use anyhow::{Context, Result};
 use clap::{Args, Subcommand};
 use limitsurf::analysis::{analyze, characteristic, tune, Analysis, Characteristic, Curvature};
+use limitsurf::metrics::{data_curvature, Quadratic, RingCurvature};
 use limitsurf::scheme::Reach;
 use serde_json::{json, Value};
 
@@ -71,11 +72,13 @@ pub struct AnalyzeArgs {
     /// Valence of the extraordinary vertex (3 or more).
     #[arg(long)]
     pub valence: usize,
-    /// Subdivision scheme: catmull-clark (cc) or bounded:lambda=X.
+    /// Subdivision scheme: catmull-clark (cc), bounded, bounded:lambda=X, bounded-2ring,
+    /// bounded-2ring:lambda=X or file:PATH.
     #[arg(long, default_value = "catmull-clark")]
     pub scheme: String,
-    /// Neighbourhood of the local subdivision matrix: one-ring (2n+1) or two-ring (6n+1).
-    #[arg(long, default_value = "one-ring")]
+    /// Neighbourhood of the local subdivision matrix: one-ring (2n+1), two-ring (6n+1),
+    /// or auto (the 1-ring unless the scheme's rules read the 2-ring).
+    #[arg(long, default_value = "auto")]
     pub reach: String,
     /// Print one JSON object instead of text.
     #[arg(long)]
@@ -97,7 +100,6 @@ pub fn run(args: &SchemeArgs) -> Result<()> {
 
 fn analyze_command(args: &AnalyzeArgs) -> Result<()> {
     let scheme = parse_scheme(&args.scheme)?;
-    let reach = parse_reach(&args.reach)?;
     if !(3..=limitsurf::mesh::TopologyOptions::DEFAULT_MAX_VALENCE).contains(&args.valence) {
         return Err(limitsurf::Error::invalid(
             "--valence",
@@ -109,8 +111,26 @@ fn analyze_command(args: &AnalyzeArgs) -> Result<()> {
         )
         .into());
     }
-    let a = analyze(scheme.as_ref(), args.valence, reach)?;
+    let a = if args.reach == "auto" {
+        match analyze(scheme.as_ref(), args.valence, Reach::OneRing) {
+            Err(limitsurf::Error::Unsupported(_)) => {
+                analyze(scheme.as_ref(), args.valence, Reach::TwoRing)?
+            }
+            other => other?,
+        }
+    } else {
+        analyze(scheme.as_ref(), args.valence, parse_reach(&args.reach)?)?
+    };
     let c = characteristic(scheme.as_ref(), args.valence)?;
+    let data = Quadratic::STANDARD
+        .iter()
+        .map(|&q| {
+            Ok((
+                q,
+                data_curvature(scheme.as_ref(), args.valence, q, DATA_RINGS)?,
+            ))
+        })
+        .collect::<Result<Vec<_>>>()?;
     if args.json {
         let mut v = to_json(&a, &scheme.name());
         v["characteristic_map"] = json!({
@@ -122,9 +142,20 @@ fn analyze_command(args: &AnalyzeArgs) -> Result<()> {
             "samples_per_patch_side": limitsurf::analysis::SAMPLES,
         });
         v["curvature"] = json!({ "cup": c.cup, "saddles": c.saddles });
+        v["data_curvature"] = json!(data
+            .iter()
+            .map(|(q, rings)| json!({
+                "data": q.name(),
+                "rings": rings,
+                "sign": data_sign(rings),
+            }))
+            .collect::<Vec<_>>());
         println!("{}", serde_json::to_string(&v)?);
     } else {
         print!("{}{}", text(&a, &scheme.name()), characteristic_text(&c));
+        for (q, rings) in &data {
+            println!("  {}", data_text(q, rings));
+        }
     }
     if let Some(path) = &args.plot {
         let png = crate::commands::demo_plots::spectrum_plot(
@@ -136,6 +167,42 @@ fn analyze_command(args: &AnalyzeArgs) -> Result<()> {
         eprintln!("limitsurf: wrote {}", path.display());
     }
     Ok(())
+}
+
+/// The rings of real data `scheme analyze` measures.
+const DATA_RINGS: std::ops::RangeInclusive<u32> = 3..=20;
+
+/// `positive`, `negative` or `changes` over every ring.
+fn data_sign(rings: &[RingCurvature]) -> &'static str {
+    if rings.iter().all(|r| r.k_min > 0.0) {
+        "positive"
+    } else if rings.iter().all(|r| r.k_max < 0.0) {
+        "negative"
+    } else {
+        "changes"
+    }
+}
+
+fn data_text(q: &Quadratic, rings: &[RingCurvature]) -> String {
+    let max_abs = |r: &RingCurvature| r.k_min.abs().max(r.k_max.abs());
+    let (first, last) = (&rings[0], &rings[rings.len() - 1]);
+    let wrong = rings
+        .iter()
+        .filter(|r| r.k_min <= 0.0 && r.k_max >= 0.0)
+        .count();
+    format!(
+        "data z = {:<12} K {} over rings {}-{} of the limit ({} rings with both signs); \
+         max |K| {:.4e} in ring {}, {:.4e} in ring {}",
+        q.name(),
+        data_sign(rings),
+        first.ring,
+        last.ring,
+        wrong,
+        max_abs(first),
+        first.ring,
+        max_abs(last),
+        last.ring,
+    )
 }
 
 /// A stencil split into the EV's own weight, edge and face neighbours (and the outer

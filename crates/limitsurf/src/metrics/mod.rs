@@ -17,9 +17,11 @@
 //! ([`curvature_along_ray`]), and the spoke/edge ratio of uniform refinement level by
 //! level ([`spoke_ratios`]), the polar artifact's cause.
 
+mod data_curvature;
 mod rays;
 mod spokes;
 
+pub use data_curvature::{data_curvature, Quadratic, RingCurvature};
 pub use rays::{curvature_along_ray, RayDirection, RaySample};
 pub use spokes::{spoke_ratios, SpokeRatio};
 

@@ -1,0 +1,152 @@
+//! The eigenvector-designed 2-ring family `bounded-2ring`: its spectrum, its shape
+//! targets (issue 11), real data on its exact limit surface, and its scheme files.
+
+use limitsurf::analysis::{analyze, characteristic, export_scheme, load_scheme, write_scheme_file};
+use limitsurf::design::BoundedTwoRing;
+use limitsurf::metrics::{data_curvature, Quadratic};
+use limitsurf::scheme::{Reach, Scheme};
+
+#[test]
+fn spectrum_is_as_designed_and_weights_stay_modest() {
+    let scheme = BoundedTwoRing::new(0.9).unwrap();
+    let d = scheme.design(8).unwrap();
+    let a = analyze(&scheme, 8, Reach::TwoRing).unwrap();
+    for (z, t) in a
+        .spectrum
+        .values
+        .iter()
+        .zip([1.0, 0.9, 0.9, 0.81, 0.81, 0.81])
+    {
+        assert!(
+            (z.re - t).abs() < 1e-10 && z.im.abs() < 1e-10,
+            "{z:?} vs {t}"
+        );
+    }
+    assert!(a.spectrum.values[6].modulus() < 0.81 * 0.5);
+    assert!(d.max_change < 0.16 && d.min_weight > -0.04, "{d:?}");
+    // The limit stencil is closer to a convex combination than the 1-ring family's
+    // (centre weight 1.30 against 1.80; not yet convex: see the README).
+    let one_ring = analyze(
+        &limitsurf::scheme::Bounded::new(0.9).unwrap(),
+        8,
+        Reach::OneRing,
+    )
+    .unwrap();
+    assert!(a.stencils.limit[0] < 1.35 && one_ring.stencils.limit[0] > 1.75);
+    assert_eq!(scheme.name(), "bounded-2ring:lambda=0.9");
+}
+
+#[test]
+fn lambda_0_9_has_a_convex_cup_and_hyperbolic_saddles_at_high_valence() {
+    let scheme = BoundedTwoRing::new(0.9).unwrap();
+    for (n, bound) in [(8, 4.0), (12, 2.5), (16, 2.0)] {
+        let c = characteristic(&scheme, n).unwrap();
+        assert!(c.injective, "n = {n}: {c:?}");
+        assert!(
+            c.cup.one_sign && c.cup.k_min > 0.0 && c.cup.ratio <= bound,
+            "n = {n}: cup {:?}",
+            c.cup
+        );
+        for s in c.saddles {
+            assert!(s.one_sign && s.k_max < 0.0, "n = {n}: saddle {s:?}");
+        }
+    }
+}
+
+#[test]
+fn lambda_0_8_has_a_convex_cup_at_every_valence_from_5_to_16() {
+    let scheme = BoundedTwoRing::new(0.8).unwrap();
+    for n in 5..=16 {
+        let c = characteristic(&scheme, n).unwrap();
+        assert!(
+            c.injective && c.cup.one_sign && c.cup.k_min > 0.0,
+            "n = {n}: {c:?}"
+        );
+        if n >= 8 {
+            assert!(c.cup.ratio <= 2.0, "n = {n}: cup ratio {}", c.cup.ratio);
+        }
+    }
+}
+
+/// Real data, exact evaluation: elliptic data stays elliptic in every ring, hyperbolic
+/// data hyperbolic, and the curvature settles (it grows without bound under
+/// Catmull-Clark, whose μ exceeds λ²).
+#[test]
+fn real_data_keeps_its_curvature_sign_and_the_curvature_settles() {
+    let scheme = BoundedTwoRing::new(0.9).unwrap();
+    for q in Quadratic::STANDARD {
+        let rings = data_curvature(&scheme, 8, q, 3..=30).unwrap();
+        for r in &rings[..18] {
+            if q.b > 0.0 {
+                assert!(
+                    r.k_min > 0.0,
+                    "{}: ring {} K from {}",
+                    q.name(),
+                    r.ring,
+                    r.k_min
+                );
+            } else {
+                assert!(
+                    r.k_max < 0.0,
+                    "{}: ring {} K up to {}",
+                    q.name(),
+                    r.ring,
+                    r.k_max
+                );
+            }
+        }
+        let size = |k: usize| rings[k].k_min.abs().max(rings[k].k_max.abs());
+        let last = rings.len() - 1;
+        assert!(
+            size(last) / size(last - 1) < 1.02,
+            "{}: still growing",
+            q.name()
+        );
+    }
+    let cc = data_curvature(
+        &limitsurf::scheme::CatmullClark,
+        8,
+        Quadratic::STANDARD[0],
+        28..=30,
+    )
+    .unwrap();
+    assert!(cc[2].k_max / cc[1].k_max > 1.1);
+}
+
+#[test]
+fn the_family_exports_to_a_two_ring_file_that_reloads_to_the_same_weights() {
+    let scheme = BoundedTwoRing::new(0.9).unwrap();
+    let dir = std::env::temp_dir().join(format!("limitsurf-2ring-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let path = dir.join("bounded-2ring.toml");
+    let file = export_scheme(&scheme, "bounded-2ring-0.9", &[8], Reach::TwoRing).unwrap();
+    write_scheme_file(&file, &path).unwrap();
+    let (loaded, _) = load_scheme(&path).unwrap();
+    let ours = analyze(&scheme, 8, Reach::TwoRing).unwrap();
+    let theirs = analyze(&loaded, 8, Reach::TwoRing).unwrap();
+    let d = ours
+        .matrix
+        .data
+        .iter()
+        .zip(&theirs.matrix.data)
+        .map(|(a, b)| (a - b).abs())
+        .fold(0.0, f64::max);
+    assert!(d < 1e-15, "weights differ by {d:e}");
+    let ours = scheme.neighbourhood_rules(8).unwrap().unwrap();
+    let theirs = loaded.neighbourhood_rules(8).unwrap().unwrap();
+    let (a, b) = (ours.limit.as_ref().unwrap(), theirs.limit.as_ref().unwrap());
+    let d = a
+        .position
+        .iter()
+        .zip(&b.position)
+        .map(|(x, y)| (x - y).abs())
+        .fold(0.0, f64::max);
+    assert!(d < 1e-12, "limit stencils differ by {d:e}");
+}
+
+#[test]
+fn out_of_range_lambda_is_refused_with_the_range() {
+    let e = BoundedTwoRing::new(0.4).unwrap_err().to_string();
+    assert!(e.contains("(0.5, 1)"), "{e}");
+    assert!(BoundedTwoRing::new(1.0).is_err() && BoundedTwoRing::new(f64::NAN).is_err());
+}
