@@ -2,8 +2,9 @@
 //!
 //! Builds the Figure-1 shape (valence-8 EV at the centre of z = x² + ½ y², a round
 //! fan of 8 × 4 × 4 quads), polygonizes it with all six methods at level 3 under the
-//! bounded-curvature scheme at λ = 0.9 (TR-689's worked example) and under the tuned
-//! table value for valence 8, and writes:
+//! eigenvector-designed 2-ring family at λ = 0.9 (TR-689's worked example, whose limit
+//! surface is smooth), under the 1-ring family at λ = 0.9 (whose limit surface itself
+//! ripples) and under the 1-ring tuner's value for valence 8, and writes:
 //! * one picture per method in TR-689's layout (rendered surface, polygon edges,
 //!   close-up on the EV), a composite of all methods per scheme, and every method
 //!   coloured by its normal deviation;
@@ -15,6 +16,7 @@ use crate::commands::tessellate::fidelity_markdown;
 use crate::pictures;
 use anyhow::{Context, Result};
 use clap::Args;
+use limitsurf::design::BoundedTwoRing;
 use limitsurf::eval::{EvalOptions, Evaluator};
 use limitsurf::mesh::{PolyMesh, Topology};
 use limitsurf::metrics::{measure, Fidelity};
@@ -73,7 +75,7 @@ pub fn run(args: &DemoArgs) -> Result<()> {
     std::fs::create_dir_all(dir).with_context(|| format!("creating {}", dir.display()))?;
     let mut progress = Progress {
         step: 0,
-        total: 9,
+        total: 10,
         clock: Instant::now(),
     };
     let mut written = Vec::new();
@@ -149,7 +151,10 @@ pub fn run(args: &DemoArgs) -> Result<()> {
 /// A scheme of the demo: its file-name slug, the scheme, its title.
 type DemoScheme = (&'static str, Box<dyn Scheme>, String);
 
-/// The schemes of the demo: TR-689's λ = 0.9 and the tuner's value at valence 8.
+/// The schemes of the demo: TR-689's λ = 0.9 under the 2-ring family (whose limit
+/// surface is smooth there), the 1-ring family at the same λ (whose limit surface
+/// itself ripples: an instructive comparison), and the 1-ring tuner's value at
+/// valence 8.
 fn schemes() -> Result<Vec<DemoScheme>> {
     let tuned = Bounded::tuned();
     let lambda =
@@ -157,8 +162,13 @@ fn schemes() -> Result<Vec<DemoScheme>> {
     Ok(vec![
         (
             "lambda-0.9",
-            Box::new(Bounded::new(0.9)?) as Box<dyn Scheme>,
-            "bounded curvature, λ = 0.9".to_string(),
+            Box::new(BoundedTwoRing::new(0.9)?) as Box<dyn Scheme>,
+            "bounded-2ring, λ = 0.9".to_string(),
+        ),
+        (
+            "lambda-0.9-one-ring",
+            Box::new(Bounded::new(0.9)?),
+            "1-ring family, λ = 0.9 (its limit surface ripples)".to_string(),
         ),
         (
             "tuned",
