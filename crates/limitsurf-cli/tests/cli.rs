@@ -906,6 +906,7 @@ fn demo_writes_pictures_tables_and_plots() {
         "method-uniform.png",
         "method-bezier-triangles.png",
         "figure-1-lambda-0.9.png",
+        "figure-1-lambda-0.9-one-ring.png",
         "figure-1-tuned.png",
         "spectrum-lambda-0.9.png",
         "curvature-lambda-0.9.png",
@@ -923,8 +924,32 @@ fn demo_writes_pictures_tables_and_plots() {
         &std::fs::read_to_string(dir.join("fidelity-lambda-0.9.json")).unwrap(),
     )
     .unwrap();
-    assert_eq!(json["scheme"], "bounded:lambda=0.9");
+    assert_eq!(json["scheme"], "bounded-2ring:lambda=0.9");
     assert_eq!(json["methods"].as_array().unwrap().len(), 6);
+    // Issue 11's fidelity goal: the accurate methods reach, near the EV, the regular
+    // region's max deviation of `limit`, with at most 1.3 × uniform's triangles.
+    let method = |name: &str| {
+        json["methods"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .find(|m| m["method"] == name)
+            .unwrap()
+            .clone()
+    };
+    let f = |m: &serde_json::Value, key: &str| m[key].as_f64().unwrap();
+    let goal = f(&method("limit"), "max_normal_deviation_regular_deg");
+    let budget = 1.3 * f(&method("uniform"), "triangles");
+    for name in ["exact", "bezier-triangles", "adaptive"] {
+        let m = method(name);
+        assert!(
+            f(&m, "max_normal_deviation_near_deg") <= goal,
+            "{name}: {m}"
+        );
+        if name != "adaptive" {
+            assert!(f(&m, "triangles") <= budget, "{name}: {m}");
+        }
+    }
     assert!(json["methods"]
         .as_array()
         .unwrap()

@@ -19,8 +19,8 @@ fn main() {
             Ok(d) => {
                 let c = characteristic(&scheme, n).expect("analysable");
                 println!(
-                    "n {n} lambda {lambda}: chi {:?} deviation {:.3} next {:.3} max|dA| {:.3} min w {:.3} | cup {:?} saddles {:?} {:?} injective {} ({:.2} s)",
-                    d.eigenvectors.chi, d.eigenvectors.deviation, d.next_eigenvalue, d.max_change, d.min_weight,
+                    "n {n} lambda {lambda}: chi {:?} deviation {:.3} share {:.3}/{:.3} next {:.3} max|dA| {:.3} min w {:.3} | cup {:?} saddles {:?} {:?} injective {} ({:.2} s)",
+                    d.eigenvectors.chi, d.eigenvectors.deviation, d.cup_share, d.saddle_share, d.next_eigenvalue, d.max_change, d.min_weight,
                     c.cup, c.saddles[0].ratio, c.saddles[1].ratio, c.injective, t.elapsed().as_secs_f64()
                 );
             }

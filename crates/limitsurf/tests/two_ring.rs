@@ -3,7 +3,7 @@
 
 use limitsurf::analysis::{analyze, characteristic, export_scheme, load_scheme, write_scheme_file};
 use limitsurf::design::BoundedTwoRing;
-use limitsurf::metrics::{data_curvature, Quadratic};
+use limitsurf::metrics::{data_curvature, FanLayout, Quadratic};
 use limitsurf::scheme::{Reach, Scheme};
 
 #[test]
@@ -74,8 +74,11 @@ fn lambda_0_8_has_a_convex_cup_at_every_valence_from_5_to_16() {
 #[test]
 fn real_data_keeps_its_curvature_sign_and_the_curvature_settles() {
     let scheme = BoundedTwoRing::new(0.9).unwrap();
-    for q in Quadratic::STANDARD {
-        let rings = data_curvature(&scheme, 8, q, 3..=30).unwrap();
+    for (layout, q) in [FanLayout::Star, FanLayout::Polar]
+        .into_iter()
+        .flat_map(|l| Quadratic::STANDARD.map(|q| (l, q)))
+    {
+        let rings = data_curvature(&scheme, 8, layout, q, 3..=30).unwrap();
         for r in &rings[..18] {
             if q.b > 0.0 {
                 assert!(
@@ -106,6 +109,7 @@ fn real_data_keeps_its_curvature_sign_and_the_curvature_settles() {
     let cc = data_curvature(
         &limitsurf::scheme::CatmullClark,
         8,
+        FanLayout::Star,
         Quadratic::STANDARD[0],
         28..=30,
     )

@@ -4,7 +4,7 @@ use crate::scheme_arg::parse_scheme;
 use anyhow::{Context, Result};
 use clap::{Args, Subcommand};
 use limitsurf::analysis::{analyze, characteristic, tune, Analysis, Characteristic, Curvature};
-use limitsurf::metrics::{data_curvature, Quadratic, RingCurvature};
+use limitsurf::metrics::{data_curvature, FanLayout, Quadratic, RingCurvature};
 use limitsurf::scheme::Reach;
 use serde_json::{json, Value};
 
@@ -122,13 +122,12 @@ fn analyze_command(args: &AnalyzeArgs) -> Result<()> {
         analyze(scheme.as_ref(), args.valence, parse_reach(&args.reach)?)?
     };
     let c = characteristic(scheme.as_ref(), args.valence)?;
-    let data = Quadratic::STANDARD
+    let data = [FanLayout::Star, FanLayout::Polar]
         .iter()
-        .map(|&q| {
-            Ok((
-                q,
-                data_curvature(scheme.as_ref(), args.valence, q, DATA_RINGS)?,
-            ))
+        .flat_map(|&layout| Quadratic::STANDARD.iter().map(move |&q| (layout, q)))
+        .map(|(layout, q)| {
+            let rings = data_curvature(scheme.as_ref(), args.valence, layout, q, DATA_RINGS)?;
+            Ok((layout, q, rings))
         })
         .collect::<Result<Vec<_>>>()?;
     if args.json {
@@ -144,7 +143,8 @@ fn analyze_command(args: &AnalyzeArgs) -> Result<()> {
         v["curvature"] = json!({ "cup": c.cup, "saddles": c.saddles });
         v["data_curvature"] = json!(data
             .iter()
-            .map(|(q, rings)| json!({
+            .map(|(layout, q, rings)| json!({
+                "layout": layout,
                 "data": q.name(),
                 "rings": rings,
                 "sign": data_sign(rings),
@@ -153,8 +153,8 @@ fn analyze_command(args: &AnalyzeArgs) -> Result<()> {
         println!("{}", serde_json::to_string(&v)?);
     } else {
         print!("{}{}", text(&a, &scheme.name()), characteristic_text(&c));
-        for (q, rings) in &data {
-            println!("  {}", data_text(q, rings));
+        for (layout, q, rings) in &data {
+            println!("  {}", data_text(*layout, q, rings));
         }
     }
     if let Some(path) = &args.plot {
@@ -183,7 +183,7 @@ fn data_sign(rings: &[RingCurvature]) -> &'static str {
     }
 }
 
-fn data_text(q: &Quadratic, rings: &[RingCurvature]) -> String {
+fn data_text(layout: FanLayout, q: &Quadratic, rings: &[RingCurvature]) -> String {
     let max_abs = |r: &RingCurvature| r.k_min.abs().max(r.k_max.abs());
     let (first, last) = (&rings[0], &rings[rings.len() - 1]);
     let wrong = rings
@@ -191,9 +191,14 @@ fn data_text(q: &Quadratic, rings: &[RingCurvature]) -> String {
         .filter(|r| r.k_min <= 0.0 && r.k_max >= 0.0)
         .count();
     format!(
-        "data z = {:<12} K {} over rings {}-{} of the limit ({} rings with both signs); \
+        "data z = {:<12} {:<5} fan: K {} over rings {}-{} ({} rings with both signs); \
          max |K| {:.4e} in ring {}, {:.4e} in ring {}",
         q.name(),
+        if layout == FanLayout::Star {
+            "star"
+        } else {
+            "polar"
+        },
         data_sign(rings),
         first.ring,
         last.ring,

@@ -8,11 +8,17 @@
 //! (I − P) A_CC (I − P), P = X X⁺, which the caller checks against μ.
 //!
 //! The cup's EV value never reaches the annulus (the EV is in none of the annulus's
-//! nets, two levels down), but it changes the matrix, so it is chosen to minimise
-//! ‖ΔA‖_F. (A multiple of the constant vector is not free: Catmull-Clark's outer rules
+//! nets, two levels down), but it changes the matrix and its left eigenvectors, so it
+//! is chosen to minimise ‖ΔA‖_F. The shares of quadratic data it leaves
+//! ([`super::reproduction`]) are reported with the design. Spending the EV value on them
+//! instead was tried: a cup share equal to the saddle's (about 1.15 at valence 8,
+//! λ = 0.9) brings the curvature at the EV down from 9× to 1.3× the data's, but the first
+//! ring of faces then ripples (K from −124 to 109 on TR-689's Figure-1 data, against
+//! −38 to 12 here: `cargo run --release -p limitsurf --example figure_one_curvature`). (A multiple of the constant vector is not free: Catmull-Clark's outer rules
 //! scale it by 1 where the 2-ring scales it by μ, so it changes the cup's shape.)
 
 use super::fit::solve;
+use super::reproduction::shares;
 use crate::analysis::nelder_mead::nelder_mead;
 use crate::analysis::{local_matrix, LocalMatrix};
 use crate::scheme::{CatmullClark, Reach};
@@ -26,6 +32,10 @@ pub(crate) struct Completed {
     pub(crate) max_change: f64,
     /// ‖A − A_CC‖_F.
     pub(crate) change_norm: f64,
+    /// The cup's share of x² + y² ([`super::reproduction`]).
+    pub(crate) cup_share: f64,
+    /// The saddle's share of x² − y².
+    pub(crate) saddle_share: f64,
 }
 
 /// Complete the matrix of valence `n` for the columns `[χ_x, χ_y, cup, s_re, s_im]`
@@ -85,47 +95,44 @@ pub(crate) fn complete(
     let gram = |x: &[Vec<f64>; 6]| -> [[f64; 6]; 6] {
         std::array::from_fn(|i| std::array::from_fn(|j| dot(&x[i], &x[j])))
     };
-    // G⁻¹ Rᵀ column by column: ΔA = R G⁻¹ Xᵀ, ‖ΔA‖²_F = tr(G⁻¹ RᵀR).
-    let inverse_times = |g: [[f64; 6]; 6], b: [f64; 6]| solve(g, b);
-    let norm2 = |k: &[f64; 1]| -> Result<f64> {
+    // ΔA = R G⁻¹ Xᵀ: row i is Σ_c R[c][i] (G⁻¹ x_j)[c] over columns j.
+    let build = |k: &[f64; 1]| -> Result<Completed> {
         let (x, r) = assemble(k);
         let g = gram(&x);
-        let rr = gram(&r);
-        let mut trace = 0.0;
-        for j in 0..6 {
-            let col = inverse_times(g, std::array::from_fn(|i| rr[i][j])).ok_or_else(singular)?;
-            trace += col[j];
+        let mut coef = vec![[0.0; 6]; size];
+        for (j, c) in coef.iter_mut().enumerate() {
+            *c = solve(g, std::array::from_fn(|col| x[col][j])).ok_or_else(singular)?;
         }
-        Ok(trace)
-    };
-    let (knobs, _) = nelder_mead(norm2, [0.0], 0.1, 100)?;
-    let (x, r) = assemble(&knobs);
-    let g = gram(&x);
-    // ΔA = R (G⁻¹ Xᵀ): row i of ΔA is Σ_c R[c][i] (G⁻¹ Xᵀ)[c][·].
-    let mut coef = vec![[0.0; 6]; size];
-    for (j, c) in coef.iter_mut().enumerate() {
-        *c = inverse_times(g, std::array::from_fn(|k| x[k][j])).ok_or_else(singular)?;
-    }
-    let mut data = cc.data.clone();
-    let (mut max_change, mut change2) = (0.0f64, 0.0);
-    for i in 0..size {
-        for j in 0..size {
-            let d: f64 = (0..6).map(|c| r[c][i] * coef[j][c]).sum();
-            data[i * size + j] += d;
-            max_change = max_change.max(d.abs());
-            change2 += d * d;
+        let mut data = cc.data.clone();
+        let (mut max_change, mut change2) = (0.0f64, 0.0);
+        for i in 0..size {
+            for j in 0..size {
+                let d: f64 = (0..6).map(|c| r[c][i] * coef[j][c]).sum();
+                data[i * size + j] += d;
+                max_change = max_change.max(d.abs());
+                change2 += d * d;
+            }
         }
-    }
-    Ok(Completed {
-        matrix: LocalMatrix {
+        let matrix = LocalMatrix {
             valence: n,
             reach: Reach::TwoRing,
             size,
             data,
-        },
-        max_change,
-        change_norm: change2.sqrt(),
-    })
+        };
+        let [cup_share, saddle_share] =
+            shares(&matrix, [&x[1], &x[2]], [&x[3], &x[4], &x[5]]).unwrap_or([f64::NAN; 2]);
+        Ok(Completed {
+            matrix,
+            max_change,
+            change_norm: change2.sqrt(),
+            cup_share,
+            saddle_share,
+        })
+    };
+    // The EV value buys the smallest change (research/bounded-2ring.md §2.4).
+    let objective = |k: &[f64; 1]| -> Result<f64> { Ok(build(k)?.change_norm.powi(2)) };
+    let (knob, _) = nelder_mead(objective, [0.0], 0.5, 80)?;
+    build(&knob)
 }
 
 fn singular() -> Error {

@@ -20,6 +20,7 @@ pub mod completion;
 pub mod eigen_net;
 pub mod fit;
 pub mod modes;
+mod reproduction;
 pub mod search;
 mod two_ring;
 

@@ -40,6 +40,11 @@ pub struct TwoRingDesign {
     pub change_norm: f64,
     /// The most negative weight of any rule.
     pub min_weight: f64,
+    /// The cup's share of |χ|² sampled at the characteristic map's control points (1:
+    /// quadratic data keeps its curvature at the EV; see `design/reproduction.rs`).
+    pub cup_share: f64,
+    /// The first saddle's share of x² − y² on the same layout.
+    pub saddle_share: f64,
     /// The rules.
     pub rules: Arc<NeighbourhoodRules>,
 }
@@ -185,6 +190,8 @@ fn build(n: usize, lambda: f64) -> Result<TwoRingDesign> {
         next_eigenvalue: next,
         max_change: done.max_change,
         change_norm: done.change_norm,
+        cup_share: done.cup_share,
+        saddle_share: done.saddle_share,
         min_weight: m.data.iter().copied().fold(f64::INFINITY, f64::min),
         rules: Arc::new(rules),
     })

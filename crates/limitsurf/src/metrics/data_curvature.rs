@@ -2,7 +2,8 @@
 //! limit's Gaussian curvature ring by ring.
 //!
 //! The mesh is [`crate::shapes::fan`]`(n, 3)` (the regular star of sectors around a
-//! valence-n EV) with z replaced by the quadratic at every control point. Ring k is the
+//! valence-n EV) or its polar twin [`crate::shapes::figure_one`]`(n, 3)`, with z
+//! replaced by the quadratic at every control point. Ring k is the
 //! characteristic annulus scaled by 2⁻ᵏ: the samples of
 //! [`crate::analysis::ring_samples`] (12 · SAMPLES² per sector), moved to
 //! (u, v)·2⁻ᵏ of their face. K comes from [`crate::eval::LimitSample::curvatures`]
@@ -48,14 +49,30 @@ pub struct RingCurvature {
     pub k_max: f64,
 }
 
+/// The layout of the fan's control points in the plane.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum FanLayout {
+    /// [`crate::shapes::fan`]: each sector a regular grid between two spokes (a star).
+    Star,
+    /// [`crate::shapes::figure_one`]: ring r at radius r/3, its points evenly spaced in
+    /// angle (TR-689's Figure-1 layout).
+    Polar,
+}
+
 /// K over rings `rings` of the fan carrying `data`, for `scheme` at valence `n`.
 pub fn data_curvature(
     scheme: &dyn Scheme,
     n: usize,
+    layout: FanLayout,
     data: Quadratic,
     rings: std::ops::RangeInclusive<u32>,
 ) -> Result<Vec<RingCurvature>> {
-    let mut mesh = crate::shapes::fan(n, crate::analysis::RING_FAN_SIZE);
+    let size = crate::analysis::RING_FAN_SIZE;
+    let mut mesh = match layout {
+        FanLayout::Star => crate::shapes::fan(n, size),
+        FanLayout::Polar => crate::shapes::figure_one(n, size),
+    };
     for p in mesh.positions.chunks_mut(3) {
         p[2] = data.a * p[0] * p[0] + data.b * p[1] * p[1];
     }

@@ -21,7 +21,7 @@ mod data_curvature;
 mod rays;
 mod spokes;
 
-pub use data_curvature::{data_curvature, Quadratic, RingCurvature};
+pub use data_curvature::{data_curvature, FanLayout, Quadratic, RingCurvature};
 pub use rays::{curvature_along_ray, RayDirection, RaySample};
 pub use spokes::{spoke_ratios, SpokeRatio};
 
