@@ -960,7 +960,7 @@ fn demo_writes_pictures_tables_and_plots() {
         md.contains("| bezier-triangles |") && md.contains("tuned"),
         "{md}"
     );
-    assert!(stderr(&o).contains("[ 9/9]"), "{}", stderr(&o));
+    assert!(stderr(&o).contains("[10/10]"), "{}", stderr(&o));
 }
 
 /// `scheme analyze --plot` and `compare --plot` write PNGs.

@@ -55,6 +55,10 @@ pub struct TuneArgs {
     /// Print one JSON object instead of a table.
     #[arg(long)]
     pub json: bool,
+    /// The family tuned: bounded (the 1-ring family) or bounded-2ring (the
+    /// eigenvector-designed 2-ring family; about 30 s per valence).
+    #[arg(long, default_value = "bounded")]
+    pub family: String,
     /// Instead of choosing lambda, keep --lambda fixed and tune the 2-ring rules.
     #[arg(long, requires = "lambda")]
     pub two_ring: bool,
@@ -331,6 +335,17 @@ fn tune_command(args: &TuneArgs) -> Result<()> {
     if let (true, Some(lambda)) = (args.two_ring, args.lambda) {
         return tune_ring_command(&valences, lambda, args.evaluations, args.json);
     }
+    match args.family.as_str() {
+        "bounded" => {}
+        "bounded-2ring" => return tune_two_ring_command(&valences, args.json),
+        other => {
+            return Err(limitsurf::Error::invalid(
+                "--family",
+                format!("unknown family '{other}'; expected bounded or bounded-2ring"),
+            )
+            .into())
+        }
+    }
     let results = valences
         .iter()
         .map(|&n| tune(n))
@@ -382,6 +397,56 @@ fn tune_command(args: &TuneArgs) -> Result<()> {
             },
             t.largest_convex_lambda
                 .map_or("none".into(), |l| format!("{l:.2}")),
+        );
+    }
+    Ok(())
+}
+
+fn tune_two_ring_command(valences: &[usize], as_json: bool) -> Result<()> {
+    let mut results = Vec::new();
+    for &n in valences {
+        let t = std::time::Instant::now();
+        results.push(limitsurf::design::tune_two_ring(n)?);
+        eprintln!(
+            "limitsurf: valence {n} tuned in {:.1} s",
+            t.elapsed().as_secs_f64()
+        );
+    }
+    let finite = |x: f64| if x.is_finite() { json!(x) } else { Value::Null };
+    if as_json {
+        let rows: Vec<Value> = results
+            .iter()
+            .map(|t| {
+                json!({
+                    "valence": t.valence,
+                    "lambda": t.lambda,
+                    "cup_ratio": finite(t.cup_ratio),
+                    "largest_convex_lambda": t.largest_convex_lambda,
+                })
+            })
+            .collect();
+        let v = json!({
+            "scheme": "bounded-2ring",
+            "objective": "cup max|K|/min|K| over the characteristic ring",
+            "valences": rows,
+        });
+        println!("{}", serde_json::to_string(&v)?);
+        return Ok(());
+    }
+    println!("| valence | tuned λ | cup max/min K | largest λ with convex cup |");
+    println!("|---:|---:|---:|---:|");
+    for t in &results {
+        println!(
+            "| {} | {:.3} | {} | {} |",
+            t.valence,
+            t.lambda,
+            if t.cup_ratio.is_finite() {
+                format!("{:.4}", t.cup_ratio)
+            } else {
+                "not convex".into()
+            },
+            t.largest_convex_lambda
+                .map_or("none".into(), |l| format!("{l:.3}")),
         );
     }
     Ok(())

@@ -132,6 +132,7 @@ impl Modes {
         let first = |m: usize| (3..size - 1).find_map(|k| frequency(&space(k..k + 2), n, m));
         let (cup, _) = first(0).ok_or_else(|| missing("frequency-0 (cup)"))?;
         let (s1, s2) = first(2).ok_or_else(|| missing("frequency-2 (saddle)"))?;
+        let (s1, s2) = canonical_pair(s1, s2);
         Ok(Modes {
             x,
             y,
@@ -139,6 +140,23 @@ impl Modes {
             saddles: [s1, s2],
         })
     }
+}
+
+/// The rotation of a saddle pair (any basis of the frequency-2 eigenspace) whose first
+/// member is largest at e_0 and whose second vanishes there: the saddle symmetric
+/// about the spoke and the one antisymmetric about it. Without it the pair's basis is
+/// whatever the eigensolver returned for the triple eigenvalue μ, and the reported
+/// curvature ratios would change with it.
+fn canonical_pair(c: Vec<f64>, s: Vec<f64>) -> (Vec<f64>, Vec<f64>) {
+    let (a, b) = (c[1], s[1]);
+    let r = a.hypot(b);
+    if r < 1e-300 {
+        return (c, s);
+    }
+    let (cos, sin) = (a / r, b / r);
+    let first = c.iter().zip(&s).map(|(x, y)| cos * x + sin * y).collect();
+    let second = c.iter().zip(&s).map(|(x, y)| -sin * x + cos * y).collect();
+    (first, second)
 }
 
 fn missing(what: &str) -> Error {

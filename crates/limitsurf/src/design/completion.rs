@@ -130,7 +130,16 @@ pub(crate) fn complete(
         })
     };
     // The EV value buys the smallest change (research/bounded-2ring.md §2.4).
-    let objective = |k: &[f64; 1]| -> Result<f64> { Ok(build(k)?.change_norm.powi(2)) };
+    // ‖ΔA‖²_F = tr(G⁻¹ RᵀR), without building ΔA.
+    let objective = |k: &[f64; 1]| -> Result<f64> {
+        let (x, r) = assemble(k);
+        let (g, rr) = (gram(&x), gram(&r));
+        let mut trace = 0.0;
+        for j in 0..6 {
+            trace += solve(g, std::array::from_fn(|i| rr[i][j])).ok_or_else(singular)?[j];
+        }
+        Ok(trace)
+    };
     let (knob, _) = nelder_mead(objective, [0.0], 0.5, 80)?;
     build(&knob)
 }

@@ -22,7 +22,9 @@ pub mod fit;
 pub mod modes;
 mod reproduction;
 pub mod search;
+mod tune;
 mod two_ring;
 
 pub use search::{design_eigenvectors, Eigenvectors, MIN_JACOBIAN_RATIO};
+pub use tune::{cup_ratio, tune_two_ring, TwoRingTuned, GRID};
 pub use two_ring::{BoundedTwoRing, TwoRingDesign, TUNED_LAMBDA_2RING};
