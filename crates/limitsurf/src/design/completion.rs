@@ -134,9 +134,10 @@ pub(crate) fn complete(
     let objective = |k: &[f64; 1]| -> Result<f64> {
         let (x, r) = assemble(k);
         let (g, rr) = (gram(&x), gram(&r));
+        // RᵀR is symmetric: its column j is its row j.
         let mut trace = 0.0;
-        for j in 0..6 {
-            trace += solve(g, std::array::from_fn(|i| rr[i][j])).ok_or_else(singular)?[j];
+        for (j, column) in rr.iter().enumerate() {
+            trace += solve(g, *column).ok_or_else(singular)?[j];
         }
         Ok(trace)
     };
