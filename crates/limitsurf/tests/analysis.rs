@@ -171,3 +171,65 @@ fn ring_shape_of_the_characteristic_map() {
         );
     }
 }
+
+/// The Fourier (block-diagonal) spectrum of a symmetric scheme equals the dense one:
+/// same eigenvalues, and left/right vectors that are eigenvectors of the same matrix.
+#[test]
+fn fourier_spectra_equal_dense_spectra() {
+    use limitsurf::analysis::{dense_spectrum, is_rotation_symmetric, symmetric_spectrum};
+    use limitsurf::scheme::Bounded;
+    let schemes: Vec<Box<dyn Scheme>> =
+        vec![Box::new(CatmullClark), Box::new(Bounded::new(0.9).unwrap())];
+    for scheme in &schemes {
+        for n in [3, 5, 8, 13] {
+            for reach in [Reach::OneRing, Reach::TwoRing] {
+                let m = local_matrix(scheme.as_ref(), n, reach).unwrap();
+                assert!(is_rotation_symmetric(&m));
+                let (f, d) = (symmetric_spectrum(&m).unwrap(), dense_spectrum(&m).unwrap());
+                for (a, b) in f.values.iter().zip(&d.values) {
+                    assert!(
+                        (a.modulus() - b.modulus()).abs() < 1e-10,
+                        "{n} {reach:?}: {a:?} vs {b:?}"
+                    );
+                }
+                // Every Fourier pair is an eigenpair: |A r − z r| and |l A − z l| small.
+                for k in 0..m.size {
+                    let z = f.values[k];
+                    let (r, l) = (&f.right[k], &f.left[k]);
+                    let mut worst = 0.0f64;
+                    for i in 0..m.size {
+                        let (mut ar, mut la) = ((0.0, 0.0), (0.0, 0.0));
+                        for j in 0..m.size {
+                            ar.0 += m.get(i, j) * r[j].0;
+                            ar.1 += m.get(i, j) * r[j].1;
+                            la.0 += l[j].0 * m.get(j, i);
+                            la.1 += l[j].1 * m.get(j, i);
+                        }
+                        let zr = (z.re * r[i].0 - z.im * r[i].1, z.re * r[i].1 + z.im * r[i].0);
+                        let zl = (z.re * l[i].0 - z.im * l[i].1, z.re * l[i].1 + z.im * l[i].0);
+                        worst = worst
+                            .max((ar.0 - zr.0).hypot(ar.1 - zr.1))
+                            .max((la.0 - zl.0).hypot(la.1 - zl.1));
+                    }
+                    assert!(
+                        worst < 1e-10,
+                        "{} n = {n}: eigenpair {k} off by {worst:e}",
+                        scheme.name()
+                    );
+                }
+            }
+        }
+    }
+}
+
+/// Valence 360 is analysed through its Fourier blocks: the spectrum matches Catmull-Clark's
+/// closed form.
+#[test]
+fn valence_360_is_analysed_by_symmetry() {
+    let a = analyze(&CatmullClark, 360, Reach::TwoRing).unwrap();
+    let theta = 2.0 * PI / 360.0;
+    let lambda =
+        (5.0 + theta.cos() + (theta / 2.0).cos() * (2.0 * (9.0 + theta.cos())).sqrt()) / 16.0;
+    assert!((a.lambda - lambda).abs() < 1e-12);
+    assert!((a.stencils.limit.iter().sum::<f64>() - 1.0).abs() < 1e-12);
+}

@@ -154,3 +154,33 @@ fn out_of_range_lambda_is_refused_with_the_range() {
     assert!(e.contains("(0.5, 1)"), "{e}");
     assert!(BoundedTwoRing::new(1.0).is_err() && BoundedTwoRing::new(f64::NAN).is_err());
 }
+
+/// The built-in table is the tuner's optimum: at valence 8 the cup's curvature at the
+/// table's λ is within 5 % of the best of the λ 0.02 and 0.04 to either side (the
+/// objective is flat and, since each λ is designed by a local search, noisy at that
+/// level); and the frontier at valence 5 sits just below 0.9.
+#[test]
+fn the_tuned_table_is_a_local_optimum_and_the_frontier_is_sharp() {
+    use limitsurf::design::{cup_ratio, TUNED_LAMBDA_2RING};
+    let (_, lambda) = TUNED_LAMBDA_2RING
+        .iter()
+        .find(|(n, _)| *n == 8)
+        .copied()
+        .unwrap();
+    let here = cup_ratio(8, lambda).unwrap();
+    assert!(here.is_finite());
+    let best = [-0.04, -0.02, 0.02, 0.04]
+        .iter()
+        .map(|step| cup_ratio(8, lambda + step).unwrap())
+        .fold(f64::INFINITY, f64::min);
+    assert!(
+        here <= 1.05 * best,
+        "{here} at the table's λ, {best} nearby"
+    );
+    assert!(cup_ratio(5, 0.897).unwrap().is_finite());
+    assert!(cup_ratio(5, 0.9).unwrap().is_infinite());
+    let scheme = BoundedTwoRing::tuned();
+    assert_eq!(scheme.name(), "bounded-2ring");
+    assert!((scheme.lambda_at(8).unwrap() - lambda).abs() < 1e-15);
+    assert!(scheme.lambda_at(4).is_err() && scheme.lambda_at(17).is_err());
+}

@@ -166,35 +166,85 @@ fn missing(what: &str) -> Error {
     ))
 }
 
-/// The cosine and sine projections onto frequency `m` of the best vector of `space`.
+/// The cosine and sine projections onto frequency `m` of the best vector of `space`:
+/// c + i s = Σ_k e^{imkθ} R^k w over the rotations R^k by k sectors. Per point class b
+/// (e, f, and the 2-ring's four) this is e^{imθt} W_b(m) at sector t, with W_b the
+/// class's discrete Fourier transform, so it costs O(6n) per vector, not O(n²).
 fn frequency(space: &[Vec<f64>], n: usize, m: usize) -> Option<(Vec<f64>, Vec<f64>)> {
     let theta = 2.0 * PI / n as f64;
-    let mut best: Option<(f64, Vec<f64>, Vec<f64>)> = None;
-    for w in space {
+    let classes = |len: usize| (len - 1) / n;
+    let index = |b: usize, t: usize| match b {
+        0 => 1 + t,
+        1 => 1 + n + t,
+        b => 1 + 2 * n + 4 * t + (b - 2),
+    };
+    let transform = |w: &[f64], b: usize| -> (f64, f64) {
+        (0..n).fold((0.0, 0.0), |(re, im), t| {
+            let a = -(((m * t) % n) as f64) * theta;
+            let x = w[index(b, t)];
+            (re + x * a.cos(), im + x * a.sin())
+        })
+    };
+    let score = |w: &[f64]| -> f64 {
+        let per_class: f64 = (0..classes(w.len()))
+            .map(|b| {
+                let (re, im) = transform(w, b);
+                re * re + im * im
+            })
+            .sum();
+        let ev = if m % n == 0 {
+            (n as f64 * w[0]).powi(2)
+        } else {
+            0.0
+        };
+        n as f64 * per_class + ev
+    };
+    let (norm, w) = space
+        .iter()
+        .map(|w| (score(w), w))
+        .max_by(|a, b| a.0.total_cmp(&b.0))?;
+    // Eigenvectors come unit-normalised; a matching frequency projects with norm ~ n².
+    if norm <= 1e-6 * (n * n) as f64 {
+        return None;
+    }
+    let project = |w: &[f64]| -> (Vec<f64>, Vec<f64>) {
         let len = w.len();
         let (mut c, mut s) = (vec![0.0; len], vec![0.0; len]);
-        let mut rotated = w.clone();
-        for k in 0..n {
-            let angle = (m * k) as f64 * theta;
-            let (ck, sk) = (angle.cos(), angle.sin());
-            for p in 0..len {
-                c[p] += ck * rotated[p];
-                s[p] += sk * rotated[p];
-            }
-            let mut next = vec![0.0; len];
-            for p in 0..len {
-                next[Reach::rotate(p, n)] = rotated[p];
-            }
-            rotated = next;
+        if m % n == 0 {
+            c[0] = n as f64 * w[0];
         }
-        let norm = c.iter().chain(&s).map(|x| x * x).sum::<f64>();
-        if best.as_ref().is_none_or(|b| norm > b.0) {
-            best = Some((norm, c, s));
+        for b in 0..classes(len) {
+            let (re, im) = transform(w, b);
+            for t in 0..n {
+                let a = ((m * t) % n) as f64 * theta;
+                let (ca, sa) = (a.cos(), a.sin());
+                c[index(b, t)] = ca * re - sa * im;
+                s[index(b, t)] = sa * re + ca * im;
+            }
+        }
+        (c, s)
+    };
+    let (c, mut s) = project(w);
+    // Where m ≡ −m (frequency 2 at valence 4) a real vector's sine part vanishes and
+    // the second member of the pair is another eigenvector's cosine part.
+    let size = |v: &[f64]| v.iter().map(|x| x * x).sum::<f64>();
+    if m % n != 0 && size(&s) < 1e-12 * size(&c) {
+        let cc = size(&c);
+        let independent = space.iter().map(|v| {
+            let (c2, _) = project(v);
+            let d = c2.iter().zip(&c).map(|(a, b)| a * b).sum::<f64>() / cc;
+            c2.iter()
+                .zip(&c)
+                .map(|(a, b)| a - d * b)
+                .collect::<Vec<f64>>()
+        });
+        if let Some(o) = independent.max_by(|a, b| size(a).total_cmp(&size(b))) {
+            if size(&o) > 1e-8 * cc {
+                s = o;
+            }
         }
     }
-    let (norm, c, s) = best?;
-    // Eigenvectors come unit-normalised; a matching frequency projects with norm ~ n².
-    (norm > 1e-6 * (n * n) as f64).then_some((c, s))
+    Some((c, s))
 }
 
 /// Per sample: the five fields' values and derivatives [f, f_s, f_t, f_ss, f_st, f_tt]
@@ -234,6 +284,8 @@ fn fan_options(n: usize) -> crate::mesh::TopologyOptions {
 pub struct RingSample {
     /// Base face of [`crate::shapes::fan`]`(n, 3)` (the EV quad of the sample's sector).
     pub face: usize,
+    /// The sector (0 … n − 1, counter-clockwise from the EV's first edge).
+    pub sector: usize,
     /// Parameters in that face (DESIGN.md §3).
     pub u: f64,
     /// Parameters in that face.
@@ -262,6 +314,7 @@ pub fn ring_samples(scheme: &dyn Scheme, n: usize) -> Result<Vec<RingSample>> {
             let (u, v) = face_parameters(parent.face(face), corner, spoke, s.at.st);
             Ok(RingSample {
                 face,
+                sector,
                 u,
                 v,
                 values: s.f.map(|f| f[0]),

@@ -10,6 +10,7 @@
 
 pub(crate) mod annulus;
 mod characteristic;
+mod fourier;
 mod local_matrix;
 pub(crate) mod nelder_mead;
 pub(crate) mod patch;
@@ -26,6 +27,7 @@ pub use characteristic::{
     characteristic, characteristic_fields, characteristic_of, eigen_fan, ring_samples,
     Characteristic, Curvature, RingSample, RING_FAN_SIZE,
 };
+pub use fourier::{is_rotation_symmetric, symmetric_spectrum};
 pub use local_matrix::{local_matrix, LocalMatrix};
 pub use ring_tuner::{
     bounded_ring, standard_ring_stencils, tune_ring, tune_ring_with, RingTuned, MAX_EVALUATIONS,
@@ -34,7 +36,7 @@ pub use scheme_file::{
     export_scheme, load_scheme, parse_scheme_file, write_scheme_file, FileFormat, ValenceReport,
 };
 pub use shape_warning::{extraordinary_valences, shape_warnings, ShapeWarning, RIPPLE_RATIO};
-pub use spectrum::{spectrum, Eigenvalue, Spectrum};
+pub use spectrum::{dense_spectrum, spectrum, Eigenvalue, Spectrum};
 pub use stencils::{eigen_stencils, EigenStencils};
 pub use tuner::{tune, Tuned, TUNE_RANGE};
 

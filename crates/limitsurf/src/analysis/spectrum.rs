@@ -34,17 +34,38 @@ pub struct Spectrum {
     pub left: Vec<Vec<(f64, f64)>>,
 }
 
-/// Eigendecomposition of `m` (right vectors from `m`, left vectors from `mᵀ`).
+/// Eigendecomposition of `m` (right vectors from `m`, left vectors from `mᵀ`). A
+/// rotation-symmetric matrix (every symmetric scheme's) is decomposed frequency by
+/// frequency ([`super::fourier`]), in O(n) small blocks; any other densely.
 pub fn spectrum(m: &LocalMatrix) -> Result<Spectrum> {
+    if super::fourier::is_rotation_symmetric(m) {
+        return super::fourier::symmetric_spectrum(m);
+    }
+    dense_spectrum(m)
+}
+
+/// [`spectrum`] by one dense eigendecomposition, whatever the matrix.
+pub fn dense_spectrum(m: &LocalMatrix) -> Result<Spectrum> {
     let a = Mat::<f64>::from_fn(m.size, m.size, |i, j| m.get(i, j));
     let at = Mat::<f64>::from_fn(m.size, m.size, |i, j| m.get(j, i));
     let (values, right) = decompose(&a)?;
     let (values_t, left) = decompose(&at)?;
+    sort_and_pair(values, right, &values_t, left)
+}
+
+/// Sort eigenpairs by modulus and pair every eigenvalue with the closest unused
+/// eigenvalue of the transpose (whose vectors are the left eigenvectors).
+fn sort_and_pair(
+    values: Vec<Eigenvalue>,
+    right: Vec<Vec<(f64, f64)>>,
+    values_t: &[Eigenvalue],
+    left: Vec<Vec<(f64, f64)>>,
+) -> Result<Spectrum> {
     let order = sorted_order(&values);
     let mut out = Spectrum {
         values: order.iter().map(|&k| values[k]).collect(),
         right: order.iter().map(|&k| right[k].clone()).collect(),
-        left: Vec::with_capacity(m.size),
+        left: Vec::with_capacity(values.len()),
     };
     // Pair every eigenvalue with the closest unused eigenvalue of the transpose.
     let mut used = vec![false; values_t.len()];
@@ -63,7 +84,7 @@ fn distance(a: &Eigenvalue, b: &Eigenvalue) -> f64 {
     (a.re - b.re).hypot(a.im - b.im)
 }
 
-fn sorted_order(values: &[Eigenvalue]) -> Vec<usize> {
+pub(crate) fn sorted_order(values: &[Eigenvalue]) -> Vec<usize> {
     let mut order: Vec<usize> = (0..values.len()).collect();
     order.sort_by(|&a, &b| {
         let (x, y) = (values[a], values[b]);

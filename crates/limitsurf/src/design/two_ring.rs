@@ -63,9 +63,24 @@ pub struct BoundedTwoRing {
     designs: Mutex<HashMap<usize, Arc<TwoRingDesign>>>,
 }
 
-/// The λ table of `bounded-2ring` (the tuner's optimum, `limitsurf scheme tune
-/// --family bounded-2ring`; a test re-runs it).
-pub const TUNED_LAMBDA_2RING: [(usize, f64); 0] = [];
+/// The λ table of `bounded-2ring`: the tuner's optimum (`limitsurf scheme tune
+/// --family bounded-2ring --valences 3-16`, to 1e-3), the λ whose cup has the most
+/// uniform curvature. A test checks that each entry it samples is a local minimum.
+pub const TUNED_LAMBDA_2RING: [(usize, f64); 13] = [
+    (3, 0.558),
+    (5, 0.578),
+    (6, 0.583),
+    (7, 0.654),
+    (8, 0.665),
+    (9, 0.669),
+    (10, 0.712),
+    (11, 0.712),
+    (12, 0.730),
+    (13, 0.742),
+    (14, 0.762),
+    (15, 0.765),
+    (16, 0.786),
+];
 
 impl BoundedTwoRing {
     /// λ at every EV; it must lie in (½, 1). Whether a valence can meet it is found when

@@ -7,13 +7,18 @@
 //! characteristic annulus scaled by 2⁻ᵏ: the samples of
 //! [`crate::analysis::ring_samples`] (12 · SAMPLES² per sector), moved to
 //! (u, v)·2⁻ᵏ of their face. K comes from [`crate::eval::LimitSample::curvatures`]
-//! (exact evaluation, any depth). For a bounded-curvature scheme max |K| per ring
+//! (exact evaluation, any depth). Above [`MAX_SECTORS`] sectors, evenly spaced sectors
+//! are sampled. For a bounded-curvature scheme max |K| per ring
 //! settles to a finite value; for Catmull-Clark above valence 4 it grows with k.
 
 use crate::eval::{EvalOptions, Evaluator};
 use crate::scheme::Scheme;
 use crate::{Error, Result};
 use serde::Serialize;
+
+/// Most sectors sampled; at higher valences every ⌈n / 16⌉-th sector is (the cost stays
+/// bounded, and neighbouring sectors of a high-valence fan differ little).
+pub const MAX_SECTORS: usize = 16;
 
 /// Quadratic data z = a x² + b y².
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
@@ -79,7 +84,11 @@ pub fn data_curvature(
     let eval = Evaluator::new(&mesh, scheme, &EvalOptions::default())?;
     // Only the sample positions of the ring are needed: Catmull-Clark's suffice (the
     // annulus of the fan's EV quads is the same parameter set for every scheme).
-    let base = crate::analysis::ring_samples(&crate::scheme::CatmullClark, n)?;
+    let stride = n.div_ceil(MAX_SECTORS);
+    let base: Vec<_> = crate::analysis::ring_samples(&crate::scheme::CatmullClark, n)?
+        .into_iter()
+        .filter(|s| s.sector % stride == 0)
+        .collect();
     let mut out = Vec::new();
     for k in rings {
         let scale = 0.5f64.powi(k as i32);

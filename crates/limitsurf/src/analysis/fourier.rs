@@ -1,0 +1,183 @@
+//! The spectrum of a rotation-symmetric local subdivision matrix, frequency by
+//! frequency.
+//!
+//! A scheme whose rules are the same in every sector has a local matrix that commutes
+//! with the rotation by one sector. In the basis of the discrete Fourier transform it is
+//! block-diagonal: for each frequency k = 0 … n − 1 a block over the point classes of one
+//! sector (2 classes for the 1-ring, e and f; 6 for the 2-ring), with the EV joining the
+//! block of frequency 0. A vector of frequency k takes the value w_c e^{2πiks/n} at the
+//! point of class c in sector s, and the block B_k[a][b] = Σ_s A[a(0)][b(s)] e^{2πiks/n}
+//! maps the w of such a vector to the w of its image. So n eigendecompositions of 2 × 2
+//! to 7 × 7 replace one of (6n + 1) × (6n + 1): valence 360 takes milliseconds instead
+//! of half a minute. Left eigenvectors follow from the blocks' transposes with the
+//! conjugate phase. The result is the same [`Spectrum`] as the dense path's, to rounding.
+
+use super::spectrum::{sorted_order, Eigenvalue, Spectrum};
+use super::LocalMatrix;
+use crate::scheme::Reach;
+use crate::{Error, Result};
+use faer::{c64, Mat};
+use std::f64::consts::PI;
+
+/// Point classes of one sector: e, f, then (2-ring) r_0 … r_3.
+fn classes(reach: Reach) -> usize {
+    match reach {
+        Reach::OneRing => 2,
+        Reach::TwoRing => 6,
+    }
+}
+
+/// Index of the point of class `c` in sector `s`.
+fn index(n: usize, c: usize, s: usize) -> usize {
+    match c {
+        0 => 1 + s,
+        1 => 1 + n + s,
+        c => 1 + 2 * n + 4 * s + (c - 2),
+    }
+}
+
+/// True when `m` commutes with the rotation by one sector (to `1e-13` of its largest
+/// entry).
+pub fn is_rotation_symmetric(m: &LocalMatrix) -> bool {
+    let n = m.valence;
+    if n < 3 || m.size != m.reach.len(n) {
+        return false;
+    }
+    let scale = m
+        .data
+        .iter()
+        .fold(0.0f64, |a, x| a.max(x.abs()))
+        .max(f64::MIN_POSITIVE);
+    let rotated: Vec<usize> = (0..m.size).map(|p| Reach::rotate(p, n)).collect();
+    (0..m.size).all(|i| {
+        (0..m.size).all(|j| (m.get(rotated[i], rotated[j]) - m.get(i, j)).abs() <= 1e-13 * scale)
+    })
+}
+
+/// The spectrum of a rotation-symmetric `m` (check with [`is_rotation_symmetric`]).
+pub fn symmetric_spectrum(m: &LocalMatrix) -> Result<Spectrum> {
+    let n = m.valence;
+    let c = classes(m.reach);
+    let mut triples: Vec<(Eigenvalue, Vec<(f64, f64)>, Vec<(f64, f64)>)> =
+        Vec::with_capacity(m.size);
+    let at = |i: usize, j: usize| m.get(i, j);
+    let transposed = |i: usize, j: usize| m.get(j, i);
+    for k in 0..n {
+        // Left eigenvectors of frequency k's right ones are right eigenvectors of Aᵀ of
+        // frequency −k: only those pair with frequency k under lᵀ r.
+        let dual = (n - k) % n;
+        let rights: Vec<(Eigenvalue, Vec<(f64, f64)>)> = decompose(&block(n, c, k, &at))?
+            .into_iter()
+            .map(|(z, w)| (z, expand(m, c, k, &w)))
+            .collect();
+        let mut lefts: Vec<Option<(Eigenvalue, Vec<(f64, f64)>)>> =
+            decompose(&block(n, c, dual, &transposed))?
+                .into_iter()
+                .map(|(z, y)| Some((z, expand(m, c, dual, &y))))
+                .collect();
+        // Pair right and left vectors within the block: a left vector of another
+        // frequency with the same eigenvalue would not be dual to this right vector.
+        for (z, r) in rights {
+            let best = (0..lefts.len())
+                .filter(|&i| lefts[i].is_some())
+                .min_by(|&a, &b| {
+                    let d = |i: usize| {
+                        lefts[i]
+                            .as_ref()
+                            .map_or(f64::INFINITY, |l| distance(&z, &l.0))
+                    };
+                    d(a).total_cmp(&d(b))
+                })
+                .ok_or_else(|| Error::Internal("Fourier block pairing ran out".into()))?;
+            let (_, l) = lefts[best].take().expect("unused left vector");
+            triples.push((z, r, l));
+        }
+    }
+    let values: Vec<Eigenvalue> = triples.iter().map(|t| t.0).collect();
+    let order = sorted_order(&values);
+    let mut slots: Vec<Option<(Eigenvalue, Vec<(f64, f64)>, Vec<(f64, f64)>)>> =
+        triples.into_iter().map(Some).collect();
+    let mut out = Spectrum {
+        values: Vec::with_capacity(order.len()),
+        right: Vec::with_capacity(order.len()),
+        left: Vec::with_capacity(order.len()),
+    };
+    for k in order {
+        let (z, r, l) = slots[k].take().expect("each index once");
+        out.values.push(z);
+        out.right.push(r);
+        out.left.push(l);
+    }
+    Ok(out)
+}
+
+fn distance(a: &Eigenvalue, b: &Eigenvalue) -> f64 {
+    (a.re - b.re).hypot(a.im - b.im)
+}
+
+/// The Fourier block of frequency `k` of the matrix with entries `get(i, j)`; the EV
+/// joins frequency 0 as the last row and column.
+fn block(n: usize, c: usize, k: usize, get: &dyn Fn(usize, usize) -> f64) -> Mat<c64> {
+    let size = if k == 0 { c + 1 } else { c };
+    Mat::<c64>::from_fn(size, size, |a, b| {
+        let row = if a == c { 0 } else { index(n, a, 0) };
+        if b == c {
+            return c64::new(get(row, 0), 0.0);
+        }
+        (0..n)
+            .map(|s| phase(n, k, s) * get(row, index(n, b, s)))
+            .sum()
+    })
+}
+
+/// e^{2πiks/n}.
+fn phase(n: usize, k: usize, s: usize) -> c64 {
+    let a = 2.0 * PI * ((k * s) % n) as f64 / n as f64;
+    c64::new(a.cos(), a.sin())
+}
+
+/// The full vector of frequency `k` with class amplitudes `w` (the EV's last, for k = 0),
+/// unit length.
+fn expand(m: &LocalMatrix, c: usize, k: usize, w: &[c64]) -> Vec<(f64, f64)> {
+    let n = m.valence;
+    let mut v = vec![(0.0, 0.0); m.size];
+    for s in 0..n {
+        let p = phase(n, k, s);
+        for (cls, wc) in w.iter().enumerate().take(c) {
+            let z = *wc * p;
+            v[index(n, cls, s)] = (z.re, z.im);
+        }
+    }
+    if k == 0 {
+        v[0] = (w[c].re, w[c].im);
+    }
+    normalise(&mut v);
+    v
+}
+
+fn normalise(v: &mut [(f64, f64)]) {
+    let norm = v.iter().map(|(a, b)| a * a + b * b).sum::<f64>().sqrt();
+    if norm > 0.0 {
+        v.iter_mut().for_each(|z| *z = (z.0 / norm, z.1 / norm));
+    }
+}
+
+/// Eigenpairs of a small complex matrix.
+fn decompose(a: &Mat<c64>) -> Result<Vec<(Eigenvalue, Vec<c64>)>> {
+    let evd = a.eigen().map_err(|e| {
+        Error::Internal(format!(
+            "eigendecomposition of a Fourier block failed: {e:?}"
+        ))
+    })?;
+    let (s, u) = (evd.S(), evd.U());
+    let n = a.nrows();
+    Ok((0..n)
+        .map(|k| {
+            let z = s.column_vector()[k];
+            (
+                Eigenvalue { re: z.re, im: z.im },
+                (0..n).map(|i| u[(i, k)]).collect(),
+            )
+        })
+        .collect())
+}
