@@ -19,6 +19,13 @@ use crate::{Error, Result};
 use faer::{c64, Mat};
 use std::f64::consts::PI;
 
+/// A complex vector as (re, im) pairs.
+type Vector = Vec<(f64, f64)>;
+/// An eigenvalue with one of its vectors.
+type Pair = (Eigenvalue, Vector);
+/// An eigenvalue with its right and left vectors.
+type Triple = (Eigenvalue, Vector, Vector);
+
 /// Point classes of one sector: e, f, then (2-ring) r_0 … r_3.
 fn classes(reach: Reach) -> usize {
     match reach {
@@ -58,23 +65,21 @@ pub fn is_rotation_symmetric(m: &LocalMatrix) -> bool {
 pub fn symmetric_spectrum(m: &LocalMatrix) -> Result<Spectrum> {
     let n = m.valence;
     let c = classes(m.reach);
-    let mut triples: Vec<(Eigenvalue, Vec<(f64, f64)>, Vec<(f64, f64)>)> =
-        Vec::with_capacity(m.size);
+    let mut triples: Vec<Triple> = Vec::with_capacity(m.size);
     let at = |i: usize, j: usize| m.get(i, j);
     let transposed = |i: usize, j: usize| m.get(j, i);
     for k in 0..n {
         // Left eigenvectors of frequency k's right ones are right eigenvectors of Aᵀ of
         // frequency −k: only those pair with frequency k under lᵀ r.
         let dual = (n - k) % n;
-        let rights: Vec<(Eigenvalue, Vec<(f64, f64)>)> = decompose(&block(n, c, k, &at))?
+        let rights: Vec<Pair> = decompose(&block(n, c, k, &at))?
             .into_iter()
             .map(|(z, w)| (z, expand(m, c, k, &w)))
             .collect();
-        let mut lefts: Vec<Option<(Eigenvalue, Vec<(f64, f64)>)>> =
-            decompose(&block(n, c, dual, &transposed))?
-                .into_iter()
-                .map(|(z, y)| Some((z, expand(m, c, dual, &y))))
-                .collect();
+        let mut lefts: Vec<Option<Pair>> = decompose(&block(n, c, dual, &transposed))?
+            .into_iter()
+            .map(|(z, y)| Some((z, expand(m, c, dual, &y))))
+            .collect();
         // Pair right and left vectors within the block: a left vector of another
         // frequency with the same eigenvalue would not be dual to this right vector.
         for (z, r) in rights {
@@ -95,8 +100,7 @@ pub fn symmetric_spectrum(m: &LocalMatrix) -> Result<Spectrum> {
     }
     let values: Vec<Eigenvalue> = triples.iter().map(|t| t.0).collect();
     let order = sorted_order(&values);
-    let mut slots: Vec<Option<(Eigenvalue, Vec<(f64, f64)>, Vec<(f64, f64)>)>> =
-        triples.into_iter().map(Some).collect();
+    let mut slots: Vec<Option<Triple>> = triples.into_iter().map(Some).collect();
     let mut out = Spectrum {
         values: Vec::with_capacity(order.len()),
         right: Vec::with_capacity(order.len()),
