@@ -21,13 +21,17 @@
 //! ```
 //!
 //! Layers depend only on those before them: `mesh` → `scheme` → `refine` →
-//! `analysis` → `limit` → `eval` → `tessellate` → `metrics`. The analysis comes after refinement (DESIGN.md lists it
+//! `analysis` → `design` → `limit` → `eval` → `tessellate` → `metrics`. `design`
+//! builds tuned schemes from their eigenvectors (`design::BoundedTwoRing`,
+//! `--scheme bounded-2ring:lambda=X`); they plug into everything after it through the
+//! `scheme::Scheme` trait. The analysis comes after refinement (DESIGN.md lists it
 //! before): it assembles local subdivision matrices by running the refinement code on a
 //! canonical neighbourhood, so that what is analysed is exactly what is refined.
 //!
 //! Every weight the refinement applies comes from a [`scheme::Scheme`]. Standard
 //! Catmull-Clark ([`scheme::CatmullClark`]) reproduces OpenSubdiv 3.5's `SCHEME_CATMARK`
-//! to rounding; [`scheme::Bounded`] is the bounded-curvature tuned family;
+//! to rounding; [`scheme::Bounded`] is the bounded-curvature tuned family (1-ring
+//! rules); [`design::BoundedTwoRing`] its eigenvector-designed 2-ring successor;
 //! [`scheme::CustomScheme`] reads stencils from a file.
 
 //! ## Example

@@ -351,7 +351,6 @@ fn tune_command(args: &TuneArgs) -> Result<()> {
         .map(|&n| tune(n))
         .collect::<Result<Vec<_>, _>>()?;
     if args.json {
-        let finite = |x: f64| if x.is_finite() { json!(x) } else { Value::Null };
         let rows: Vec<Value> = results
             .iter()
             .map(|t| {
@@ -412,7 +411,6 @@ fn tune_two_ring_command(valences: &[usize], as_json: bool) -> Result<()> {
             t.elapsed().as_secs_f64()
         );
     }
-    let finite = |x: f64| if x.is_finite() { json!(x) } else { Value::Null };
     if as_json {
         let rows: Vec<Value> = results
             .iter()
@@ -452,6 +450,15 @@ fn tune_two_ring_command(valences: &[usize], as_json: bool) -> Result<()> {
     Ok(())
 }
 
+/// A number for JSON: null where it is not finite.
+fn finite(x: f64) -> Value {
+    if x.is_finite() {
+        json!(x)
+    } else {
+        Value::Null
+    }
+}
+
 fn parse_reach(text: &str) -> Result<Reach> {
     match text {
         "one-ring" => Ok(Reach::OneRing),
@@ -486,7 +493,6 @@ fn tune_ring_command(valences: &[usize], lambda: f64, budget: usize, as_json: bo
         .map(|&n| limitsurf::analysis::tune_ring_with(n, lambda, budget))
         .collect::<Result<Vec<_>, _>>()?;
     if as_json {
-        let finite = |x: f64| if x.is_finite() { json!(x) } else { Value::Null };
         let rows: Vec<Value> = results
             .iter()
             .map(|t| {

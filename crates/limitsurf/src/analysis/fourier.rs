@@ -166,7 +166,9 @@ fn normalise(v: &mut [(f64, f64)]) {
     }
 }
 
-/// Eigenpairs of a small complex matrix.
+/// Eigenpairs of a small complex matrix, each vector refined by one step of inverse
+/// iteration (the blocks are tiny, and the limit stencil is read off these vectors to
+/// 1e-13).
 fn decompose(a: &Mat<c64>) -> Result<Vec<(Eigenvalue, Vec<c64>)>> {
     let evd = a.eigen().map_err(|e| {
         Error::Internal(format!(
@@ -175,13 +177,64 @@ fn decompose(a: &Mat<c64>) -> Result<Vec<(Eigenvalue, Vec<c64>)>> {
     })?;
     let (s, u) = (evd.S(), evd.U());
     let n = a.nrows();
+    let scale = (0..n)
+        .flat_map(|i| (0..n).map(move |j| (i, j)))
+        .fold(0.0f64, |m, (i, j)| m.max(a[(i, j)].norm()))
+        .max(f64::MIN_POSITIVE);
     Ok((0..n)
         .map(|k| {
             let z = s.column_vector()[k];
-            (
-                Eigenvalue { re: z.re, im: z.im },
-                (0..n).map(|i| u[(i, k)]).collect(),
-            )
+            let v: Vec<c64> = (0..n).map(|i| u[(i, k)]).collect();
+            let v = refine(a, z, v, 1e-9 * scale);
+            (Eigenvalue { re: z.re, im: z.im }, v)
         })
         .collect())
+}
+
+/// One step of inverse iteration: solve (A − (z + δ)I) x = v, normalised; `v` unchanged
+/// where the solve fails.
+fn refine(a: &Mat<c64>, z: c64, v: Vec<c64>, delta: f64) -> Vec<c64> {
+    let n = v.len();
+    let shift = z + c64::new(delta, 0.0);
+    let mut m: Vec<Vec<c64>> = (0..n)
+        .map(|i| {
+            (0..n)
+                .map(|j| a[(i, j)] - if i == j { shift } else { c64::new(0.0, 0.0) })
+                .collect()
+        })
+        .collect();
+    let mut x = v.clone();
+    for col in 0..n {
+        let Some(p) = (col..n).max_by(|&i, &j| m[i][col].norm().total_cmp(&m[j][col].norm()))
+        else {
+            return v;
+        };
+        if m[p][col].norm() < 1e-300 {
+            return v;
+        }
+        m.swap(col, p);
+        x.swap(col, p);
+        for row in col + 1..n {
+            let f = m[row][col] / m[col][col];
+            let top = m[col].clone();
+            for (e, t) in m[row][col..].iter_mut().zip(&top[col..]) {
+                *e -= f * *t;
+            }
+            let xc = x[col];
+            x[row] -= f * xc;
+        }
+    }
+    for row in (0..n).rev() {
+        let mut acc = x[row];
+        for k in row + 1..n {
+            acc -= m[row][k] * x[k];
+        }
+        x[row] = acc / m[row][row];
+    }
+    let norm = x.iter().map(|c| c.norm().powi(2)).sum::<f64>().sqrt();
+    if norm.is_finite() && norm > 0.0 {
+        x.iter().map(|c| *c / norm).collect()
+    } else {
+        v
+    }
 }
