@@ -136,8 +136,23 @@ fn block(n: usize, c: usize, k: usize, get: &dyn Fn(usize, usize) -> f64) -> Mat
 
 /// e^{2πiks/n}.
 fn phase(n: usize, k: usize, s: usize) -> c64 {
-    let a = 2.0 * PI * ((k * s) % n) as f64 / n as f64;
-    c64::new(a.cos(), a.sin())
+    thread_local! {
+        static TABLE: std::cell::RefCell<Vec<c64>> = const { std::cell::RefCell::new(Vec::new()) };
+    }
+    // The n-th roots of unity, computed once per valence (the blocks and vectors of a
+    // valence-360 spectrum need about 10⁷ of them).
+    TABLE.with(|table| {
+        let mut table = table.borrow_mut();
+        if table.len() != n {
+            *table = (0..n)
+                .map(|j| {
+                    let a = 2.0 * PI * j as f64 / n as f64;
+                    c64::new(a.cos(), a.sin())
+                })
+                .collect();
+        }
+        table[(k * s) % n]
+    })
 }
 
 /// The full vector of frequency `k` with class amplitudes `w` (the EV's last, for k = 0),
