@@ -82,22 +82,7 @@ impl Annulus {
 
     /// The sample points, in the order of [`Annulus::sample`].
     pub(crate) fn points(&self) -> Vec<AnnulusPoint> {
-        let mut out = Vec::with_capacity(self.nets.len() * SAMPLES * SAMPLES);
-        for s in 0..self.sectors {
-            for &(i, j) in &QUADS {
-                for b in 0..SAMPLES {
-                    for a in 0..SAMPLES {
-                        let (u, v) = local(a, b);
-                        out.push(AnnulusPoint {
-                            sector: s,
-                            st: [(i as f64 + u) / 4.0, (j as f64 + v) / 4.0],
-                            centre: (i, j) == (2, 2) && a == SAMPLES / 2 && b == SAMPLES / 2,
-                        });
-                    }
-                }
-            }
-        }
-        out
+        points(self.sectors)
     }
 
     /// A scalar field's value and derivatives `[f, f_s, f_t, f_ss, f_st, f_tt]` at every
@@ -125,6 +110,27 @@ impl Annulus {
         }
         out
     }
+}
+
+/// The sample points of `sectors` sectors, in the order of [`Annulus::sample`]: they
+/// depend on nothing but the sector count.
+pub(crate) fn points(sectors: usize) -> Vec<AnnulusPoint> {
+    let mut out = Vec::with_capacity(12 * sectors * SAMPLES * SAMPLES);
+    for s in 0..sectors {
+        for &(i, j) in &QUADS {
+            for b in 0..SAMPLES {
+                for a in 0..SAMPLES {
+                    let (u, v) = local(a, b);
+                    out.push(AnnulusPoint {
+                        sector: s,
+                        st: [(i as f64 + u) / 4.0, (j as f64 + v) / 4.0],
+                        centre: (i, j) == (2, 2) && a == SAMPLES / 2 && b == SAMPLES / 2,
+                    });
+                }
+            }
+        }
+    }
+    out
 }
 
 /// The (u, v) of sample (a, b) inside its quad: cell centres.

@@ -301,26 +301,41 @@ pub struct RingSample {
 pub fn ring_samples(scheme: &dyn Scheme, n: usize) -> Result<Vec<RingSample>> {
     let fields = characteristic_fields(scheme, n)?;
     let samples = sample_ring(scheme, n, &fields)?;
+    let points = ring_points(n)?;
+    Ok(samples
+        .iter()
+        .zip(points)
+        .map(|(s, p)| RingSample {
+            values: s.f.map(|f| f[0]),
+            ..p
+        })
+        .collect())
+}
+
+/// Where the samples of the characteristic ring lie at valence `n`, as (face, u, v) of
+/// [`crate::shapes::fan`]`(n, 3)` (values zero): the order of [`ring_samples`], without
+/// any analysis.
+pub fn ring_points(n: usize) -> Result<Vec<RingSample>> {
     let mesh = crate::shapes::fan(n, RING_FAN_SIZE);
     let parent = Topology::with_options(&mesh, &fan_options(n))?;
     let ring = parent.ring(0);
-    samples
-        .iter()
-        .map(|s| {
-            let sector = s.at.sector;
+    Ok(super::annulus::points(ring.valence())
+        .into_iter()
+        .map(|at| {
+            let sector = at.sector;
             let face = ring.faces[sector] as usize;
             let corner = ring.corners[sector] as usize;
             let spoke = parent.other_end(ring.edges[sector] as usize, 0);
-            let (u, v) = face_parameters(parent.face(face), corner, spoke, s.at.st);
-            Ok(RingSample {
+            let (u, v) = face_parameters(parent.face(face), corner, spoke, at.st);
+            RingSample {
                 face,
                 sector,
                 u,
                 v,
-                values: s.f.map(|f| f[0]),
-            })
+                values: [0.0; 5],
+            }
         })
-        .collect()
+        .collect())
 }
 
 /// The five real eigenvectors the characteristic analysis uses (over the 2-ring, in the

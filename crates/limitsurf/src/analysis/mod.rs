@@ -24,7 +24,7 @@ mod tuner;
 
 pub use annulus::{AnnulusPoint, SAMPLES};
 pub use characteristic::{
-    characteristic, characteristic_fields, characteristic_of, eigen_fan, ring_samples,
+    characteristic, characteristic_fields, characteristic_of, eigen_fan, ring_points, ring_samples,
     Characteristic, Curvature, RingSample, RING_FAN_SIZE,
 };
 pub use fourier::{is_rotation_symmetric, symmetric_spectrum};

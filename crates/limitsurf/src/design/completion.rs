@@ -18,7 +18,6 @@
 //! scale it by 1 where the 2-ring scales it by μ, so it changes the cup's shape.)
 
 use super::fit::solve;
-use super::reproduction::shares;
 use crate::analysis::nelder_mead::nelder_mead;
 use crate::analysis::{local_matrix, LocalMatrix};
 use crate::scheme::{CatmullClark, Reach};
@@ -32,10 +31,9 @@ pub(crate) struct Completed {
     pub(crate) max_change: f64,
     /// ‖A − A_CC‖_F.
     pub(crate) change_norm: f64,
-    /// The cup's share of x² + y² ([`super::reproduction`]).
-    pub(crate) cup_share: f64,
-    /// The saddle's share of x² − y².
-    pub(crate) saddle_share: f64,
+    /// The eigenvectors the matrix has, as completed: [1, χ_x, χ_y, cup (with its EV
+    /// value), saddle_re, saddle_im].
+    pub(crate) columns: [Vec<f64>; 6],
 }
 
 /// Complete the matrix of valence `n` for the columns `[χ_x, χ_y, cup, s_re, s_im]`
@@ -119,14 +117,11 @@ pub(crate) fn complete(
             size,
             data,
         };
-        let [cup_share, saddle_share] =
-            shares(&matrix, [&x[1], &x[2]], [&x[3], &x[4], &x[5]]).unwrap_or([f64::NAN; 2]);
         Ok(Completed {
             matrix,
             max_change,
             change_norm: change2.sqrt(),
-            cup_share,
-            saddle_share,
+            columns: x,
         })
     };
     // The EV value buys the smallest change (research/bounded-2ring.md §2.4).

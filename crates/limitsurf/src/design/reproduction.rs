@@ -5,12 +5,13 @@
 //! eigenvectors dual to the cup and to χ_x). The cup is fitted to x² + y² in χ's
 //! coordinates, so data z = x² + y² keeps its curvature at the EV when
 //! share = (ℓ_cup·z) / (ℓ_x·x)² is 1; the limit's K there is about share² times the
-//! data's. The right-eigenvector design leaves the left eigenvectors free, so
-//! [`super::completion`] spends the cup's EV value on the share of a natural layout:
-//! the 2-ring on a polar grid (ring r at radius r, its points evenly spaced in angle,
-//! as in [`crate::shapes::figure_one`]).
+//! data's. The right-eigenvector design leaves the left eigenvectors free; the shares
+//! are measured on a natural layout, the 2-ring on a polar grid (ring r at radius r, its
+//! points evenly spaced in angle, as in [`crate::shapes::figure_one`]), and reported
+//! with each design ([`super::TwoRingDesign`]). [`super::completion`] explains why the
+//! cup's EV value is not spent on them.
 
-use crate::analysis::{spectrum, LocalMatrix};
+use crate::analysis::Spectrum;
 use crate::scheme::Reach;
 use std::f64::consts::PI;
 
@@ -35,15 +36,15 @@ pub(crate) fn polar_ring(n: usize) -> [Vec<f64>; 2] {
 }
 
 /// The shares (module docs) of `x² + y²` in the cup and of `x² − y²` in the first
-/// saddle on the polar 2-ring, for the matrix `m` whose eigenvectors `chi` (λ) and
-/// `mu_vectors` = [cup, saddle_re, saddle_im] (μ) were designed; `None` when the left
-/// eigenspaces cannot be resolved.
+/// saddle on the polar 2-ring, from the spectrum `spec` of the valence-`n` matrix
+/// whose eigenvectors `chi` (λ) and `mu_vectors` = [cup, saddle_re, saddle_im] (μ)
+/// were designed; `None` when the left eigenspaces cannot be resolved.
 pub(crate) fn shares(
-    m: &LocalMatrix,
+    spec: &Spectrum,
+    n: usize,
     chi: [&[f64]; 2],
     mu_vectors: [&[f64]; 3],
 ) -> Option<[f64; 2]> {
-    let spec = spectrum(m).ok()?;
     let real = |k: usize| -> [Vec<f64>; 2] {
         [
             spec.left[k].iter().map(|z| z.0).collect(),
@@ -56,7 +57,6 @@ pub(crate) fn shares(
     let ell_x = dual(&lambda_space, &[chi[0], chi[1]], 0)?;
     let ell_cup = dual(&mu_space, &mu_vectors, 0)?;
     let ell_saddle = dual(&mu_space, &mu_vectors, 1)?;
-    let n = m.valence;
     let [x, y] = polar_ring(n);
     let cup: Vec<f64> = x.iter().zip(&y).map(|(a, b)| a * a + b * b).collect();
     let saddle: Vec<f64> = x.iter().zip(&y).map(|(a, b)| a * a - b * b).collect();

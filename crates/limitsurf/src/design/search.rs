@@ -76,8 +76,8 @@ impl Bases {
         self.chi[0][0].len()
     }
 
-    /// χ's frames for parameters `p` (p[0] = 1), or `None` when the map folds or is
-    /// too uneven.
+    /// χ's frames for parameters `p` (p[0] = 1), with min/max det J over them
+    /// (negative when the map folds).
     fn frames(&self, p: &[f64; PARAMETERS]) -> (Vec<Frame>, f64) {
         let mut frames = Vec::with_capacity(self.samples());
         let (mut lo, mut hi) = (f64::INFINITY, f64::NEG_INFINITY);

@@ -12,6 +12,7 @@
 
 use super::completion::complete;
 use super::modes::symmetric;
+use super::reproduction::shares;
 use super::search::{design_eigenvectors, Eigenvectors};
 use crate::analysis::{eigen_stencils, spectrum, Eigenvalue};
 use crate::scheme::{
@@ -150,6 +151,9 @@ fn build(n: usize, lambda: f64) -> Result<TwoRingDesign> {
     let [sr, si] = symmetric(n, 2, &e.saddle, 0.0);
     let done = complete(n, lambda, mu, [cx, cy, cup, sr, si])?;
     let spec = spectrum(&done.matrix)?;
+    let x = &done.columns;
+    let [cup_share, saddle_share] =
+        shares(&spec, n, [&x[1], &x[2]], [&x[3], &x[4], &x[5]]).unwrap_or([f64::NAN; 2]);
     let next = spec.values.get(6).map_or(0.0, Eigenvalue::modulus);
     let cannot = |why: String| {
         Error::Unsupported(format!(
@@ -205,8 +209,8 @@ fn build(n: usize, lambda: f64) -> Result<TwoRingDesign> {
         next_eigenvalue: next,
         max_change: done.max_change,
         change_norm: done.change_norm,
-        cup_share: done.cup_share,
-        saddle_share: done.saddle_share,
+        cup_share,
+        saddle_share,
         min_weight: m.data.iter().copied().fold(f64::INFINITY, f64::min),
         rules: Arc::new(rules),
     })

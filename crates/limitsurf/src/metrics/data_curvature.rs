@@ -5,7 +5,7 @@
 //! valence-n EV) or its polar twin [`crate::shapes::figure_one`]`(n, 3)`, with z
 //! replaced by the quadratic at every control point. Ring k is the
 //! characteristic annulus scaled by 2⁻ᵏ: the samples of
-//! [`crate::analysis::ring_samples`] (12 · SAMPLES² per sector), moved to
+//! [`crate::analysis::ring_points`] (12 · SAMPLES² per sector), moved to
 //! (u, v)·2⁻ᵏ of their face. K comes from [`crate::eval::LimitSample::curvatures`]
 //! (exact evaluation, any depth). Above [`MAX_SECTORS`] sectors, evenly spaced sectors
 //! are sampled. For a bounded-curvature scheme max |K| per ring
@@ -82,10 +82,9 @@ pub fn data_curvature(
         p[2] = data.a * p[0] * p[0] + data.b * p[1] * p[1];
     }
     let eval = Evaluator::new(&mesh, scheme, &EvalOptions::default())?;
-    // Only the sample positions of the ring are needed: Catmull-Clark's suffice (the
-    // annulus of the fan's EV quads is the same parameter set for every scheme).
+    // Only the sample positions of the ring are needed (the same for every scheme).
     let stride = n.div_ceil(MAX_SECTORS);
-    let base: Vec<_> = crate::analysis::ring_samples(&crate::scheme::CatmullClark, n)?
+    let base: Vec<_> = crate::analysis::ring_points(n)?
         .into_iter()
         .filter(|s| s.sector % stride == 0)
         .collect();
