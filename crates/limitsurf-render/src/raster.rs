@@ -257,7 +257,15 @@ fn draw_triangle(hits: &mut [Hit], w: usize, y0: usize, y1: usize, t: &ScreenTri
     let inv_z = [1.0 / a[2], 1.0 / b[2], 1.0 / c[2]];
     for y in y_lo..y_hi {
         let py = y as f64 + 0.5;
-        for x in x_lo..x_hi {
+        // Only the row's span inside the three edges is visited (a pixel or so of slack;
+        // the exact test below decides): long thin triangles, such as the fans around a
+        // high-valence vertex, would otherwise scan their whole bounding box.
+        let Some((from, to)) = row_span(a, b, c, area, py) else {
+            continue;
+        };
+        let from = (from - 1.5).ceil().max(x_lo as f64) as usize;
+        let to = ((to + 0.5).floor() as usize + 1).min(x_hi);
+        for x in from..to {
             let px = x as f64 + 0.5;
             // Screen-space barycentrics (signed areas), the same sign as `area` inside.
             let w0 = ((b[0] - px) * (c[1] - py) - (b[1] - py) * (c[0] - px)) / area;
@@ -280,6 +288,28 @@ fn draw_triangle(hits: &mut [Hit], w: usize, y0: usize, y1: usize, t: &ScreenTri
             }
         }
     }
+}
+
+/// The interval of pixel-centre x (before the half-pixel offset) where all three
+/// barycentrics of row `py` are non-negative, or `None` when the row misses the triangle.
+/// Each barycentric is linear in x along a row: w = α + βx.
+fn row_span(a: [f64; 3], b: [f64; 3], c: [f64; 3], area: f64, py: f64) -> Option<(f64, f64)> {
+    let w0 = (b[0] * (c[1] - py) - (b[1] - py) * c[0], b[1] - c[1]);
+    let w1 = (c[0] * (a[1] - py) - (c[1] - py) * a[0], c[1] - a[1]);
+    let w2 = (area - w0.0 - w1.0, -(w0.1 + w1.1));
+    let (mut lo, mut hi) = (f64::NEG_INFINITY, f64::INFINITY);
+    for (alpha, beta) in [w0, w1, w2] {
+        // Signs relative to `area`: inside is α + βx having the sign of `area`.
+        let (alpha, beta) = (alpha / area, beta / area);
+        if beta > 0.0 {
+            lo = lo.max(-alpha / beta);
+        } else if beta < 0.0 {
+            hi = hi.min(-alpha / beta);
+        } else if alpha < 0.0 {
+            return None;
+        }
+    }
+    (lo <= hi + 1.0).then_some((lo, hi))
 }
 
 /// Stamp an edge along its length where it is not hidden by the surface.

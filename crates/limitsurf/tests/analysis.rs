@@ -195,7 +195,7 @@ fn fourier_spectra_equal_dense_spectra() {
                 // Every Fourier pair is an eigenpair: |A r − z r| and |l A − z l| small.
                 for k in 0..m.size {
                     let z = f.values[k];
-                    let (r, l) = (&f.right[k], &f.left[k]);
+                    let (r, l) = (&f.right(k), &f.left(k));
                     let mut worst = 0.0f64;
                     for i in 0..m.size {
                         let (mut ar, mut la) = ((0.0, 0.0), (0.0, 0.0));

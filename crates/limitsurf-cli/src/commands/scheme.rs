@@ -4,7 +4,7 @@ use crate::scheme_arg::parse_scheme;
 use anyhow::{Context, Result};
 use clap::{Args, Subcommand};
 use limitsurf::analysis::{analyze, characteristic, tune, Analysis, Characteristic, Curvature};
-use limitsurf::metrics::{data_curvature, FanLayout, Quadratic, RingCurvature};
+use limitsurf::metrics::{data_curvature_table, FanLayout, Quadratic, RingCurvature};
 use limitsurf::scheme::Reach;
 use serde_json::{json, Value};
 
@@ -126,14 +126,10 @@ fn analyze_command(args: &AnalyzeArgs) -> Result<()> {
         analyze(scheme.as_ref(), args.valence, parse_reach(&args.reach)?)?
     };
     let c = characteristic(scheme.as_ref(), args.valence)?;
-    let data = [FanLayout::Star, FanLayout::Polar]
-        .iter()
-        .flat_map(|&layout| Quadratic::STANDARD.iter().map(move |&q| (layout, q)))
-        .map(|(layout, q)| {
-            let rings = data_curvature(scheme.as_ref(), args.valence, layout, q, DATA_RINGS)?;
-            Ok((layout, q, rings))
-        })
-        .collect::<Result<Vec<_>>>()?;
+    let data: Vec<_> = data_curvature_table(scheme.as_ref(), args.valence, DATA_RINGS)?
+        .into_iter()
+        .map(|d| (d.layout, d.data, d.rings))
+        .collect();
     if args.json {
         let mut v = to_json(&a, &scheme.name());
         v["characteristic_map"] = json!({

@@ -7,7 +7,9 @@ use std::path::PathBuf;
 /// Arguments of `shape`.
 #[derive(Debug, Args)]
 pub struct ShapeArgs {
-    /// Shape name (see --list), e.g. cube, fan-8, pole-64, torus-12x8.
+    /// Shape name (see --list), e.g. cube, fan-8, pole-64, torus-12x8; also any
+    /// `pole-NxM` (two valence-N poles, M rings of quads per sector) and `fan-NxM`
+    /// (a valence-N fan of M × M quads per sector), N from 3 to 1024, M from 1 to 16.
     #[arg(required_unless_present = "list")]
     pub name: Option<String>,
     /// Output mesh file (.obj, .ply, .off).
@@ -34,14 +36,60 @@ pub fn run(args: &ShapeArgs) -> Result<()> {
     let (Some(name), Some(output)) = (&args.name, &args.output) else {
         unreachable!("clap requires both unless --list");
     };
-    let Some((_, mesh)) = suite.iter().find(|(n, _)| n == name) else {
-        let names: Vec<&str> = suite.iter().map(|(n, _)| n.as_str()).collect();
+    let mesh = match suite.iter().find(|(n, _)| n == name) {
+        Some((_, mesh)) => mesh.clone(),
+        None => match parametric(name)? {
+            Some(mesh) => mesh,
+            None => {
+                let names: Vec<&str> = suite.iter().map(|(n, _)| n.as_str()).collect();
+                return Err(limitsurf::Error::invalid(
+                    "shape",
+                    format!(
+                        "unknown shape '{name}'; available: {}, pole-NxM, fan-NxM",
+                        names.join(", ")
+                    ),
+                )
+                .into());
+            }
+        },
+    };
+    limitsurf::io::write_mesh(output, &mesh)?;
+    Ok(())
+}
+
+/// Largest valence of a parametric shape.
+const MAX_SHAPE_VALENCE: usize = 1024;
+/// Most rings per sector of a parametric shape.
+const MAX_SHAPE_RINGS: usize = 16;
+
+/// `pole-NxM` or `fan-NxM`; `None` for any other name, an error when N or M is out of
+/// range.
+fn parametric(name: &str) -> Result<Option<limitsurf::mesh::PolyMesh>> {
+    let Some((kind, size)) = name.split_once('-') else {
+        return Ok(None);
+    };
+    let Some((n, m)) = size.split_once('x') else {
+        return Ok(None);
+    };
+    let (Ok(n), Ok(m)) = (n.parse::<usize>(), m.parse::<usize>()) else {
+        return Ok(None);
+    };
+    if !["pole", "fan"].contains(&kind) {
+        return Ok(None);
+    }
+    if !(3..=MAX_SHAPE_VALENCE).contains(&n) || !(1..=MAX_SHAPE_RINGS).contains(&m) {
         return Err(limitsurf::Error::invalid(
             "shape",
-            format!("unknown shape '{name}'; available: {}", names.join(", ")),
+            format!(
+                "'{name}': the valence must be 3 to {MAX_SHAPE_VALENCE} and the rings 1 to \
+                 {MAX_SHAPE_RINGS}"
+            ),
         )
         .into());
-    };
-    limitsurf::io::write_mesh(output, mesh)?;
-    Ok(())
+    }
+    Ok(Some(if kind == "pole" {
+        limitsurf::shapes::pole(n, m)
+    } else {
+        limitsurf::shapes::fan(n, m)
+    }))
 }

@@ -80,9 +80,9 @@ impl Annulus {
         Some(Annulus { nets, sectors })
     }
 
-    /// The sample points, in the order of [`Annulus::sample`].
-    pub(crate) fn points(&self) -> Vec<AnnulusPoint> {
-        points(self.sectors)
+    /// The 12 nets of sector `s` (point indices of the level-2 topology).
+    pub(crate) fn sector_nets(&self, s: usize) -> &[[[u32; 4]; 4]] {
+        &self.nets[12 * s..12 * (s + 1)]
     }
 
     /// A scalar field's value and derivatives `[f, f_s, f_t, f_ss, f_st, f_tt]` at every
@@ -134,7 +134,7 @@ pub(crate) fn points(sectors: usize) -> Vec<AnnulusPoint> {
 }
 
 /// The (u, v) of sample (a, b) inside its quad: cell centres.
-fn local(a: usize, b: usize) -> (f64, f64) {
+pub(crate) fn local(a: usize, b: usize) -> (f64, f64) {
     (
         (a as f64 + 0.5) / SAMPLES as f64,
         (b as f64 + 0.5) / SAMPLES as f64,

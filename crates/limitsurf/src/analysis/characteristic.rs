@@ -19,10 +19,11 @@
 //!   surface has at the EV for data that excite that mode; they do not depend on the
 //!   ring (level) chosen.
 
-use super::annulus::{Annulus, AnnulusPoint};
+use super::annulus::AnnulusPoint;
+use super::RingSampler;
 use super::{analyze, Analysis};
 use crate::mesh::Topology;
-use crate::refine::{gather, ChildLayout, RefineOptions, RefinementPlan};
+use crate::refine::gather;
 use crate::scheme::{Reach, Scheme};
 use crate::{Error, Result};
 use std::f64::consts::PI;
@@ -116,7 +117,7 @@ impl Modes {
         let space = |range: std::ops::Range<usize>| -> Vec<Vec<f64>> {
             range
                 .flat_map(|k| {
-                    let v = &a.spectrum.right[k];
+                    let v = &a.spectrum.right(k);
                     [
                         v.iter().map(|z| z.0).collect::<Vec<_>>(),
                         v.iter().map(|z| z.1).collect(),
@@ -129,7 +130,18 @@ impl Modes {
         // after the λ pair (for Catmull-Clark at high valence the cup comes later than
         // the saddles; for the bounded family all three share μ).
         let size = a.spectrum.values.len();
-        let first = |m: usize| (3..size - 1).find_map(|k| frequency(&space(k..k + 2), n, m));
+        // A Fourier spectrum knows each eigenvector's frequency, so only candidates of
+        // frequency ±m are expanded; a dense one is searched in order.
+        let could_be = |k: usize, m: usize| {
+            a.spectrum
+                .frequency(k)
+                .is_none_or(|f| f == m % n || f == (n - m % n) % n)
+        };
+        let first = |m: usize| {
+            (3..size - 1)
+                .filter(|&k| could_be(k, m) || could_be(k + 1, m))
+                .find_map(|k| frequency(&space(k..k + 2), n, m))
+        };
         let (cup, _) = first(0).ok_or_else(|| missing("frequency-0 (cup)"))?;
         let (s1, s2) = first(2).ok_or_else(|| missing("frequency-2 (saddle)"))?;
         let (s1, s2) = canonical_pair(s1, s2);
@@ -275,7 +287,7 @@ pub fn eigen_fan(n: usize, fields: [&[f64]; 3]) -> Result<crate::mesh::PolyMesh>
     Ok(mesh)
 }
 
-fn fan_options(n: usize) -> crate::mesh::TopologyOptions {
+pub(crate) fn fan_options(n: usize) -> crate::mesh::TopologyOptions {
     crate::mesh::TopologyOptions::default().with_max_valence(n.max(4))
 }
 
@@ -365,38 +377,77 @@ fn face_parameters(face: &[u32], corner: usize, spoke: u32, st: [f64; 2]) -> (f6
     )
 }
 
-/// The fields refined twice by the scheme itself, sampled over the annulus
-/// ([`super::annulus`]: exact for every scheme of 2-ring reach).
+/// The fields' limit over the annulus ([`super::annulus`], exact for every scheme of
+/// 2-ring reach), every sector, through the [`RingSampler`].
+///
+/// For a rotation-symmetric scheme the fields are Fourier modes (χ a frequency-1 pair,
+/// the cup frequency 0, the saddles a frequency-2 pair), so sector σ's samples are
+/// sector 0's with each pair turned by mθσ. That is checked on sector 1 against direct
+/// sampling before it is used for the rest.
 fn sample_ring(scheme: &dyn Scheme, n: usize, fields: &[Vec<f64>; 5]) -> Result<Vec<Sample>> {
-    let zero = vec![0.0; fields[0].len()];
-    let meshes = [
-        eigen_fan(n, [&fields[0], &fields[1], &fields[2]])?,
-        eigen_fan(n, [&fields[3], &fields[4], &zero])?,
-    ];
-    let parent = Topology::with_options(&meshes[0], &fan_options(n))?;
-    let plan = RefinementPlan::new(&parent, scheme, 2, &RefineOptions::default())?;
-    let ev = ChildLayout::of(plan.topology(1))
-        .vertex_point(ChildLayout::of(&parent).vertex_point(0) as usize);
-    let annulus =
-        Annulus::around(plan.topology(2), ev).ok_or_else(|| missing("level-2 annulus"))?;
-    let levels: Vec<Vec<f64>> = meshes
-        .iter()
-        .map(|m| plan.refine_positions(&m.positions))
-        .collect::<Result<_>>()?;
-    let field = |k: usize| {
-        let (level, d) = (&levels[k / 3], k % 3);
-        annulus.sample(n, |p| level[3 * p as usize + d])
+    let sampler = RingSampler::of(scheme, n)?;
+    let refs: Vec<&[f64]> = fields.iter().map(|f| f.as_slice()).collect();
+    let points = super::annulus::points(n);
+    let per_sector = points.len() / n;
+    let first = sampler.sample(&refs, 0)?;
+    let turned = |sector: usize| -> Option<Vec<Vec<[f64; 6]>>> {
+        (sampler.is_symmetric() && n > 4).then(|| turn_modes(&first, n, sector))
     };
-    let sampled: Vec<Vec<[f64; 6]>> = [0, 1, 2, 3, 4].map(field).into();
-    Ok(annulus
-        .points()
-        .into_iter()
-        .enumerate()
-        .map(|(k, at)| Sample {
-            at,
-            f: [0, 1, 2, 3, 4].map(|f| sampled[f][k]),
-        })
-        .collect())
+    let shortcut = match turned(1) {
+        Some(predicted) => close(&predicted, &sampler.sample(&refs, 1)?),
+        None => false,
+    };
+    let mut out = Vec::with_capacity(points.len());
+    for s in 0..n {
+        let sampled = match s {
+            0 => first.clone(),
+            s if shortcut => turned(s).unwrap_or_default(),
+            s => sampler.sample(&refs, s)?,
+        };
+        for (k, &at) in points[s * per_sector..(s + 1) * per_sector]
+            .iter()
+            .enumerate()
+        {
+            out.push(Sample {
+                at,
+                f: [0, 1, 2, 3, 4].map(|f| sampled[f][k]),
+            });
+        }
+    }
+    Ok(out)
+}
+
+/// Sector 0's samples of [χ_x, χ_y, cup, saddle, saddle'] turned to sector `sector`:
+/// a pair (c, s) of frequency m reads c(t + σ) = cos(mθσ) c(t) − sin(mθσ) s(t) and
+/// s(t + σ) = sin(mθσ) c(t) + cos(mθσ) s(t).
+fn turn_modes(first: &[Vec<[f64; 6]>], n: usize, sector: usize) -> Vec<Vec<[f64; 6]>> {
+    let turn = |c: &[[f64; 6]], s: &[[f64; 6]], m: usize| {
+        let a = 2.0 * PI * ((m * sector) % n) as f64 / n as f64;
+        let (cos, sin) = (a.cos(), a.sin());
+        let mix = |p: f64, q: f64| {
+            move |(x, y): (&[f64; 6], &[f64; 6])| std::array::from_fn(|d| p * x[d] + q * y[d])
+        };
+        let first: Vec<[f64; 6]> = c.iter().zip(s).map(mix(cos, -sin)).collect();
+        let second: Vec<[f64; 6]> = c.iter().zip(s).map(mix(sin, cos)).collect();
+        [first, second]
+    };
+    let [x, y] = turn(&first[0], &first[1], 1);
+    let [s1, s2] = turn(&first[3], &first[4], 2);
+    vec![x, y, first[2].clone(), s1, s2]
+}
+
+/// True when two sample sets agree to 1e-9 of their largest value.
+fn close(a: &[Vec<[f64; 6]>], b: &[Vec<[f64; 6]>]) -> bool {
+    let scale = b
+        .iter()
+        .flatten()
+        .flatten()
+        .fold(0.0f64, |m, x| m.max(x.abs()));
+    a.iter()
+        .flatten()
+        .flatten()
+        .zip(b.iter().flatten().flatten())
+        .all(|(x, y)| (x - y).abs() <= 1e-9 * scale)
 }
 
 /// Gaussian curvature det Hess_{x,y} z from (u, v) derivatives.

@@ -19,15 +19,57 @@ use crate::{Error, Result};
 use faer::{c64, Mat};
 use std::f64::consts::PI;
 
-/// A complex vector as (re, im) pairs.
-type Vector = Vec<(f64, f64)>;
 /// An eigenvalue with one of its vectors.
-type Pair = (Eigenvalue, Vector);
+type Pair = (Eigenvalue, Mode);
 /// An eigenvalue with its right and left vectors.
-type Triple = (Eigenvalue, Vector, Vector);
+type Triple = (Eigenvalue, Mode, Mode);
+
+/// A vector of one frequency, stored as its class amplitudes: w_c e^{2πiks/n} at the
+/// point of class c in sector s (and `amplitudes[classes]` at the EV, for k = 0).
+#[derive(Debug, Clone, PartialEq)]
+pub struct Mode {
+    /// Valence n.
+    pub valence: usize,
+    /// Point classes per sector (2 for the 1-ring, 6 for the 2-ring).
+    pub classes: usize,
+    /// Frequency k (0 … n − 1).
+    pub frequency: usize,
+    /// Class amplitudes, unnormalised.
+    amplitudes: Vec<c64>,
+}
+
+impl Mode {
+    /// The full vector (1 + classes · n entries), unit length.
+    pub fn expand(&self) -> Vec<(f64, f64)> {
+        let (n, c, k) = (self.valence, self.classes, self.frequency);
+        let w = &self.amplitudes;
+        let mut norm2: f64 = n as f64 * w[..c].iter().map(|z| z.norm_sqr()).sum::<f64>();
+        if k == 0 {
+            norm2 += w[c].norm_sqr();
+        }
+        let scale = if norm2 > 0.0 {
+            norm2.sqrt().recip()
+        } else {
+            1.0
+        };
+        let mut v = vec![(0.0, 0.0); 1 + c * n];
+        for s in 0..n {
+            let a = 2.0 * PI * ((k * s) % n) as f64 / n as f64;
+            let p = c64::new(a.cos(), a.sin()) * scale;
+            for (cls, wc) in w.iter().enumerate().take(c) {
+                let z = *wc * p;
+                v[index(n, cls, s)] = (z.re, z.im);
+            }
+        }
+        if k == 0 {
+            v[0] = (w[c].re * scale, w[c].im * scale);
+        }
+        v
+    }
+}
 
 /// Point classes of one sector: e, f, then (2-ring) r_0 … r_3.
-fn classes(reach: Reach) -> usize {
+pub(super) fn classes(reach: Reach) -> usize {
     match reach {
         Reach::OneRing => 2,
         Reach::TwoRing => 6,
@@ -35,7 +77,7 @@ fn classes(reach: Reach) -> usize {
 }
 
 /// Index of the point of class `c` in sector `s`.
-fn index(n: usize, c: usize, s: usize) -> usize {
+pub(super) fn index(n: usize, c: usize, s: usize) -> usize {
     match c {
         0 => 1 + s,
         1 => 1 + n + s,
@@ -66,19 +108,26 @@ pub fn symmetric_spectrum(m: &LocalMatrix) -> Result<Spectrum> {
     let n = m.valence;
     let c = classes(m.reach);
     let mut triples: Vec<Triple> = Vec::with_capacity(m.size);
-    let at = |i: usize, j: usize| m.get(i, j);
-    let transposed = |i: usize, j: usize| m.get(j, i);
+    let roots = Roots::new(n);
+    let rows = SectorRows::of(m, c);
+    let mode = |k: usize, w: Vec<c64>| Mode {
+        valence: n,
+        classes: c,
+        frequency: k,
+        amplitudes: w,
+    };
     for k in 0..n {
         // Left eigenvectors of frequency k's right ones are right eigenvectors of Aᵀ of
         // frequency −k: only those pair with frequency k under lᵀ r.
         let dual = (n - k) % n;
-        let rights: Vec<Pair> = decompose(&block(n, c, k, &at))?
+        let b = rows.block(&roots, k);
+        let rights: Vec<Pair> = decompose(&b)?
             .into_iter()
-            .map(|(z, w)| (z, expand(m, c, k, &w)))
+            .map(|(z, w)| (z, mode(k, w)))
             .collect();
-        let mut lefts: Vec<Option<Pair>> = decompose(&block(n, c, dual, &transposed))?
+        let mut lefts: Vec<Option<Pair>> = decompose(&dual_block(&b, n, c))?
             .into_iter()
-            .map(|(z, y)| Some((z, expand(m, c, dual, &y))))
+            .map(|(z, y)| Some((z, mode(dual, y))))
             .collect();
         // Pair right and left vectors within the block: a left vector of another
         // frequency with the same eigenvalue would not be dual to this right vector.
@@ -101,83 +150,100 @@ pub fn symmetric_spectrum(m: &LocalMatrix) -> Result<Spectrum> {
     let values: Vec<Eigenvalue> = triples.iter().map(|t| t.0).collect();
     let order = sorted_order(&values);
     let mut slots: Vec<Option<Triple>> = triples.into_iter().map(Some).collect();
-    let mut out = Spectrum {
-        values: Vec::with_capacity(order.len()),
-        right: Vec::with_capacity(order.len()),
-        left: Vec::with_capacity(order.len()),
-    };
+    let (mut values, mut right, mut left) = (Vec::new(), Vec::new(), Vec::new());
     for k in order {
         let (z, r, l) = slots[k].take().expect("each index once");
-        out.values.push(z);
-        out.right.push(r);
-        out.left.push(l);
+        values.push(z);
+        right.push(r);
+        left.push(l);
     }
-    Ok(out)
+    Ok(Spectrum::fourier(values, right, left))
 }
 
 fn distance(a: &Eigenvalue, b: &Eigenvalue) -> f64 {
     (a.re - b.re).hypot(a.im - b.im)
 }
 
-/// The Fourier block of frequency `k` of the matrix with entries `get(i, j)`; the EV
-/// joins frequency 0 as the last row and column.
-fn block(n: usize, c: usize, k: usize, get: &dyn Fn(usize, usize) -> f64) -> Mat<c64> {
-    let size = if k == 0 { c + 1 } else { c };
-    Mat::<c64>::from_fn(size, size, |a, b| {
-        let row = if a == c { 0 } else { index(n, a, 0) };
-        if b == c {
-            return c64::new(get(row, 0), 0.0);
-        }
-        (0..n)
-            .map(|s| phase(n, k, s) * get(row, index(n, b, s)))
-            .sum()
-    })
+/// The rows of sector 0's points (and the EV's) by column class, nonzeros only: the
+/// block of frequency k sums them against the phases, and most rows of a local scheme
+/// reach a few sectors, so building all n blocks costs O(n) rather than O(n²).
+pub(super) struct SectorRows {
+    classes: usize,
+    /// `entries[a * (c + 1) + b]`: (sector, weight) of A[row a][point of class b in
+    /// sector s]; row and column class c is the EV (sector 0 only).
+    entries: Vec<Vec<(usize, f64)>>,
 }
 
-/// e^{2πiks/n}.
-fn phase(n: usize, k: usize, s: usize) -> c64 {
-    thread_local! {
-        static TABLE: std::cell::RefCell<Vec<c64>> = const { std::cell::RefCell::new(Vec::new()) };
+impl SectorRows {
+    pub(super) fn of(m: &LocalMatrix, c: usize) -> Self {
+        let n = m.valence;
+        let row = |a: usize| if a == c { 0 } else { index(n, a, 0) };
+        let mut entries = Vec::with_capacity((c + 1) * (c + 1));
+        for a in 0..=c {
+            for b in 0..=c {
+                let cells: Vec<(usize, f64)> = if b == c {
+                    vec![(0, m.get(row(a), 0))]
+                } else {
+                    (0..n)
+                        .map(|s| (s, m.get(row(a), index(n, b, s))))
+                        .filter(|&(_, w)| w != 0.0)
+                        .collect()
+                };
+                entries.push(cells);
+            }
+        }
+        SectorRows {
+            classes: c,
+            entries,
+        }
     }
-    // The n-th roots of unity, computed once per valence (the blocks and vectors of a
-    // valence-360 spectrum need about 10⁷ of them).
-    TABLE.with(|table| {
-        let mut table = table.borrow_mut();
-        if table.len() != n {
-            *table = (0..n)
+
+    /// The Fourier block of frequency `k`; the EV joins frequency 0 as the last row and
+    /// column.
+    pub(super) fn block(&self, roots: &Roots, k: usize) -> Mat<c64> {
+        let c = self.classes;
+        let size = if k == 0 { c + 1 } else { c };
+        Mat::<c64>::from_fn(size, size, |a, b| {
+            self.entries[a * (c + 1) + b]
+                .iter()
+                .map(|&(s, w)| roots.phase(k, s) * w)
+                .sum()
+        })
+    }
+}
+
+/// The block of Aᵀ at the dual frequency n − k, from A's block `b` at k: its transpose,
+/// except that at k = 0 the EV's row is n times and its column 1/n times the
+/// transpose's (the EV is one point, every other class n).
+fn dual_block(b: &Mat<c64>, n: usize, c: usize) -> Mat<c64> {
+    let size = b.nrows();
+    let scale = |i: usize| if i == c { n as f64 } else { 1.0 };
+    Mat::<c64>::from_fn(size, size, |i, j| b[(j, i)] * (scale(i) / scale(j)))
+}
+
+/// The n-th roots of unity (the blocks of a valence-360 spectrum need about 10⁷ phases).
+pub(super) struct Roots(Vec<c64>);
+
+impl Roots {
+    pub(super) fn new(n: usize) -> Self {
+        Roots(
+            (0..n)
                 .map(|j| {
                     let a = 2.0 * PI * j as f64 / n as f64;
                     c64::new(a.cos(), a.sin())
                 })
-                .collect();
-        }
-        table[(k * s) % n]
-    })
-}
-
-/// The full vector of frequency `k` with class amplitudes `w` (the EV's last, for k = 0),
-/// unit length.
-fn expand(m: &LocalMatrix, c: usize, k: usize, w: &[c64]) -> Vec<(f64, f64)> {
-    let n = m.valence;
-    let mut v = vec![(0.0, 0.0); m.size];
-    for s in 0..n {
-        let p = phase(n, k, s);
-        for (cls, wc) in w.iter().enumerate().take(c) {
-            let z = *wc * p;
-            v[index(n, cls, s)] = (z.re, z.im);
-        }
+                .collect(),
+        )
     }
-    if k == 0 {
-        v[0] = (w[c].re, w[c].im);
-    }
-    normalise(&mut v);
-    v
-}
 
-fn normalise(v: &mut [(f64, f64)]) {
-    let norm = v.iter().map(|(a, b)| a * a + b * b).sum::<f64>().sqrt();
-    if norm > 0.0 {
-        v.iter_mut().for_each(|z| *z = (z.0 / norm, z.1 / norm));
+    /// The valence n.
+    pub(super) fn len(&self) -> usize {
+        self.0.len()
+    }
+
+    /// e^{2πiks/n}.
+    pub(super) fn phase(&self, k: usize, s: usize) -> c64 {
+        self.0[(k * s) % self.0.len()]
     }
 }
 

@@ -14,12 +14,14 @@ mod fourier;
 mod local_matrix;
 pub(crate) mod nelder_mead;
 pub(crate) mod patch;
+mod ring_sampler;
 mod ring_tuner;
 mod scheme_file;
 mod sector_grid;
 mod shape_warning;
 mod spectrum;
 mod stencils;
+mod symmetric_power;
 mod tuner;
 
 pub use annulus::{AnnulusPoint, SAMPLES};
@@ -29,6 +31,7 @@ pub use characteristic::{
 };
 pub use fourier::{is_rotation_symmetric, symmetric_spectrum};
 pub use local_matrix::{local_matrix, LocalMatrix};
+pub use ring_sampler::RingSampler;
 pub use ring_tuner::{
     bounded_ring, standard_ring_stencils, tune_ring, tune_ring_with, RingTuned, MAX_EVALUATIONS,
 };
@@ -38,6 +41,7 @@ pub use scheme_file::{
 pub use shape_warning::{extraordinary_valences, shape_warnings, ShapeWarning, RIPPLE_RATIO};
 pub use spectrum::{dense_spectrum, spectrum, Eigenvalue, Spectrum};
 pub use stencils::{eigen_stencils, EigenStencils};
+pub use symmetric_power::SymmetricPower;
 pub use tuner::{tune, Tuned, TUNE_RANGE};
 
 use crate::scheme::{Reach, Scheme};

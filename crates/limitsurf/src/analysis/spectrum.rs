@@ -21,17 +21,95 @@ impl Eigenvalue {
     }
 }
 
+/// A complex vector as (re, im) pairs.
+pub type ComplexVector = Vec<(f64, f64)>;
+
 /// Eigenvalues sorted by modulus (descending; ties by real part, then imaginary part),
 /// with their right eigenvectors (columns, `S r = z r`) and left eigenvectors
 /// (`l S = z l`), both complex, in the same order.
+///
+/// The vectors are read through [`Spectrum::right`] and [`Spectrum::left`]. A dense
+/// decomposition stores them in full; a Fourier one ([`super::fourier`]) stores each as
+/// its frequency and a handful of class amplitudes and expands it when asked, so a
+/// valence-360 spectrum holds kilobytes rather than 150 MB.
 #[derive(Debug, Clone)]
 pub struct Spectrum {
     /// The eigenvalues.
     pub values: Vec<Eigenvalue>,
-    /// Right eigenvectors: `right[k]` belongs to `values[k]`, as (re, im) pairs.
-    pub right: Vec<Vec<(f64, f64)>>,
-    /// Left eigenvectors: `left[k]` belongs to `values[k]`, as (re, im) pairs.
-    pub left: Vec<Vec<(f64, f64)>>,
+    vectors: Vectors,
+}
+
+#[derive(Debug, Clone)]
+enum Vectors {
+    Dense {
+        right: Vec<ComplexVector>,
+        left: Vec<ComplexVector>,
+    },
+    Fourier {
+        right: Vec<super::fourier::Mode>,
+        left: Vec<super::fourier::Mode>,
+    },
+}
+
+impl Spectrum {
+    /// A spectrum whose vectors are stored in full.
+    pub(crate) fn dense(
+        values: Vec<Eigenvalue>,
+        right: Vec<ComplexVector>,
+        left: Vec<ComplexVector>,
+    ) -> Self {
+        Spectrum {
+            values,
+            vectors: Vectors::Dense { right, left },
+        }
+    }
+
+    /// A spectrum whose vectors are Fourier modes.
+    pub(crate) fn fourier(
+        values: Vec<Eigenvalue>,
+        right: Vec<super::fourier::Mode>,
+        left: Vec<super::fourier::Mode>,
+    ) -> Self {
+        Spectrum {
+            values,
+            vectors: Vectors::Fourier { right, left },
+        }
+    }
+
+    /// Number of eigenvalues.
+    pub fn len(&self) -> usize {
+        self.values.len()
+    }
+
+    /// True when there are no eigenvalues.
+    pub fn is_empty(&self) -> bool {
+        self.values.is_empty()
+    }
+
+    /// The right eigenvector of `values[k]`, unit length.
+    pub fn right(&self, k: usize) -> ComplexVector {
+        match &self.vectors {
+            Vectors::Dense { right, .. } => right[k].clone(),
+            Vectors::Fourier { right, .. } => right[k].expand(),
+        }
+    }
+
+    /// The left eigenvector of `values[k]`, unit length.
+    pub fn left(&self, k: usize) -> ComplexVector {
+        match &self.vectors {
+            Vectors::Dense { left, .. } => left[k].clone(),
+            Vectors::Fourier { left, .. } => left[k].expand(),
+        }
+    }
+
+    /// The Fourier frequency of `values[k]` (0 … n − 1), when the spectrum was computed
+    /// by symmetry.
+    pub fn frequency(&self, k: usize) -> Option<usize> {
+        match &self.vectors {
+            Vectors::Dense { .. } => None,
+            Vectors::Fourier { right, .. } => Some(right[k].frequency),
+        }
+    }
 }
 
 /// Eigendecomposition of `m` (right vectors from `m`, left vectors from `mᵀ`). A
@@ -62,22 +140,20 @@ fn sort_and_pair(
     left: Vec<Vec<(f64, f64)>>,
 ) -> Result<Spectrum> {
     let order = sorted_order(&values);
-    let mut out = Spectrum {
-        values: order.iter().map(|&k| values[k]).collect(),
-        right: order.iter().map(|&k| right[k].clone()).collect(),
-        left: Vec::with_capacity(values.len()),
-    };
+    let sorted: Vec<Eigenvalue> = order.iter().map(|&k| values[k]).collect();
+    let rights: Vec<ComplexVector> = order.iter().map(|&k| right[k].clone()).collect();
+    let mut lefts = Vec::with_capacity(values.len());
     // Pair every eigenvalue with the closest unused eigenvalue of the transpose.
     let mut used = vec![false; values_t.len()];
-    for z in &out.values {
+    for z in &sorted {
         let best = (0..values_t.len())
             .filter(|&k| !used[k])
             .min_by(|&a, &b| distance(z, &values_t[a]).total_cmp(&distance(z, &values_t[b])))
             .ok_or_else(|| Error::Internal("eigenvalue pairing ran out".into()))?;
         used[best] = true;
-        out.left.push(left[best].clone());
+        lefts.push(left[best].clone());
     }
-    Ok(out)
+    Ok(Spectrum::dense(sorted, rights, lefts))
 }
 
 fn distance(a: &Eigenvalue, b: &Eigenvalue) -> f64 {

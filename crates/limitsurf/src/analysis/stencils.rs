@@ -42,8 +42,8 @@ pub fn eigen_stencils(
             one.re, one.im
         )));
     }
-    let limit = normalised_limit(&spectrum.left[0])?;
-    let plane = real_plane(&spectrum.left[1], &spectrum.left[2])
+    let limit = normalised_limit(&spectrum.left(0))?;
+    let plane = real_plane(&spectrum.left(1), &spectrum.left(2))
         .or_else(|_| null_plane(matrix, spectrum.values[1].re))?;
     let tangents = oriented_basis(&plane, n);
     Ok(EigenStencils { limit, tangents })

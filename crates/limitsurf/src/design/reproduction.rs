@@ -46,9 +46,10 @@ pub(crate) fn shares(
     mu_vectors: [&[f64]; 3],
 ) -> Option<[f64; 2]> {
     let real = |k: usize| -> [Vec<f64>; 2] {
+        let l = spec.left(k);
         [
-            spec.left[k].iter().map(|z| z.0).collect(),
-            spec.left[k].iter().map(|z| z.1).collect(),
+            l.iter().map(|z| z.0).collect(),
+            l.iter().map(|z| z.1).collect(),
         ]
     };
     // Real spans of the left eigenspaces of λ (values 1, 2) and μ (3, 4, 5).

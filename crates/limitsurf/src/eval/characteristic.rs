@@ -32,10 +32,19 @@ pub(crate) fn characteristic_net(t: &Template) -> Result<Option<CharacteristicNe
         return Ok(None);
     }
     let n2 = t.n2;
+    // In the order of Reach::TwoRing a symmetric scheme's step is rotation-symmetric and
+    // decomposes frequency by frequency (valence 360 in milliseconds, not a dense
+    // eigendecomposition of 2161 × 2161); the canonical order is kept where the 2-ring
+    // cannot be gathered.
+    let order = reach_order(t, n).unwrap_or_else(|| (0..n2).collect());
+    let mut position = vec![0usize; n2];
+    for (k, &c) in order.iter().enumerate() {
+        position[c] = k;
+    }
     let mut data = vec![0.0; n2 * n2];
     for (i, row) in t.a32[..n2].iter().enumerate() {
         for &(j, w) in row {
-            data[i * n2 + j as usize] = w;
+            data[position[i] * n2 + position[j as usize]] = w;
         }
     }
     let m = LocalMatrix {
@@ -45,6 +54,9 @@ pub(crate) fn characteristic_net(t: &Template) -> Result<Option<CharacteristicNe
         data,
     };
     let s = spectrum(&m)?;
+    // Eigenvectors back in the canonical order.
+    let canonical =
+        |v: Vec<(f64, f64)>| -> Vec<(f64, f64)> { (0..n2).map(|c| v[position[c]]).collect() };
     let (a, b) = (s.values[1], s.values[2]);
     let lambda = a.re;
     let close = |x: f64, y: f64| (x - y).abs() <= 1e-9 * y.abs().max(1.0);
@@ -58,7 +70,7 @@ pub(crate) fn characteristic_net(t: &Template) -> Result<Option<CharacteristicNe
     }
     // A real basis of the eigenspace from the two vectors' real and imaginary parts.
     let mut basis: Vec<Vec<f64>> = Vec::new();
-    for v in [&s.right[1], &s.right[2]] {
+    for v in [&canonical(s.right(1)), &canonical(s.right(2))] {
         for part in [0, 1] {
             let mut c: Vec<f64> = v
                 .iter()
@@ -79,7 +91,12 @@ pub(crate) fn characteristic_net(t: &Template) -> Result<Option<CharacteristicNe
         // The solver gave (numerically) parallel vectors for the double eigenvalue: the
         // eigenspace is the null space of A − λI.
         match right_null_plane(&m, lambda)? {
-            Some(plane) => basis = plane.to_vec(),
+            Some(plane) => {
+                basis = plane
+                    .iter()
+                    .map(|v| (0..n2).map(|c| v[position[c]]).collect())
+                    .collect()
+            }
             None => return Ok(None),
         }
     }
@@ -120,6 +137,19 @@ pub(crate) fn characteristic_net(t: &Template) -> Result<Option<CharacteristicNe
         })
         .collect();
     Ok(Some(CharacteristicNet { lambda, rows }))
+}
+
+/// The template's 2-ring (canonical vertex indices) in the order of
+/// [`Reach::TwoRing`], gathered from its faces within two rings; `None` when they do not
+/// form a regular 2-ring.
+fn reach_order(t: &Template, n: usize) -> Option<Vec<usize>> {
+    let faces: Vec<Vec<u32>> = t.corners.iter().map(|c| c.to_vec()).collect();
+    let positions: Vec<[f64; 3]> = (0..t.n2).map(|i| [i as f64, 0.0, 0.0]).collect();
+    let mesh = crate::mesh::PolyMesh::from_faces(&positions, &faces);
+    let options = crate::mesh::TopologyOptions::default().with_max_valence(n.max(4));
+    let topology = crate::mesh::Topology::with_options(&mesh, &options).ok()?;
+    let hood = crate::refine::gather(&topology, 0, Reach::TwoRing)?;
+    (hood.points.len() == t.n2).then(|| hood.points.iter().map(|&p| p as usize).collect())
 }
 
 /// The two right singular vectors of A − λI with the smallest singular values, when

@@ -2,6 +2,7 @@
 
 use super::bspline;
 use super::characteristic::{characteristic_net, widened};
+use super::iteration::{combine, step, widen, DepthCache, CACHE_MIN_POINTS};
 use super::net::{control_net, Net};
 use super::param::{Jacobian, QuadMap, SubFaces};
 use super::template::{Row, Step, Template, RINGS};
@@ -151,6 +152,8 @@ struct Instance {
     tangents: OnceLock<Vec<[f64; 3]>>,
     /// The instance of the characteristic net (computed on first use).
     chart: OnceLock<Option<Box<Instance>>>,
+    /// Its iterated nets by depth (kept for high valences only).
+    depths: DepthCache,
 }
 
 impl Instance {
@@ -169,6 +172,7 @@ impl Instance {
                 offsets: net.rows,
                 tangents: OnceLock::new(),
                 chart: OnceLock::new(),
+                depths: DepthCache::default(),
             })
         });
         Ok(self.chart.get_or_init(|| built).as_deref())
@@ -255,9 +259,7 @@ impl Evaluator {
             Descent::Done(sample) => Ok(sample),
             Descent::Pending(p) => {
                 let inst = &self.instances[p.instance as usize];
-                let (d, e) = iterate(inst, p.steps.saturating_sub(2) as usize);
-                let net = deep_net(inst, &p, &widen(inst, &d));
-                Ok(finish_deep(inst, &p, &net, e))
+                Ok(finish_pending(inst, &p))
             }
         }
     }
@@ -284,11 +286,7 @@ impl Evaluator {
         Ok(Some(
             match self.descend_in(chart, instance, phi as usize, s, t, jac) {
                 Descent::Done(sample) => sample,
-                Descent::Pending(p) => {
-                    let (d, e) = iterate(chart, p.steps.saturating_sub(2) as usize);
-                    let net = deep_net(chart, &p, &widen(chart, &d));
-                    finish_deep(chart, &p, &net, e)
-                }
+                Descent::Pending(p) => finish_pending(chart, &p),
             },
         ))
     }
@@ -355,14 +353,14 @@ impl Evaluator {
             };
             let target = steps.saturating_sub(2) as usize;
             while done < target {
-                exponent += step(inst, &mut d);
+                exponent += step(&inst.template, &mut d);
                 done += 1;
                 wide = None;
             }
             let net = match last {
                 Some((s, e, net)) if s == steps && e == p.exit => net,
                 _ => {
-                    let d3 = wide.get_or_insert_with(|| widen(inst, &d));
+                    let d3 = wide.get_or_insert_with(|| widen(&inst.template, &d));
                     let net = deep_net(inst, p, d3);
                     last = Some((steps, p.exit, net));
                     net
@@ -566,9 +564,22 @@ fn isolate(
     scheme: &dyn Scheme,
     options: &RefineOptions,
 ) -> Result<Option<(Vec<FaceKind>, Vec<Instance>)>> {
-    let irregular: Vec<usize> = (0..t.vertex_count())
-        .filter(|&v| is_irregular(t, v, options.boundary))
+    let marked: Vec<bool> = (0..t.vertex_count())
+        .into_par_iter()
+        .map(|v| is_irregular(t, v, options.boundary))
         .collect();
+    let irregular: Vec<usize> = (0..t.vertex_count()).filter(|&v| marked[v]).collect();
+    // A region holding another irregular vertex within RINGS − 1 rings (where all its
+    // faces, hence its irregularity, lie inside) cannot reproduce itself one level down,
+    // so its template would be refused. Finding that out first, by a search that stops
+    // at the first such vertex, keeps an unisolated level cheap: otherwise a valence-360
+    // pole ringed by 720 valence-3 vertices builds 722 regions of O(n) faces per level.
+    if irregular
+        .par_iter()
+        .any(|&v| crowded(t, v, &marked, RINGS - 1))
+    {
+        return Ok(None);
+    }
     let regions: Vec<Region> = irregular
         .par_iter()
         .map(|&v| {
@@ -657,6 +668,30 @@ fn spline_nets(
 }
 
 /// A vertex that is not the regular corner of B-spline patches.
+/// True when a vertex marked in `marked` other than `v` lies within `rings` vertex rings
+/// of `v` (ring r: the corners of faces at ring r, ring 1 being `v`'s own faces).
+fn crowded(t: &Topology, v: usize, marked: &[bool], rings: u8) -> bool {
+    let mut seen: std::collections::HashSet<u32> = std::collections::HashSet::from([v as u32]);
+    let mut frontier = vec![v as u32];
+    for _ in 0..rings {
+        let mut next = Vec::new();
+        for &w in &frontier {
+            for &f in t.ring(w as usize).faces {
+                for &x in t.face(f as usize) {
+                    if seen.insert(x) {
+                        if marked[x as usize] {
+                            return true;
+                        }
+                        next.push(x);
+                    }
+                }
+            }
+        }
+        frontier = next;
+    }
+    false
+}
+
 fn is_irregular(t: &Topology, v: usize, boundary: BoundaryInterpolation) -> bool {
     let ring = t.ring(v);
     if ring.is_isolated() {
@@ -691,50 +726,16 @@ fn instance_of(template: Arc<Template>, region: &Region, positions: &[f64]) -> I
         points,
         tangents: OnceLock::new(),
         chart: OnceLock::new(),
+        depths: DepthCache::default(),
     }
 }
 
-/// One renormalised step: `d ← A d`, minus its limit (exactly zero in exact
-/// arithmetic; removing the rounding keeps it from growing relative to the shrinking
-/// offsets), rescaled by a power of two when small. Returns the exponent added.
-fn step(inst: &Instance, d: &mut Vec<[f64; 3]>) -> i32 {
-    let tpl = &inst.template;
-    let mut next: Vec<[f64; 3]> = tpl.a32[..tpl.n2]
-        .iter()
-        .map(|row| combine(row, d))
-        .collect();
-    let mut lim = [0.0; 3];
-    for &(j, w) in &tpl.limit[0] {
-        (0..3).for_each(|k| lim[k] += w * next[j as usize][k]);
-    }
-    let mut largest = 0.0f64;
-    for p in &mut next {
-        (0..3).for_each(|k| {
-            p[k] -= lim[k];
-            largest = largest.max(p[k].abs());
-        });
-    }
-    let mut exponent = 0;
-    const TINY: f64 = 1.0 / (1u64 << 60) as f64;
-    if largest > 0.0 && largest < TINY {
-        let scale = (largest.log2().floor() as i32).min(-1);
-        let factor = 2f64.powi(-scale);
-        next.iter_mut().flatten().for_each(|x| *x *= factor);
-        exponent = -scale;
-    }
-    *d = next;
-    exponent
-}
-
-/// `steps` renormalised steps from the instance's level: offsets and the exponent by
-/// which they were scaled up.
-fn iterate(inst: &Instance, steps: usize) -> (Vec<[f64; 3]>, i32) {
-    let mut d = inst.offsets.clone();
-    let mut exponent = 0;
-    for _ in 0..steps {
-        exponent += step(inst, &mut d);
-    }
-    (d, exponent)
+/// A waiting point on its own: its exit net from the instance's iterated levels.
+fn finish_pending(inst: &Instance, p: &Pending) -> LimitSample {
+    let steps = p.steps.saturating_sub(2) as usize;
+    let (wide, exponent) = inst.depths.widened(&inst.template, &inst.offsets, steps);
+    let net = deep_net(inst, p, &wide);
+    finish_deep(inst, p, &net, exponent)
 }
 
 /// A point whose exit quad lies one level below the isolated level: its net straight
@@ -744,15 +745,6 @@ fn finish_shallow(inst: &Instance, p: &Pending) -> LimitSample {
     let net = gather(&exit.from3, &inst.points);
     let values = bspline::evaluate(&net, p.s, p.t);
     sample_from([0.0; 3], &values, p.jac, 0, p.depth)
-}
-
-/// The offsets within three rings one level below the 2-ring offsets `d`.
-fn widen(inst: &Instance, d: &[[f64; 3]]) -> Vec<[f64; 3]> {
-    inst.template
-        .a32
-        .iter()
-        .map(|row| combine(row, d))
-        .collect()
 }
 
 /// The net offsets of a deeper point's exit quad from the widened offsets one level up.
@@ -768,19 +760,6 @@ fn finish_deep(inst: &Instance, p: &Pending, net: &[[f64; 3]; 16], exponent: i32
 
 fn gather(rows: &[Row; 16], points: &[[f64; 3]]) -> [[f64; 3]; 16] {
     std::array::from_fn(|k| combine(&rows[k], points))
-}
-
-/// The weighted sum of `points` a sparse row names.
-#[inline]
-fn combine(row: &Row, points: &[[f64; 3]]) -> [f64; 3] {
-    let mut acc = [0.0; 3];
-    for &(i, w) in row {
-        let p = &points[i as usize];
-        acc[0] += w * p[0];
-        acc[1] += w * p[1];
-        acc[2] += w * p[2];
-    }
-    acc
 }
 
 /// Sample from patch values of offsets scaled by 2^exponent, added to `origin`.
@@ -819,7 +798,13 @@ fn sample_from(
 /// The sample at the irregular vertex itself.
 fn vertex_sample(inst: &Instance, phi: usize, jac: Jacobian, depth: u32) -> LimitSample {
     let corners = inst.template.corners[phi];
-    let tangents = inst.tangents.get_or_init(|| edge_tangents(inst));
+    let tangents = inst.tangents.get_or_init(|| {
+        let by_eigenvectors = inst.template.n2 >= CACHE_MIN_POINTS;
+        by_eigenvectors
+            .then(|| eigen_edge_tangents(inst))
+            .flatten()
+            .unwrap_or_else(|| edge_tangents(inst))
+    });
     let (ds, dt) = (tangents[corners[1] as usize], tangents[corners[3] as usize]);
     let [du, dv] = jac.first(ds, dt, 1.0);
     LimitSample {
@@ -843,25 +828,15 @@ fn vertex_sample(inst: &Instance, phi: usize, jac: Jacobian, depth: u32) -> Limi
 /// exact tangent plane.
 fn edge_tangents(inst: &Instance) -> Vec<[f64; 3]> {
     let n = inst.normal;
-    let unit = |p: [f64; 3]| {
-        let dot = p[0] * n[0] + p[1] * n[1] + p[2] * n[2];
-        let p = [p[0] - dot * n[0], p[1] - dot * n[1], p[2] - dot * n[2]];
-        let len = (p[0] * p[0] + p[1] * p[1] + p[2] * p[2]).sqrt();
-        if len > 0.0 {
-            [p[0] / len, p[1] / len, p[2] / len]
-        } else {
-            [0.0; 3]
-        }
-    };
     let ring = inst.template.n1;
     let mut d = inst.offsets.clone();
-    let mut dirs: Vec<[f64; 3]> = d[..ring].iter().map(|&p| unit(p)).collect();
+    let mut dirs: Vec<[f64; 3]> = d[..ring].iter().map(|&p| in_plane(p, n)).collect();
     let mut settled = 0;
     for _ in 0..EDGE_TANGENT_LEVELS {
-        step(inst, &mut d);
+        step(&inst.template, &mut d);
         let mut change = 0.0f64;
         for (dir, &p) in dirs.iter_mut().zip(&d[..ring]).skip(1) {
-            let next = unit(p);
+            let next = in_plane(p, n);
             change = (0..3).fold(change, |c, k| c.max((next[k] - dir[k]).abs()));
             *dir = next;
         }
@@ -871,6 +846,62 @@ fn edge_tangents(inst: &Instance) -> Vec<[f64; 3]> {
         }
     }
     dirs
+}
+
+/// [`edge_tangents`] straight from the λ eigenspace, for high valences where the
+/// iteration converges like (μ/λ)^k with μ/λ near 1 (0.9999 for Catmull-Clark at
+/// valence 360): the 1-ring's offsets approach λ^k Σ_a r_a (l_a · P), with l_a the
+/// tangent stencils and r_a the right eigenvectors dual to them, found in the
+/// characteristic net's plane. `None` where the vertex has no characteristic map.
+fn eigen_edge_tangents(inst: &Instance) -> Option<Vec<[f64; 3]>> {
+    let chart = inst.characteristic().ok()??;
+    let tpl = &inst.template;
+    let chi = &chart.offsets;
+    // G[a][b] = l_a · χ_b.
+    let g: [[f64; 2]; 2] = std::array::from_fn(|a| {
+        std::array::from_fn(|b| {
+            tpl.limit[a + 1]
+                .iter()
+                .map(|&(j, w)| w * chi[j as usize][b])
+                .sum()
+        })
+    });
+    let det = g[0][0] * g[1][1] - g[0][1] * g[1][0];
+    let scale = g.iter().flatten().fold(0.0f64, |m, x| m.max(x.abs()));
+    if det.is_nan() || det.abs() <= 1e-12 * scale * scale {
+        return None;
+    }
+    let inv = [
+        [g[1][1] / det, -g[0][1] / det],
+        [-g[1][0] / det, g[0][0] / det],
+    ];
+    let t = [
+        combine(&tpl.limit[1], &inst.offsets),
+        combine(&tpl.limit[2], &inst.offsets),
+    ];
+    Some(
+        chi[..tpl.n1]
+            .iter()
+            .map(|c| {
+                // r_a at this vertex: Σ_b χ_b G⁻¹[b][a].
+                let r: [f64; 2] = std::array::from_fn(|a| c[0] * inv[0][a] + c[1] * inv[1][a]);
+                let p = std::array::from_fn(|k| r[0] * t[0][k] + r[1] * t[1][k]);
+                in_plane(p, inst.normal)
+            })
+            .collect(),
+    )
+}
+
+/// `p` projected onto the plane with unit normal `n`, normalised (zero stays zero).
+fn in_plane(p: [f64; 3], n: [f64; 3]) -> [f64; 3] {
+    let dot = p[0] * n[0] + p[1] * n[1] + p[2] * n[2];
+    let p = [p[0] - dot * n[0], p[1] - dot * n[1], p[2] - dot * n[2]];
+    let len = (p[0] * p[0] + p[1] * p[1] + p[2] * p[2]).sqrt();
+    if len > 0.0 {
+        [p[0] / len, p[1] / len, p[2] / len]
+    } else {
+        [0.0; 3]
+    }
 }
 
 /// Canonical parameters of a region face whose canonical first corner is its own
@@ -885,4 +916,35 @@ fn rotate(rot: u8, s: f64, t: f64, jac: Jacobian) -> (f64, f64, Jacobian) {
     let mut out = jac.then(m);
     out.exponent -= 1;
     (p.0, p.1, out)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Edge tangents from the λ eigenspace equal the converged iteration wherever the
+    /// iteration converges (valences where μ/λ is well below 1).
+    #[test]
+    fn eigen_edge_tangents_equal_the_iteration() {
+        let schemes: Vec<Box<dyn Scheme>> = vec![
+            Box::new(crate::scheme::CatmullClark),
+            Box::new(crate::scheme::Bounded::new(0.8).unwrap()),
+        ];
+        for scheme in &schemes {
+            for n in [3, 5, 8, 12] {
+                let mesh = crate::shapes::pole(n, 2);
+                let eval = Evaluator::new(&mesh, scheme.as_ref(), &EvalOptions::default()).unwrap();
+                for inst in &eval.instances {
+                    let (Some(fast), slow) = (eigen_edge_tangents(inst), edge_tangents(inst))
+                    else {
+                        continue;
+                    };
+                    for (a, b) in fast.iter().zip(&slow).skip(1) {
+                        let d = (0..3).fold(0.0f64, |m, k| m.max((a[k] - b[k]).abs()));
+                        assert!(d < 1e-9, "{} n = {n}: {a:?} vs {b:?}", scheme.name());
+                    }
+                }
+            }
+        }
+    }
 }

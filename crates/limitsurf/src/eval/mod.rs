@@ -53,6 +53,7 @@
 mod bspline;
 mod characteristic;
 mod evaluator;
+mod iteration;
 mod net;
 mod param;
 mod template;

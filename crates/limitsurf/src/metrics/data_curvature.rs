@@ -10,8 +10,19 @@
 //! (exact evaluation, any depth). Above [`MAX_SECTORS`] sectors, evenly spaced sectors
 //! are sampled. For a bounded-curvature scheme max |K| per ring
 //! settles to a finite value; for Catmull-Clark above valence 4 it grows with k.
+//!
+//! Two exact routes give the same numbers (the tests hold them to 1e-9 relative):
+//! [`data_curvature_evaluated`] asks the [`Evaluator`] at every sample; for a
+//! rotation-symmetric scheme [`data_curvature`] instead steps the fan's 2-ring k times
+//! frequency by frequency ([`crate::analysis::SymmetricPower`]) and samples the
+//! annulus of the level-k 2-ring ([`crate::analysis::RingSampler`]), which is the same
+//! limit surface scaled by 2ᵏ in parameter, at a cost independent of the valence.
 
+use crate::analysis::{RingSampler, SymmetricPower};
 use crate::eval::{EvalOptions, Evaluator};
+use crate::mesh::Topology;
+use crate::refine::gather;
+use crate::scheme::Reach;
 use crate::scheme::Scheme;
 use crate::{Error, Result};
 use serde::Serialize;
@@ -65,7 +76,8 @@ pub enum FanLayout {
     Polar,
 }
 
-/// K over rings `rings` of the fan carrying `data`, for `scheme` at valence `n`.
+/// K over rings `rings` of the fan carrying `data`, for `scheme` at valence `n`: by
+/// frequency when the scheme is rotation-symmetric, else through the [`Evaluator`].
 pub fn data_curvature(
     scheme: &dyn Scheme,
     n: usize,
@@ -73,14 +85,111 @@ pub fn data_curvature(
     data: Quadratic,
     rings: std::ops::RangeInclusive<u32>,
 ) -> Result<Vec<RingCurvature>> {
-    let size = crate::analysis::RING_FAN_SIZE;
-    let mut mesh = match layout {
-        FanLayout::Star => crate::shapes::fan(n, size),
-        FanLayout::Polar => crate::shapes::figure_one(n, size),
-    };
-    for p in mesh.positions.chunks_mut(3) {
-        p[2] = data.a * p[0] * p[0] + data.b * p[1] * p[1];
+    let analysis = crate::analysis::analyze(scheme, n, Reach::TwoRing)?;
+    // The spectrum was computed by symmetry exactly when the matrix is symmetric.
+    if analysis.spectrum.frequency(0).is_none() {
+        return data_curvature_evaluated(scheme, n, layout, data, rings);
     }
+    let mesh = data_fan(n, layout, data);
+    let topology = Topology::with_options(
+        &mesh,
+        &crate::mesh::TopologyOptions::default().with_max_valence(n.max(4)),
+    )?;
+    let hood = gather(&topology, 0, Reach::TwoRing)
+        .ok_or_else(|| Error::Internal("the data fan has no regular 2-ring".into()))?;
+    let coordinate = |d: usize| -> Vec<f64> {
+        hood.points
+            .iter()
+            .map(|&p| mesh.positions[3 * p as usize + d])
+            .collect()
+    };
+    let base = [coordinate(0), coordinate(1), coordinate(2)];
+    let refs: Vec<&[f64]> = base.iter().map(|f| f.as_slice()).collect();
+    let mut power = SymmetricPower::new_symmetric(&analysis.matrix, &refs)?
+        .recentred(&analysis.stencils.limit)?;
+    let sampler = RingSampler::of(scheme, n)?;
+    let stride = n.div_ceil(MAX_SECTORS);
+    let mut out = Vec::new();
+    let mut level = 0;
+    for k in rings {
+        while level < k {
+            power.step();
+            level += 1;
+        }
+        let fields = power.fields();
+        let refs: Vec<&[f64]> = fields.iter().map(|f| f.as_slice()).collect();
+        let (mut lo, mut hi) = (f64::INFINITY, f64::NEG_INFINITY);
+        for sector in (0..n).step_by(stride) {
+            let s = sampler.sample(&refs, sector)?;
+            for ((x, y), z) in s[0].iter().zip(&s[1]).zip(&s[2]) {
+                let kg = gaussian(x, y, z);
+                if !kg.is_finite() {
+                    return Err(not_finite(k, n));
+                }
+                lo = lo.min(kg);
+                hi = hi.max(kg);
+            }
+        }
+        out.push(RingCurvature {
+            ring: k,
+            k_min: lo,
+            k_max: hi,
+        });
+    }
+    Ok(out)
+}
+
+/// One row of [`data_curvature_table`].
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct DataCurvature {
+    /// The fan's layout.
+    pub layout: FanLayout,
+    /// The data it carries.
+    pub data: Quadratic,
+    /// K per ring.
+    pub rings: Vec<RingCurvature>,
+}
+
+/// [`data_curvature`] for both layouts and every [`Quadratic::STANDARD`] data set (the
+/// table `scheme analyze` prints), the six computed in parallel.
+pub fn data_curvature_table(
+    scheme: &dyn Scheme,
+    n: usize,
+    rings: std::ops::RangeInclusive<u32>,
+) -> Result<Vec<DataCurvature>> {
+    use rayon::prelude::*;
+    // The shared analysis and sampler are built once, before the parallel part.
+    if crate::analysis::analyze(scheme, n, Reach::TwoRing)?
+        .spectrum
+        .frequency(0)
+        .is_some()
+    {
+        RingSampler::of(scheme, n)?;
+    }
+    let sets: Vec<(FanLayout, Quadratic)> = [FanLayout::Star, FanLayout::Polar]
+        .into_iter()
+        .flat_map(|layout| Quadratic::STANDARD.map(|q| (layout, q)))
+        .collect();
+    sets.into_par_iter()
+        .map(|(layout, data)| {
+            Ok(DataCurvature {
+                layout,
+                data,
+                rings: data_curvature(scheme, n, layout, data, rings.clone())?,
+            })
+        })
+        .collect()
+}
+
+/// As [`data_curvature`], always through the [`Evaluator`] (any scheme).
+pub fn data_curvature_evaluated(
+    scheme: &dyn Scheme,
+    n: usize,
+    layout: FanLayout,
+    data: Quadratic,
+    rings: std::ops::RangeInclusive<u32>,
+) -> Result<Vec<RingCurvature>> {
+    let mesh = data_fan(n, layout, data);
     let eval = Evaluator::new(&mesh, scheme, &EvalOptions::default())?;
     // Only the sample positions of the ring are needed (the same for every scheme).
     let stride = n.div_ceil(MAX_SECTORS);
@@ -99,9 +208,7 @@ pub fn data_curvature(
         for sample in eval.evaluate_many(&points) {
             let (kg, _) = sample?.curvatures();
             if !kg.is_finite() {
-                return Err(Error::Internal(format!(
-                    "curvature not finite in ring {k} of the valence-{n} fan"
-                )));
+                return Err(not_finite(k, n));
             }
             lo = lo.min(kg);
             hi = hi.max(kg);
@@ -113,4 +220,39 @@ pub fn data_curvature(
         });
     }
     Ok(out)
+}
+
+/// The fan of `layout` at valence `n` with z replaced by `data`.
+fn data_fan(n: usize, layout: FanLayout, data: Quadratic) -> crate::mesh::PolyMesh {
+    let size = crate::analysis::RING_FAN_SIZE;
+    let mut mesh = match layout {
+        FanLayout::Star => crate::shapes::fan(n, size),
+        FanLayout::Polar => crate::shapes::figure_one(n, size),
+    };
+    for p in mesh.positions.chunks_mut(3) {
+        p[2] = data.a * p[0] * p[0] + data.b * p[1] * p[1];
+    }
+    mesh
+}
+
+fn not_finite(k: u32, n: usize) -> Error {
+    Error::Internal(format!(
+        "curvature not finite in ring {k} of the valence-{n} fan"
+    ))
+}
+
+/// Gaussian curvature of the surface (x, y, z), each `[f, f_s, f_t, f_ss, f_st, f_tt]`.
+fn gaussian(x: &[f64; 6], y: &[f64; 6], z: &[f64; 6]) -> f64 {
+    let d = |k: usize| [x[k], y[k], z[k]];
+    let dot = |a: [f64; 3], b: [f64; 3]| a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+    let (du, dv) = (d(1), d(2));
+    let normal = [
+        du[1] * dv[2] - du[2] * dv[1],
+        du[2] * dv[0] - du[0] * dv[2],
+        du[0] * dv[1] - du[1] * dv[0],
+    ];
+    let area2 = dot(normal, normal);
+    // With N unnormalised, L N − M² picks up |N|² and EG − F² = |N|².
+    let (l, m, nn) = (dot(d(3), normal), dot(d(4), normal), dot(d(5), normal));
+    (l * nn - m * m) / (area2 * area2)
 }

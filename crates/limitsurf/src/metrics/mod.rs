@@ -21,7 +21,10 @@ mod data_curvature;
 mod rays;
 mod spokes;
 
-pub use data_curvature::{data_curvature, FanLayout, Quadratic, RingCurvature};
+pub use data_curvature::{
+    data_curvature, data_curvature_evaluated, data_curvature_table, DataCurvature, FanLayout,
+    Quadratic, RingCurvature,
+};
 pub use rays::{curvature_along_ray, RayDirection, RaySample};
 pub use spokes::{spoke_ratios, SpokeRatio};
 

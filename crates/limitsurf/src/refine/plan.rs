@@ -150,6 +150,12 @@ impl RefinementPlan {
         [&s.face_points, &s.edge_points, &s.vertex_points]
     }
 
+    /// The stencil of child vertex `w` of step `step` over the parent's vertices (face
+    /// points expanded), sorted by parent vertex.
+    pub(crate) fn child_row(&self, step: usize, w: usize) -> Vec<(u32, f64)> {
+        self.stencils[step].child_row(w)
+    }
+
     /// The name of the scheme the plan was built with.
     pub fn scheme_name(&self) -> &str {
         &self.scheme_name
