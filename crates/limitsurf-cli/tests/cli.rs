@@ -1009,3 +1009,24 @@ fn compare_reports_a_refusing_method_and_goes_on() {
         .unwrap()
         .contains("adaptive refused:"));
 }
+
+/// `shape pole-NxM` and `fan-NxM` write the parametric cages (the large-valence
+/// benchmark's `pole-360x1`); out-of-range sizes are refused with exit 2 and no file.
+#[test]
+fn shape_writes_parametric_poles_and_fans() {
+    let dir = scratch("parametric-shapes");
+    let pole = dir.join("pole-360x1.obj");
+    shape("pole-360x1", &pole);
+    let info = info_json(&pole);
+    assert_eq!(info["faces"], 1440, "{info}");
+    let fan = dir.join("fan-5x2.obj");
+    shape("fan-5x2", &fan);
+    assert_eq!(info_json(&fan)["faces"], 20);
+    let bad = dir.join("bad.obj");
+    for name in ["pole-2x1", "pole-64x0", "fan-2000x1", "pole-8x99"] {
+        let o = limitsurf(&["shape", name, "-o", s(&bad)]);
+        assert_eq!(o.status.code(), Some(2), "{name}: {}", stderr(&o));
+        assert!(stderr(&o).contains("valence must be"), "{}", stderr(&o));
+        assert!(!bad.exists());
+    }
+}

@@ -125,8 +125,21 @@ fn analyze_command(args: &AnalyzeArgs) -> Result<()> {
     } else {
         analyze(scheme.as_ref(), args.valence, parse_reach(&args.reach)?)?
     };
-    let c = characteristic(scheme.as_ref(), args.valence)?;
-    let data: Vec<_> = data_curvature_table(scheme.as_ref(), args.valence, DATA_RINGS)?
+    // The 2-ring analysis and the ring sampler are shared (and cached): built once
+    // here, then the characteristic map and the real-data rows run side by side.
+    // (Running the two analyses side by side too was measured slower: both build
+    // refinement plans on the shared pool and read dense matrices.)
+    if let Ok(two) = analyze(scheme.as_ref(), args.valence, Reach::TwoRing) {
+        if two.spectrum.frequency(0).is_some() {
+            limitsurf::analysis::RingSampler::of(scheme.as_ref(), args.valence)?;
+        }
+    }
+    let (c, data) = rayon::join(
+        || characteristic(scheme.as_ref(), args.valence),
+        || data_curvature_table(scheme.as_ref(), args.valence, DATA_RINGS),
+    );
+    let c = c?;
+    let data: Vec<_> = data?
         .into_iter()
         .map(|d| (d.layout, d.data, d.rings))
         .collect();

@@ -84,10 +84,13 @@ pub fn characteristic_of(scheme: &dyn Scheme, a: &Analysis) -> Result<Characteri
         modes.saddles[1].clone(),
     ];
     let ring_shape = ring_shape(n, &fields[0], &fields[1]);
-    let samples = sample_ring(scheme, n, &fields)?;
+    let summary = match sample_ring(scheme, n, &fields)? {
+        Ring::All(samples) => summarise(n, &samples),
+        Ring::Turned(first) => summarise_turned(n, &first),
+    };
     Ok(Characteristic {
         ring_shape,
-        ..summarise(n, &samples)
+        ..summary
     })
 }
 
@@ -312,7 +315,7 @@ pub struct RingSample {
 /// (face, u, v) is these values.
 pub fn ring_samples(scheme: &dyn Scheme, n: usize) -> Result<Vec<RingSample>> {
     let fields = characteristic_fields(scheme, n)?;
-    let samples = sample_ring(scheme, n, &fields)?;
+    let samples = sample_ring(scheme, n, &fields)?.all(n);
     let points = ring_points(n)?;
     Ok(samples
         .iter()
@@ -384,37 +387,59 @@ fn face_parameters(face: &[u32], corner: usize, spoke: u32, st: [f64; 2]) -> (f6
 /// the cup frequency 0, the saddles a frequency-2 pair), so sector σ's samples are
 /// sector 0's with each pair turned by mθσ. That is checked on sector 1 against direct
 /// sampling before it is used for the rest.
-fn sample_ring(scheme: &dyn Scheme, n: usize, fields: &[Vec<f64>; 5]) -> Result<Vec<Sample>> {
+fn sample_ring(scheme: &dyn Scheme, n: usize, fields: &[Vec<f64>; 5]) -> Result<Ring> {
     let sampler = RingSampler::of(scheme, n)?;
     let refs: Vec<&[f64]> = fields.iter().map(|f| f.as_slice()).collect();
+    let first = sampler.sample(&refs, 0)?;
+    if sampler.is_symmetric()
+        && n > 4
+        && close(&turn_modes(&first, n, 1), &sampler.sample(&refs, 1)?)
+    {
+        return Ok(Ring::Turned(first));
+    }
+    let sampled = (0..n)
+        .map(|s| sampler.sample(&refs, s))
+        .collect::<Result<Vec<_>>>()?;
+    Ok(Ring::All(gathered(n, &sampled)))
+}
+
+/// The sampled ring: every sector's samples, or sector 0's alone where the others are
+/// its turns ([`turn_modes`]).
+enum Ring {
+    All(Vec<Sample>),
+    Turned(Vec<Vec<[f64; 6]>>),
+}
+
+impl Ring {
+    /// Every sector's samples.
+    fn all(self, n: usize) -> Vec<Sample> {
+        match self {
+            Ring::All(samples) => samples,
+            Ring::Turned(first) => {
+                let sampled: Vec<_> = (0..n).map(|s| turn_modes(&first, n, s)).collect();
+                gathered(n, &sampled)
+            }
+        }
+    }
+}
+
+/// Samples with their points from per-sector, per-field sample lists.
+fn gathered(n: usize, sampled: &[Vec<Vec<[f64; 6]>>]) -> Vec<Sample> {
     let points = super::annulus::points(n);
     let per_sector = points.len() / n;
-    let first = sampler.sample(&refs, 0)?;
-    let turned = |sector: usize| -> Option<Vec<Vec<[f64; 6]>>> {
-        (sampler.is_symmetric() && n > 4).then(|| turn_modes(&first, n, sector))
-    };
-    let shortcut = match turned(1) {
-        Some(predicted) => close(&predicted, &sampler.sample(&refs, 1)?),
-        None => false,
-    };
     let mut out = Vec::with_capacity(points.len());
-    for s in 0..n {
-        let sampled = match s {
-            0 => first.clone(),
-            s if shortcut => turned(s).unwrap_or_default(),
-            s => sampler.sample(&refs, s)?,
-        };
+    for (s, fields) in sampled.iter().enumerate() {
         for (k, &at) in points[s * per_sector..(s + 1) * per_sector]
             .iter()
             .enumerate()
         {
             out.push(Sample {
                 at,
-                f: [0, 1, 2, 3, 4].map(|f| sampled[f][k]),
+                f: [0, 1, 2, 3, 4].map(|f| fields[f][k]),
             });
         }
     }
-    Ok(out)
+    out
 }
 
 /// Sector 0's samples of [χ_x, χ_y, cup, saddle, saddle'] turned to sector `sector`:
@@ -481,20 +506,21 @@ fn curvature(values: impl Iterator<Item = f64>) -> Curvature {
     }
 }
 
+/// The smallest and largest Jacobian, as fractions of the largest |Jacobian|.
+fn jacobian_range(jac: impl Iterator<Item = f64>) -> [f64; 2] {
+    let (lo, hi, big) = jac.fold(
+        (f64::INFINITY, f64::NEG_INFINITY, f64::MIN_POSITIVE),
+        |(a, b, m), j| (a.min(j), b.max(j), m.max(j.abs())),
+    );
+    [lo / big, hi / big]
+}
+
 fn summarise(n: usize, samples: &[Sample]) -> Characteristic {
-    let jac: Vec<f64> = samples
-        .iter()
-        .map(|s| s.f[0][1] * s.f[1][2] - s.f[0][2] * s.f[1][1])
-        .collect();
-    let scale = jac
-        .iter()
-        .fold(0.0f64, |m, j| m.max(j.abs()))
-        .max(f64::MIN_POSITIVE);
-    let (jmin, jmax) = jac
-        .iter()
-        .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), &j| {
-            (a.min(j), b.max(j))
-        });
+    let [jmin, jmax] = jacobian_range(
+        samples
+            .iter()
+            .map(|s| s.f[0][1] * s.f[1][2] - s.f[0][2] * s.f[1][1]),
+    );
     let regular = jmin > 0.0 || jmax < 0.0;
     let mut centres: Vec<(usize, f64, f64)> = samples
         .iter()
@@ -512,12 +538,62 @@ fn summarise(n: usize, samples: &[Sample]) -> Characteristic {
     };
     Characteristic {
         valence: n,
-        jacobian_range: [jmin / scale, jmax / scale],
+        jacobian_range: [jmin, jmax],
         regular,
         winding,
         injective: regular && winding.abs() == 1,
         cup: k(2),
         saddles: [k(3), k(4)],
+        ring_shape: f64::NAN,
+    }
+}
+
+/// [`summarise`] of a ring whose sector σ is sector 0 turned by θσ (`first`: sector
+/// 0's samples of the five fields). The Jacobian of χ and every curvature of a graph
+/// over the χ plane are unchanged by turning the plane, so sector 0's χ serves every
+/// sector; only the saddle pair mixes, by 2θσ.
+fn summarise_turned(n: usize, first: &[Vec<[f64; 6]>]) -> Characteristic {
+    let (x, y) = (&first[0], &first[1]);
+    let [jmin, jmax] = jacobian_range(x.iter().zip(y).map(|(a, b)| a[1] * b[2] - a[2] * b[1]));
+    let regular = jmin > 0.0 || jmax < 0.0;
+    let points = super::annulus::points(1);
+    let centre = points.iter().position(|p| p.centre).unwrap_or(0);
+    let (cx, cy) = (x[centre][0], y[centre][0]);
+    let centres: Vec<(usize, f64, f64)> = (0..n)
+        .map(|s| {
+            let a = 2.0 * PI * s as f64 / n as f64;
+            (s, a.cos() * cx - a.sin() * cy, a.sin() * cx + a.cos() * cy)
+        })
+        .collect();
+    let winding = winding_number(&centres);
+    let cup = curvature(
+        x.iter()
+            .zip(y)
+            .zip(&first[2])
+            .map(|((a, b), c)| gaussian(a, b, c)),
+    );
+    let saddle = |which: usize| {
+        curvature((0..n).flat_map(move |sector| {
+            let a = 2.0 * PI * ((2 * sector) % n) as f64 / n as f64;
+            let (cos, sin) = (a.cos(), a.sin());
+            let (p, q) = if which == 0 { (cos, -sin) } else { (sin, cos) };
+            x.iter()
+                .zip(y)
+                .zip(first[3].iter().zip(&first[4]))
+                .map(move |((a, b), (s1, s2))| {
+                    let z: [f64; 6] = std::array::from_fn(|d| p * s1[d] + q * s2[d]);
+                    gaussian(a, b, &z)
+                })
+        }))
+    };
+    Characteristic {
+        valence: n,
+        jacobian_range: [jmin, jmax],
+        regular,
+        winding,
+        injective: regular && winding.abs() == 1,
+        cup,
+        saddles: [saddle(0), saddle(1)],
         ring_shape: f64::NAN,
     }
 }

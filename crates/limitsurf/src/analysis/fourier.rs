@@ -98,8 +98,13 @@ pub fn is_rotation_symmetric(m: &LocalMatrix) -> bool {
         .fold(0.0f64, |a, x| a.max(x.abs()))
         .max(f64::MIN_POSITIVE);
     let rotated: Vec<usize> = (0..m.size).map(|p| Reach::rotate(p, n)).collect();
+    let tolerance = 1e-13 * scale;
     (0..m.size).all(|i| {
-        (0..m.size).all(|j| (m.get(rotated[i], rotated[j]) - m.get(i, j)).abs() <= 1e-13 * scale)
+        let row = &m.data[i * m.size..(i + 1) * m.size];
+        let image = &m.data[rotated[i] * m.size..(rotated[i] + 1) * m.size];
+        row.iter()
+            .zip(&rotated)
+            .all(|(&x, &j)| (image[j] - x).abs() <= tolerance)
     })
 }
 
@@ -107,7 +112,6 @@ pub fn is_rotation_symmetric(m: &LocalMatrix) -> bool {
 pub fn symmetric_spectrum(m: &LocalMatrix) -> Result<Spectrum> {
     let n = m.valence;
     let c = classes(m.reach);
-    let mut triples: Vec<Triple> = Vec::with_capacity(m.size);
     let roots = Roots::new(n);
     let rows = SectorRows::of(m, c);
     let mode = |k: usize, w: Vec<c64>| Mode {
@@ -116,7 +120,10 @@ pub fn symmetric_spectrum(m: &LocalMatrix) -> Result<Spectrum> {
         frequency: k,
         amplitudes: w,
     };
-    for k in 0..n {
+    // A real matrix's block at n − k is the conjugate of its block at k, and so are its
+    // eigenpairs: only k ≤ n/2 are decomposed.
+    let mut by_frequency: Vec<Vec<Triple>> = vec![Vec::new(); n];
+    for k in 0..=n / 2 {
         // Left eigenvectors of frequency k's right ones are right eigenvectors of Aᵀ of
         // frequency −k: only those pair with frequency k under lᵀ r.
         let dual = (n - k) % n;
@@ -144,9 +151,26 @@ pub fn symmetric_spectrum(m: &LocalMatrix) -> Result<Spectrum> {
                 })
                 .ok_or_else(|| Error::Internal("Fourier block pairing ran out".into()))?;
             let (_, l) = lefts[best].take().expect("unused left vector");
-            triples.push((z, r, l));
+            by_frequency[k].push((z, r, l));
+        }
+        if k != dual {
+            let twins = by_frequency[k]
+                .iter()
+                .map(|(z, r, l)| {
+                    (
+                        Eigenvalue {
+                            re: z.re,
+                            im: -z.im,
+                        },
+                        mode(dual, r.amplitudes.iter().map(|a| a.conj()).collect()),
+                        mode(k, l.amplitudes.iter().map(|a| a.conj()).collect()),
+                    )
+                })
+                .collect();
+            by_frequency[dual] = twins;
         }
     }
+    let triples: Vec<Triple> = by_frequency.into_iter().flatten().collect();
     let values: Vec<Eigenvalue> = triples.iter().map(|t| t.0).collect();
     let order = sorted_order(&values);
     let mut slots: Vec<Option<Triple>> = triples.into_iter().map(Some).collect();

@@ -41,7 +41,7 @@ pub use scheme_file::{
 pub use shape_warning::{extraordinary_valences, shape_warnings, ShapeWarning, RIPPLE_RATIO};
 pub use spectrum::{dense_spectrum, spectrum, Eigenvalue, Spectrum};
 pub use stencils::{eigen_stencils, EigenStencils};
-pub use symmetric_power::SymmetricPower;
+pub use symmetric_power::{RealMode, SymmetricPower};
 pub use tuner::{tune, Tuned, TUNE_RANGE};
 
 use crate::scheme::{Reach, Scheme};

@@ -142,6 +142,43 @@ impl SymmetricPower {
         self.remove_limit();
     }
 
+    /// Each field as a sum of real parts of complex modes, Σ_k Re M_k, one per frequency
+    /// k ≤ n/2 it carries (k and n − k merged: a real field's amplitudes there are
+    /// conjugate), each M_k given as its real and imaginary parts over the
+    /// neighbourhood. Read s sectors on, Re M_k becomes cos(2πks/n) Re M_k −
+    /// sin(2πks/n) Im M_k, which is how a rotation-symmetric sampler serves every sector
+    /// from sector 0. `None` when the frequencies are not closed under k ↦ n − k.
+    pub fn real_modes(&self) -> Option<Vec<Vec<RealMode>>> {
+        let n = self.roots.len();
+        let frequencies = self.frequencies();
+        let has = |k: usize| frequencies.contains(&k);
+        if frequencies.iter().any(|&k| !has((n - k) % n)) {
+            return None;
+        }
+        Some(
+            self.amplitudes
+                .iter()
+                .map(|field| {
+                    frequencies
+                        .iter()
+                        .zip(field)
+                        .filter(|(&k, _)| 2 * k <= n)
+                        .map(|(&k, w)| {
+                            let twice = k != 0 && 2 * k != n;
+                            let scale = if twice { 2.0 } else { 1.0 };
+                            let w: Vec<c64> = w.iter().map(|z| *z * scale).collect();
+                            RealMode {
+                                frequency: k,
+                                re: expand(&self.roots, self.classes, k, &w, |z| z.re),
+                                im: expand(&self.roots, self.classes, k, &w, |z| z.im),
+                            }
+                        })
+                        .collect()
+                })
+                .collect(),
+        )
+    }
+
     /// The fields as values over the neighbourhood.
     pub fn fields(&self) -> Vec<Vec<f64>> {
         let frequencies = self.frequencies();
@@ -150,6 +187,33 @@ impl SymmetricPower {
             .map(|field| synthesise(&self.roots, self.classes, &frequencies, field))
             .collect()
     }
+}
+
+/// One complex mode of a real field ([`SymmetricPower::real_modes`]).
+#[derive(Debug, Clone, PartialEq)]
+pub struct RealMode {
+    /// Its frequency k (0 ≤ k ≤ n/2).
+    pub frequency: usize,
+    /// Re M_k over the neighbourhood.
+    pub re: Vec<f64>,
+    /// Im M_k over the neighbourhood.
+    pub im: Vec<f64>,
+}
+
+/// `part` of the complex vector of frequency `k` with class amplitudes `w`.
+fn expand(roots: &Roots, c: usize, k: usize, w: &[c64], part: impl Fn(c64) -> f64) -> Vec<f64> {
+    let n = roots.len();
+    let mut v = vec![0.0; 1 + c * n];
+    for s in 0..n {
+        let p = roots.phase(k, s);
+        for (cls, wc) in w.iter().enumerate().take(c) {
+            v[index(n, cls, s)] = part(*wc * p);
+        }
+    }
+    if k == 0 {
+        v[0] = part(w[c]);
+    }
+    v
 }
 
 /// Amplitudes per field of the frequencies `candidates` that carry anything (above

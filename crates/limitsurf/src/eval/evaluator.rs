@@ -2,7 +2,7 @@
 
 use super::bspline;
 use super::characteristic::{characteristic_net, widened};
-use super::iteration::{combine, step, widen, DepthCache, CACHE_MIN_POINTS};
+use super::iteration::{combine, step, widen, DepthCache};
 use super::net::{control_net, Net};
 use super::param::{Jacobian, QuadMap, SubFaces};
 use super::template::{Row, Step, Template, RINGS};
@@ -150,11 +150,16 @@ struct Instance {
     /// Unit tangents at the vertex of its edges, per 1-ring vertex (computed on first
     /// use: an iteration of up to [`EDGE_TANGENT_LEVELS`] levels).
     tangents: OnceLock<Vec<[f64; 3]>>,
-    /// The instance of the characteristic net (computed on first use).
-    chart: OnceLock<Option<Box<Instance>>>,
+    /// The instance of the characteristic net (computed on first use). It depends on
+    /// the template alone, so every instance of one template shares it (and its
+    /// iterated nets).
+    chart: Chart,
     /// Its iterated nets by depth (kept for high valences only).
     depths: DepthCache,
 }
+
+/// A characteristic-net instance shared by the instances of one template.
+type Chart = Arc<OnceLock<Option<Box<Instance>>>>;
 
 impl Instance {
     /// The characteristic map's net as an instance of the same template: offsets are the
@@ -171,7 +176,7 @@ impl Instance {
                 points: widened(&self.template, &net),
                 offsets: net.rows,
                 tangents: OnceLock::new(),
-                chart: OnceLock::new(),
+                chart: Chart::default(),
                 depths: DepthCache::default(),
             })
         });
@@ -607,6 +612,7 @@ fn isolate(
         return Ok(None);
     }
     let templates: Vec<Arc<Template>> = templates.into_iter().flatten().map(Arc::new).collect();
+    let charts: Vec<Chart> = templates.iter().map(|_| Chart::default()).collect();
     let mut kinds = vec![FaceKind::Regular; t.face_count()];
     let mut instances = Vec::with_capacity(regions.len());
     for (k, region) in regions.iter().enumerate() {
@@ -622,7 +628,7 @@ fn isolate(
                 rot: region.face_rot[phi],
             };
         }
-        instances.push(instance_of(template, region, positions));
+        instances.push(instance_of(template, &charts[key_of[k]], region, positions));
     }
     Ok(Some((kinds, instances)))
 }
@@ -705,7 +711,12 @@ fn is_irregular(t: &Topology, v: usize, boundary: BoundaryInterpolation) -> bool
     }
 }
 
-fn instance_of(template: Arc<Template>, region: &Region, positions: &[f64]) -> Instance {
+fn instance_of(
+    template: Arc<Template>,
+    chart: &Chart,
+    region: &Region,
+    positions: &[f64],
+) -> Instance {
     let point = |i: usize| -> [f64; 3] {
         let v = region.vertices[i] as usize;
         [positions[3 * v], positions[3 * v + 1], positions[3 * v + 2]]
@@ -725,7 +736,7 @@ fn instance_of(template: Arc<Template>, region: &Region, positions: &[f64]) -> I
         offsets,
         points,
         tangents: OnceLock::new(),
-        chart: OnceLock::new(),
+        chart: chart.clone(),
         depths: DepthCache::default(),
     }
 }
@@ -798,13 +809,9 @@ fn sample_from(
 /// The sample at the irregular vertex itself.
 fn vertex_sample(inst: &Instance, phi: usize, jac: Jacobian, depth: u32) -> LimitSample {
     let corners = inst.template.corners[phi];
-    let tangents = inst.tangents.get_or_init(|| {
-        let by_eigenvectors = inst.template.n2 >= CACHE_MIN_POINTS;
-        by_eigenvectors
-            .then(|| eigen_edge_tangents(inst))
-            .flatten()
-            .unwrap_or_else(|| edge_tangents(inst))
-    });
+    let tangents = inst
+        .tangents
+        .get_or_init(|| eigen_edge_tangents(inst).unwrap_or_else(|| edge_tangents(inst)));
     let (ds, dt) = (tangents[corners[1] as usize], tangents[corners[3] as usize]);
     let [du, dv] = jac.first(ds, dt, 1.0);
     LimitSample {

@@ -12,7 +12,7 @@ use std::sync::{Arc, Mutex};
 /// Templates with at least this many 2-ring points (valence 22 and up) cache their
 /// iterated nets: a step costs O(valence), and a point at depth k would otherwise repeat
 /// k of them.
-pub(super) const CACHE_MIN_POINTS: usize = 128;
+const CACHE_MIN_POINTS: usize = 128;
 
 /// Depths cached per template instance (a few MB at valence 360); deeper points iterate
 /// on from the deepest cached level.

@@ -18,7 +18,7 @@
 //! annulus of the level-k 2-ring ([`crate::analysis::RingSampler`]), which is the same
 //! limit surface scaled by 2ᵏ in parameter, at a cost independent of the valence.
 
-use crate::analysis::{RingSampler, SymmetricPower};
+use crate::analysis::{RealMode, RingSampler, SymmetricPower};
 use crate::eval::{EvalOptions, Evaluator};
 use crate::mesh::Topology;
 use crate::refine::gather;
@@ -85,56 +85,93 @@ pub fn data_curvature(
     data: Quadratic,
     rings: std::ops::RangeInclusive<u32>,
 ) -> Result<Vec<RingCurvature>> {
+    Ok(quadratics_curvature(scheme, n, layout, &[data], rings)?
+        .pop()
+        .unwrap_or_default())
+}
+
+/// [`data_curvature`] of several data sets on one layout. By linearity the surfaces of
+/// every a x² + b y² share their x and y, and their z is a Z₁ + b Z₂ with Z₁ and Z₂ the
+/// limits of x² and y²: four fields are stepped and sampled, whatever the count.
+fn quadratics_curvature(
+    scheme: &dyn Scheme,
+    n: usize,
+    layout: FanLayout,
+    data: &[Quadratic],
+    rings: std::ops::RangeInclusive<u32>,
+) -> Result<Vec<Vec<RingCurvature>>> {
     let analysis = crate::analysis::analyze(scheme, n, Reach::TwoRing)?;
     // The spectrum was computed by symmetry exactly when the matrix is symmetric.
     if analysis.spectrum.frequency(0).is_none() {
-        return data_curvature_evaluated(scheme, n, layout, data, rings);
+        return data
+            .iter()
+            .map(|&q| data_curvature_evaluated(scheme, n, layout, q, rings.clone()))
+            .collect();
     }
-    let mesh = data_fan(n, layout, data);
+    let mesh = data_fan(n, layout, Quadratic { a: 0.0, b: 0.0 });
     let topology = Topology::with_options(
         &mesh,
         &crate::mesh::TopologyOptions::default().with_max_valence(n.max(4)),
     )?;
     let hood = gather(&topology, 0, Reach::TwoRing)
         .ok_or_else(|| Error::Internal("the data fan has no regular 2-ring".into()))?;
-    let coordinate = |d: usize| -> Vec<f64> {
+    let field = |f: &dyn Fn(f64, f64) -> f64| -> Vec<f64> {
         hood.points
             .iter()
-            .map(|&p| mesh.positions[3 * p as usize + d])
+            .map(|&p| {
+                let q = &mesh.positions[3 * p as usize..3 * p as usize + 2];
+                f(q[0], q[1])
+            })
             .collect()
     };
-    let base = [coordinate(0), coordinate(1), coordinate(2)];
+    let base = [
+        field(&|x, _| x),
+        field(&|_, y| y),
+        field(&|x, _| x * x),
+        field(&|_, y| y * y),
+    ];
     let refs: Vec<&[f64]> = base.iter().map(|f| f.as_slice()).collect();
     let mut power = SymmetricPower::new_symmetric(&analysis.matrix, &refs)?
         .recentred(&analysis.stencils.limit)?;
     let sampler = RingSampler::of(scheme, n)?;
-    let stride = n.div_ceil(MAX_SECTORS);
-    let mut out = Vec::new();
+    let sectors: Vec<usize> = (0..n).step_by(n.div_ceil(MAX_SECTORS)).collect();
+    let mut out: Vec<Vec<RingCurvature>> = vec![Vec::new(); data.len()];
     let mut level = 0;
     for k in rings {
         while level < k {
             power.step();
             level += 1;
         }
-        let fields = power.fields();
-        let refs: Vec<&[f64]> = fields.iter().map(|f| f.as_slice()).collect();
-        let (mut lo, mut hi) = (f64::INFINITY, f64::NEG_INFINITY);
-        for sector in (0..n).step_by(stride) {
-            let s = sampler.sample(&refs, sector)?;
-            for ((x, y), z) in s[0].iter().zip(&s[1]).zip(&s[2]) {
-                let kg = gaussian(x, y, z);
-                if !kg.is_finite() {
-                    return Err(not_finite(k, n));
-                }
-                lo = lo.min(kg);
-                hi = hi.max(kg);
+        let samples = match power.real_modes() {
+            Some(modes) => turned_samples(&sampler, &modes, n, &sectors)?,
+            None => {
+                let fields = power.fields();
+                let refs: Vec<&[f64]> = fields.iter().map(|f| f.as_slice()).collect();
+                sectors
+                    .iter()
+                    .map(|&s| sampler.sample(&refs, s))
+                    .collect::<Result<_>>()?
             }
+        };
+        for (q, rows) in data.iter().zip(out.iter_mut()) {
+            let (mut lo, mut hi) = (f64::INFINITY, f64::NEG_INFINITY);
+            for s in &samples {
+                for (((x, y), z1), z2) in s[0].iter().zip(&s[1]).zip(&s[2]).zip(&s[3]) {
+                    let z: [f64; 6] = std::array::from_fn(|d| q.a * z1[d] + q.b * z2[d]);
+                    let kg = gaussian(x, y, &z);
+                    if !kg.is_finite() {
+                        return Err(not_finite(k, n));
+                    }
+                    lo = lo.min(kg);
+                    hi = hi.max(kg);
+                }
+            }
+            rows.push(RingCurvature {
+                ring: k,
+                k_min: lo,
+                k_max: hi,
+            });
         }
-        out.push(RingCurvature {
-            ring: k,
-            k_min: lo,
-            k_max: hi,
-        });
     }
     Ok(out)
 }
@@ -151,7 +188,7 @@ pub struct DataCurvature {
 }
 
 /// [`data_curvature`] for both layouts and every [`Quadratic::STANDARD`] data set (the
-/// table `scheme analyze` prints), the six computed in parallel.
+/// table `scheme analyze` prints), the two layouts in parallel.
 pub fn data_curvature_table(
     scheme: &dyn Scheme,
     n: usize,
@@ -166,19 +203,25 @@ pub fn data_curvature_table(
     {
         RingSampler::of(scheme, n)?;
     }
-    let sets: Vec<(FanLayout, Quadratic)> = [FanLayout::Star, FanLayout::Polar]
+    let layouts = [FanLayout::Star, FanLayout::Polar];
+    let per_layout: Vec<Vec<Vec<RingCurvature>>> = layouts
+        .into_par_iter()
+        .map(|layout| quadratics_curvature(scheme, n, layout, &Quadratic::STANDARD, rings.clone()))
+        .collect::<Result<_>>()?;
+    Ok(layouts
         .into_iter()
-        .flat_map(|layout| Quadratic::STANDARD.map(|q| (layout, q)))
-        .collect();
-    sets.into_par_iter()
-        .map(|(layout, data)| {
-            Ok(DataCurvature {
-                layout,
-                data,
-                rings: data_curvature(scheme, n, layout, data, rings.clone())?,
-            })
+        .zip(per_layout)
+        .flat_map(|(layout, sets)| {
+            Quadratic::STANDARD
+                .into_iter()
+                .zip(sets)
+                .map(move |(data, rings)| DataCurvature {
+                    layout,
+                    data,
+                    rings,
+                })
         })
-        .collect()
+        .collect())
 }
 
 /// As [`data_curvature`], always through the [`Evaluator`] (any scheme).
@@ -220,6 +263,54 @@ pub fn data_curvature_evaluated(
         });
     }
     Ok(out)
+}
+
+/// Per sector of `sectors`, the samples of each field, from sector 0's samples of its
+/// modes turned by kθσ (the sampler is linear and rotation-symmetric): about five
+/// evaluations per field instead of one per sector.
+fn turned_samples(
+    sampler: &RingSampler,
+    modes: &[Vec<RealMode>],
+    n: usize,
+    sectors: &[usize],
+) -> Result<Vec<Vec<Vec<[f64; 6]>>>> {
+    // base[f][m] = (k, samples of Re M_k, samples of Im M_k) at sector 0.
+    type ModeSamples = (usize, Vec<[f64; 6]>, Vec<[f64; 6]>);
+    let base: Vec<Vec<ModeSamples>> = modes
+        .iter()
+        .map(|field| {
+            field
+                .iter()
+                .map(|m| {
+                    let mut s = sampler.sample(&[&m.re, &m.im], 0)?;
+                    let im = s.pop().unwrap_or_default();
+                    let re = s.pop().unwrap_or_default();
+                    Ok((m.frequency, re, im))
+                })
+                .collect::<Result<_>>()
+        })
+        .collect::<Result<_>>()?;
+    Ok(sectors
+        .iter()
+        .map(|&sigma| {
+            base.iter()
+                .map(|field| {
+                    let len = field.first().map_or(0, |m| m.1.len());
+                    let mut out = vec![[0.0; 6]; len];
+                    for (k, re, im) in field {
+                        let a = 2.0 * std::f64::consts::PI * ((k * sigma) % n) as f64 / n as f64;
+                        let (cos, sin) = (a.cos(), a.sin());
+                        for ((o, r), i) in out.iter_mut().zip(re).zip(im) {
+                            for d in 0..6 {
+                                o[d] += cos * r[d] - sin * i[d];
+                            }
+                        }
+                    }
+                    out
+                })
+                .collect()
+        })
+        .collect())
 }
 
 /// The fan of `layout` at valence `n` with z replaced by `data`.
