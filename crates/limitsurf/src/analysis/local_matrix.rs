@@ -11,7 +11,6 @@ use crate::mesh::Topology;
 use crate::refine::{gather, ChildLayout, RefineOptions, RefinementPlan, StencilTable};
 use crate::scheme::{Reach, Scheme};
 use crate::{Error, Result};
-use std::collections::HashMap;
 
 /// A dense square matrix, row-major.
 #[derive(Debug, Clone, PartialEq)]
@@ -56,19 +55,23 @@ pub fn local_matrix(scheme: &dyn Scheme, n: usize, reach: Reach) -> Result<Local
     let shape = |what: &str| Error::Internal(format!("canonical fan has no regular {what}"));
     let old = gather(&parent, 0, reach).ok_or_else(|| shape("old neighbourhood"))?;
     let new = gather(child, centre, reach).ok_or_else(|| shape("new neighbourhood"))?;
-    let column: HashMap<u32, usize> = old
-        .points
-        .iter()
-        .enumerate()
-        .map(|(j, &p)| (p, j))
-        .collect();
+    // Column of each parent vertex (usize::MAX outside the neighbourhood): a table, not
+    // a map, since a 2-ring scheme's rows read every one of the 6n + 1 points.
+    let mut column = vec![usize::MAX; parent.vertex_count()];
+    for (j, &p) in old.points.iter().enumerate() {
+        column[p as usize] = j;
+    }
     let [faces, edges, vertices] = plan.step_stencils(0);
     let size = reach.len(n);
     let mut data = vec![0.0; size * size];
     for (i, &p) in new.points.iter().enumerate() {
         for (source, w) in child_row(p as usize, &layout, faces, edges, vertices) {
-            match column.get(&source) {
-                Some(&j) => data[i * size + j] += w,
+            match column
+                .get(source as usize)
+                .copied()
+                .filter(|&j| j != usize::MAX)
+            {
+                Some(j) => data[i * size + j] += w,
                 None if w.abs() > 1e-15 => {
                     return Err(Error::Unsupported(format!(
                         "scheme {}: at valence {n} the new neighbourhood depends on points \
