@@ -2,6 +2,7 @@
 
 use super::bspline;
 use super::characteristic::{characteristic_net, widened};
+use super::edge_tangents::{edge_tangents, eigen_edge_tangents};
 use super::iteration::{combine, step, widen, DepthCache};
 use super::net::{control_net, Net};
 use super::param::{Jacobian, QuadMap, SubFaces};
@@ -22,9 +23,6 @@ pub const MAX_ISOLATION_LEVELS: usize = 6;
 /// point is evaluated at the corner of its level-1020 patch: the subnormal range of f64
 /// carries no further parameter information that a position could resolve.
 pub const MAX_DEPTH: u32 = 1100;
-
-/// Most levels [`LimitSample::du`] and `dv` at an irregular vertex are iterated for.
-const EDGE_TANGENT_LEVELS: usize = 4000;
 
 /// Fewest points per parallel task in [`Evaluator::evaluate_many`].
 const CHUNK: usize = 256;
@@ -148,7 +146,7 @@ struct Instance {
     /// Points within three rings.
     points: Vec<[f64; 3]>,
     /// Unit tangents at the vertex of its edges, per 1-ring vertex (computed on first
-    /// use: an iteration of up to [`EDGE_TANGENT_LEVELS`] levels).
+    /// use: [`super::edge_tangents`]).
     tangents: OnceLock<Vec<[f64; 3]>>,
     /// The instance of the characteristic net (computed on first use). It depends on
     /// the template alone, so every instance of one template shares it (and its
@@ -809,9 +807,16 @@ fn sample_from(
 /// The sample at the irregular vertex itself.
 fn vertex_sample(inst: &Instance, phi: usize, jac: Jacobian, depth: u32) -> LimitSample {
     let corners = inst.template.corners[phi];
-    let tangents = inst
-        .tangents
-        .get_or_init(|| eigen_edge_tangents(inst).unwrap_or_else(|| edge_tangents(inst)));
+    let tangents = inst.tangents.get_or_init(|| {
+        let (tpl, offsets, normal) = (&inst.template, &inst.offsets, inst.normal);
+        let chi = inst
+            .characteristic()
+            .ok()
+            .flatten()
+            .map(|c| c.offsets.as_slice());
+        chi.and_then(|chi| eigen_edge_tangents(tpl, offsets, normal, chi))
+            .unwrap_or_else(|| edge_tangents(tpl, offsets, normal))
+    });
     let (ds, dt) = (tangents[corners[1] as usize], tangents[corners[3] as usize]);
     let [du, dv] = jac.first(ds, dt, 1.0);
     LimitSample {
@@ -824,90 +829,6 @@ fn vertex_sample(inst: &Instance, phi: usize, jac: Jacobian, depth: u32) -> Limi
         normal: inst.normal,
         depth,
         at_irregular_vertex: true,
-    }
-}
-
-/// Unit tangents at the vertex of its edges, indexed by the 1-ring vertex at each
-/// edge's far end (entries past the 1-ring are unused): the directions of the 1-ring's
-/// offsets from the limit point, which converge to the subdominant eigen-components
-/// like (μ/λ)^k as the iteration goes down (at most [`EDGE_TANGENT_LEVELS`] levels:
-/// slow only where μ ≈ λ, as for Catmull-Clark at high valence), projected onto the
-/// exact tangent plane.
-fn edge_tangents(inst: &Instance) -> Vec<[f64; 3]> {
-    let n = inst.normal;
-    let ring = inst.template.n1;
-    let mut d = inst.offsets.clone();
-    let mut dirs: Vec<[f64; 3]> = d[..ring].iter().map(|&p| in_plane(p, n)).collect();
-    let mut settled = 0;
-    for _ in 0..EDGE_TANGENT_LEVELS {
-        step(&inst.template, &mut d);
-        let mut change = 0.0f64;
-        for (dir, &p) in dirs.iter_mut().zip(&d[..ring]).skip(1) {
-            let next = in_plane(p, n);
-            change = (0..3).fold(change, |c, k| c.max((next[k] - dir[k]).abs()));
-            *dir = next;
-        }
-        settled = if change < 1e-16 { settled + 1 } else { 0 };
-        if settled == 3 {
-            break;
-        }
-    }
-    dirs
-}
-
-/// [`edge_tangents`] straight from the λ eigenspace, for high valences where the
-/// iteration converges like (μ/λ)^k with μ/λ near 1 (0.9999 for Catmull-Clark at
-/// valence 360): the 1-ring's offsets approach λ^k Σ_a r_a (l_a · P), with l_a the
-/// tangent stencils and r_a the right eigenvectors dual to them, found in the
-/// characteristic net's plane. `None` where the vertex has no characteristic map.
-fn eigen_edge_tangents(inst: &Instance) -> Option<Vec<[f64; 3]>> {
-    let chart = inst.characteristic().ok()??;
-    let tpl = &inst.template;
-    let chi = &chart.offsets;
-    // G[a][b] = l_a · χ_b.
-    let g: [[f64; 2]; 2] = std::array::from_fn(|a| {
-        std::array::from_fn(|b| {
-            tpl.limit[a + 1]
-                .iter()
-                .map(|&(j, w)| w * chi[j as usize][b])
-                .sum()
-        })
-    });
-    let det = g[0][0] * g[1][1] - g[0][1] * g[1][0];
-    let scale = g.iter().flatten().fold(0.0f64, |m, x| m.max(x.abs()));
-    if det.is_nan() || det.abs() <= 1e-12 * scale * scale {
-        return None;
-    }
-    let inv = [
-        [g[1][1] / det, -g[0][1] / det],
-        [-g[1][0] / det, g[0][0] / det],
-    ];
-    let t = [
-        combine(&tpl.limit[1], &inst.offsets),
-        combine(&tpl.limit[2], &inst.offsets),
-    ];
-    Some(
-        chi[..tpl.n1]
-            .iter()
-            .map(|c| {
-                // r_a at this vertex: Σ_b χ_b G⁻¹[b][a].
-                let r: [f64; 2] = std::array::from_fn(|a| c[0] * inv[0][a] + c[1] * inv[1][a]);
-                let p = std::array::from_fn(|k| r[0] * t[0][k] + r[1] * t[1][k]);
-                in_plane(p, inst.normal)
-            })
-            .collect(),
-    )
-}
-
-/// `p` projected onto the plane with unit normal `n`, normalised (zero stays zero).
-fn in_plane(p: [f64; 3], n: [f64; 3]) -> [f64; 3] {
-    let dot = p[0] * n[0] + p[1] * n[1] + p[2] * n[2];
-    let p = [p[0] - dot * n[0], p[1] - dot * n[1], p[2] - dot * n[2]];
-    let len = (p[0] * p[0] + p[1] * p[1] + p[2] * p[2]).sqrt();
-    if len > 0.0 {
-        [p[0] / len, p[1] / len, p[2] / len]
-    } else {
-        [0.0; 3]
     }
 }
 
@@ -942,10 +863,14 @@ mod tests {
                 let mesh = crate::shapes::pole(n, 2);
                 let eval = Evaluator::new(&mesh, scheme.as_ref(), &EvalOptions::default()).unwrap();
                 for inst in &eval.instances {
-                    let (Some(fast), slow) = (eigen_edge_tangents(inst), edge_tangents(inst))
+                    let chi = inst.characteristic().unwrap().map(|c| c.offsets.clone());
+                    let (tpl, offsets, normal) = (&inst.template, &inst.offsets, inst.normal);
+                    let Some(fast) =
+                        chi.and_then(|chi| eigen_edge_tangents(tpl, offsets, normal, &chi))
                     else {
                         continue;
                     };
+                    let slow = edge_tangents(tpl, offsets, normal);
                     for (a, b) in fast.iter().zip(&slow).skip(1) {
                         let d = (0..3).fold(0.0f64, |m, k| m.max((a[k] - b[k]).abs()));
                         assert!(d < 1e-9, "{} n = {n}: {a:?} vs {b:?}", scheme.name());

@@ -52,6 +52,7 @@
 
 mod bspline;
 mod characteristic;
+mod edge_tangents;
 mod evaluator;
 mod iteration;
 mod net;
