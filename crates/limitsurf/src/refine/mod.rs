@@ -8,8 +8,11 @@
 //! Exactness: for [`crate::scheme::CatmullClark`] the refined positions are those of
 //! OpenSubdiv 3.5 `SCHEME_CATMARK` to rounding (the tests check 1e-12 relative against
 //! OpenSubdiv itself on the asset suite). Vertex order
-//! follows OpenSubdiv's: face points, then edge points, then vertex points; the edge
-//! numbering (and hence the order of the edge points) may differ from OpenSubdiv's.
+//! is face points, then edge points, then vertex points, each in the parent's element
+//! order. That is *not* OpenSubdiv's: its default puts the vertex points first, and its
+//! faces-first option differs from the second level on, because the two number a
+//! level's edges differently. Compare the two libraries by position, not by index (the
+//! oracle tests do).
 
 mod config;
 mod level;
@@ -40,7 +43,9 @@ use crate::Result;
 #[derive(Debug, Clone, PartialEq)]
 #[non_exhaustive]
 pub struct RefineOptions {
-    /// Boundary rule. Default: [`BoundaryInterpolation::EdgeOnly`] (OpenSubdiv's default).
+    /// Boundary rule. Default: [`BoundaryInterpolation::EdgeOnly`]. (OpenSubdiv's own
+    /// default, in `Sdc::Options`, is *none*, which limitsurf does not offer yet; its
+    /// regression shapes use edge-only where a file names no rule.)
     pub boundary: BoundaryInterpolation,
     /// Largest number of faces a plan may produce at its last level, checked before any
     /// work starts so that an absurd level count fails at once instead of exhausting

@@ -4,7 +4,9 @@
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default)]
 pub enum BoundaryInterpolation {
     /// Boundary edges are infinitely sharp; every boundary vertex follows the crease
-    /// rule, including vertices with a single face. OpenSubdiv's default.
+    /// rule, including vertices with a single face. limitsurf's default, and what
+    /// OpenSubdiv's regression shapes use where a file names no rule (OpenSubdiv's own
+    /// `Sdc::Options` default is *none*, not offered yet).
     #[default]
     EdgeOnly,
     /// As `EdgeOnly`, and boundary vertices with a single face are corners: they stay
