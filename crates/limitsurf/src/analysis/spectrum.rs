@@ -29,7 +29,7 @@ pub type ComplexVector = Vec<(f64, f64)>;
 /// (`l S = z l`), both complex, in the same order.
 ///
 /// The vectors are read through [`Spectrum::right`] and [`Spectrum::left`]. A dense
-/// decomposition stores them in full; a Fourier one ([`super::fourier`]) stores each as
+/// decomposition stores them in full; a Fourier one (`analysis/fourier.rs`) stores each as
 /// its frequency and a handful of class amplitudes and expands it when asked, so a
 /// valence-360 spectrum holds kilobytes rather than 150 MB.
 #[derive(Debug, Clone)]
@@ -114,7 +114,7 @@ impl Spectrum {
 
 /// Eigendecomposition of `m` (right vectors from `m`, left vectors from `mᵀ`). A
 /// rotation-symmetric matrix (every symmetric scheme's) is decomposed frequency by
-/// frequency ([`super::fourier`]), in O(n) small blocks; any other densely.
+/// frequency (`analysis/fourier.rs`), in O(n) small blocks; any other densely.
 pub fn spectrum(m: &LocalMatrix) -> Result<Spectrum> {
     if super::fourier::is_rotation_symmetric(m) {
         return super::fourier::symmetric_spectrum(m);

@@ -1,6 +1,6 @@
 //! Repeated subdivision of data on an EV's neighbourhood, frequency by frequency.
 //!
-//! For a rotation-symmetric local matrix A (see [`super::fourier`]) a field on the
+//! For a rotation-symmetric local matrix A (see `analysis/fourier.rs`) a field on the
 //! neighbourhood splits into its discrete Fourier components over the sectors, and A
 //! maps each component by its small frequency block. So A^k v costs O(n) per step for
 //! each frequency the field carries, not O(n²): quadratic data on a symmetric fan

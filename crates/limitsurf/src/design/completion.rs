@@ -10,7 +10,7 @@
 //! The cup's EV value never reaches the annulus (the EV is in none of the annulus's
 //! nets, two levels down), but it changes the matrix and its left eigenvectors, so it
 //! is chosen to minimise ‖ΔA‖_F. The shares of quadratic data it leaves
-//! ([`super::reproduction`]) are reported with the design. Spending the EV value on them
+//! (`design/reproduction.rs`) are reported with the design. Spending the EV value on them
 //! instead was tried: a cup share equal to the saddle's (about 1.15 at valence 8,
 //! λ = 0.9) brings the curvature at the EV down from 9× to 1.3× the data's, but the first
 //! ring of faces then ripples (K from −124 to 109 on TR-689's Figure-1 data, against

@@ -3,7 +3,7 @@
 //! If A x = ν x for a scheme whose tuned rules map the old 2-ring to the new 2-ring
 //! (Catmull-Clark's rules elsewhere), the net two levels down is fixed by (x, ν) alone:
 //! the 2-ring is ν x after one step and ν² x after two, and every other point of the
-//! annulus's nets ([`crate::analysis::annulus`]) comes from Catmull-Clark's rules. So the
+//! annulus's nets (`analysis/annulus.rs`) comes from Catmull-Clark's rules. So the
 //! eigenfunction's limit over the annulus can be evaluated exactly for a candidate
 //! eigenvector, which is what lets the eigenvectors be designed first and the matrix
 //! built afterwards.
