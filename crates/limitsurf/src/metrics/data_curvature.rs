@@ -154,23 +154,17 @@ fn quadratics_curvature(
             }
         };
         for (q, rows) in data.iter().zip(out.iter_mut()) {
-            let (mut lo, mut hi) = (f64::INFINITY, f64::NEG_INFINITY);
-            for s in &samples {
-                for (((x, y), z1), z2) in s[0].iter().zip(&s[1]).zip(&s[2]).zip(&s[3]) {
-                    let z: [f64; 6] = std::array::from_fn(|d| q.a * z1[d] + q.b * z2[d]);
-                    let kg = gaussian(x, y, &z);
-                    if !kg.is_finite() {
-                        return Err(not_finite(k, n));
-                    }
-                    lo = lo.min(kg);
-                    hi = hi.max(kg);
-                }
-            }
-            rows.push(RingCurvature {
-                ring: k,
-                k_min: lo,
-                k_max: hi,
+            let values = samples.iter().flat_map(|s| {
+                s[0].iter()
+                    .zip(&s[1])
+                    .zip(&s[2])
+                    .zip(&s[3])
+                    .map(|(((x, y), z1), z2)| {
+                        let z: [f64; 6] = std::array::from_fn(|d| q.a * z1[d] + q.b * z2[d]);
+                        Ok(gaussian(x, y, &z))
+                    })
             });
+            rows.push(ring_range(k, n, values)?);
         }
     }
     Ok(out)
@@ -247,20 +241,11 @@ pub fn data_curvature_evaluated(
             .iter()
             .map(|s| (s.face, s.u * scale, s.v * scale))
             .collect();
-        let (mut lo, mut hi) = (f64::INFINITY, f64::NEG_INFINITY);
-        for sample in eval.evaluate_many(&points) {
-            let (kg, _) = sample?.curvatures();
-            if !kg.is_finite() {
-                return Err(not_finite(k, n));
-            }
-            lo = lo.min(kg);
-            hi = hi.max(kg);
-        }
-        out.push(RingCurvature {
-            ring: k,
-            k_min: lo,
-            k_max: hi,
-        });
+        let values = eval
+            .evaluate_many(&points)
+            .into_iter()
+            .map(|sample| Ok(sample?.curvatures().0));
+        out.push(ring_range(k, n, values)?);
     }
     Ok(out)
 }
@@ -324,6 +309,29 @@ fn data_fan(n: usize, layout: FanLayout, data: Quadratic) -> crate::mesh::PolyMe
         p[2] = data.a * p[0] * p[0] + data.b * p[1] * p[1];
     }
     mesh
+}
+
+/// The range of K over ring `k`'s samples; an error at the first sample that failed or
+/// whose K is not finite.
+fn ring_range(
+    k: u32,
+    n: usize,
+    values: impl Iterator<Item = Result<f64>>,
+) -> Result<RingCurvature> {
+    let (mut lo, mut hi) = (f64::INFINITY, f64::NEG_INFINITY);
+    for kg in values {
+        let kg = kg?;
+        if !kg.is_finite() {
+            return Err(not_finite(k, n));
+        }
+        lo = lo.min(kg);
+        hi = hi.max(kg);
+    }
+    Ok(RingCurvature {
+        ring: k,
+        k_min: lo,
+        k_max: hi,
+    })
 }
 
 fn not_finite(k: u32, n: usize) -> Error {
