@@ -55,9 +55,15 @@ fn one(task: &str, valence: usize) -> Result<f64, Error> {
     let start = Instant::now();
     match task {
         "analyze" => {
+            // As the CLI does it: the sampler (with the 2-ring analysis), then the
+            // characteristic map and the real-data table side by side.
             black_box(analyze(&scheme, valence, Reach::OneRing)?);
-            black_box(characteristic(&scheme, valence)?);
-            black_box(data_curvature_table(&scheme, valence, 3..=20)?);
+            black_box(limitsurf::analysis::RingSampler::of(&scheme, valence)?);
+            let (c, d) = rayon::join(
+                || characteristic(&scheme, valence),
+                || data_curvature_table(&scheme, valence, 3..=20),
+            );
+            black_box((c?, d?));
         }
         "refine" => {
             let options = TopologyOptions::default().with_max_valence(valence.max(4));

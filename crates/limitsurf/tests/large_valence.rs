@@ -62,9 +62,7 @@ fn symmetric_power_steps_like_the_matrix() {
         for _ in 0..6 {
             power.step();
             for d in dense.iter_mut() {
-                *d = (0..m.size)
-                    .map(|i| (0..m.size).map(|j| m.get(i, j) * d[j]).sum())
-                    .collect();
+                *d = m.apply(d);
             }
         }
         for (ours, theirs) in power.fields().iter().zip(&dense) {
@@ -120,9 +118,10 @@ fn valence_360_eigenvectors_are_modes() {
         let worst = (0..m.size)
             .map(|i| {
                 let (mut re, mut im) = (0.0, 0.0);
-                for (j, rj) in r.iter().enumerate() {
-                    re += m.get(i, j) * rj.0;
-                    im += m.get(i, j) * rj.1;
+                let (columns, weights) = m.row(i);
+                for (&j, &w) in columns.iter().zip(weights) {
+                    re += w * r[j as usize].0;
+                    im += w * r[j as usize].1;
                 }
                 let zr = (z.re * r[i].0 - z.im * r[i].1, z.re * r[i].1 + z.im * r[i].0);
                 (re - zr.0).hypot(im - zr.1)

@@ -130,9 +130,9 @@ fn the_family_exports_to_a_two_ring_file_that_reloads_to_the_same_weights() {
     let theirs = analyze(&loaded, 8, Reach::TwoRing).unwrap();
     let d = ours
         .matrix
-        .data
+        .to_dense()
         .iter()
-        .zip(&theirs.matrix.data)
+        .zip(&theirs.matrix.to_dense())
         .map(|(a, b)| (a - b).abs())
         .fold(0.0, f64::max);
     assert!(d < 1e-15, "weights differ by {d:e}");

@@ -126,14 +126,12 @@ fn analyze_command(args: &AnalyzeArgs) -> Result<()> {
         analyze(scheme.as_ref(), args.valence, parse_reach(&args.reach)?)?
     };
     // The 2-ring analysis and the ring sampler are shared (and cached): built once
-    // here, then the characteristic map and the real-data rows run side by side.
+    // here (the sampler builds its refined fan alongside the analysis), then the
+    // characteristic map and the real-data rows run side by side. A failure here is
+    // reported by the characteristic map, which asks for both again.
     // (Running the two analyses side by side too was measured slower: both build
-    // refinement plans on the shared pool and read dense matrices.)
-    if let Ok(two) = analyze(scheme.as_ref(), args.valence, Reach::TwoRing) {
-        if two.spectrum.frequency(0).is_some() {
-            limitsurf::analysis::RingSampler::of(scheme.as_ref(), args.valence)?;
-        }
-    }
+    // refinement plans on the shared pool.)
+    let _ = limitsurf::analysis::RingSampler::of(scheme.as_ref(), args.valence);
     let (c, data) = rayon::join(
         || characteristic(scheme.as_ref(), args.valence),
         || data_curvature_table(scheme.as_ref(), args.valence, DATA_RINGS),

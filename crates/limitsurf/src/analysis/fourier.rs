@@ -85,27 +85,38 @@ pub(super) fn index(n: usize, c: usize, s: usize) -> usize {
     }
 }
 
+/// The inverse of [`index`]: point `p`'s class (`c` for the EV) and sector.
+pub(super) fn class_and_sector(n: usize, c: usize, p: usize) -> (usize, usize) {
+    match p {
+        0 => (c, 0),
+        p if p <= n => (0, p - 1),
+        p if p <= 2 * n => (1, p - 1 - n),
+        p => (2 + (p - 1 - 2 * n) % 4, (p - 1 - 2 * n) / 4),
+    }
+}
+
 /// True when `m` commutes with the rotation by one sector (to `1e-13` of its largest
-/// entry).
+/// entry). Each stored entry is compared with its rotated image and each entry of the
+/// image row with its preimage, so a weight present on one side only is caught too.
 pub fn is_rotation_symmetric(m: &LocalMatrix) -> bool {
     let n = m.valence;
     if n < 3 || m.size != m.reach.len(n) {
         return false;
     }
-    let scale = m
-        .data
-        .iter()
-        .fold(0.0f64, |a, x| a.max(x.abs()))
-        .max(f64::MIN_POSITIVE);
+    let tolerance = 1e-13 * m.max_abs().max(f64::MIN_POSITIVE);
     let rotated: Vec<usize> = (0..m.size).map(|p| Reach::rotate(p, n)).collect();
-    let tolerance = 1e-13 * scale;
-    (0..m.size).all(|i| {
-        let row = &m.data[i * m.size..(i + 1) * m.size];
-        let image = &m.data[rotated[i] * m.size..(rotated[i] + 1) * m.size];
-        row.iter()
-            .zip(&rotated)
-            .all(|(&x, &j)| (image[j] - x).abs() <= tolerance)
-    })
+    let mut inverse = vec![0usize; m.size];
+    for (p, &q) in rotated.iter().enumerate() {
+        inverse[q] = p;
+    }
+    let maps = |from: usize, to: usize, map: &[usize]| {
+        let (columns, values) = m.row(from);
+        columns
+            .iter()
+            .zip(values)
+            .all(|(&j, &x)| (m.get(to, map[j as usize]) - x).abs() <= tolerance)
+    };
+    (0..m.size).all(|i| maps(i, rotated[i], &rotated) && maps(rotated[i], i, &inverse))
 }
 
 /// The spectrum of a rotation-symmetric `m` (check with [`is_rotation_symmetric`]).
@@ -121,40 +132,18 @@ pub fn symmetric_spectrum(m: &LocalMatrix) -> Result<Spectrum> {
         amplitudes: w,
     };
     // A real matrix's block at n − k is the conjugate of its block at k, and so are its
-    // eigenpairs: only k ≤ n/2 are decomposed.
+    // eigenpairs: only k ≤ n/2 are decomposed, in parallel (hundreds of small blocks
+    // at large valences).
+    use rayon::prelude::*;
+    let halves: Vec<Vec<Triple>> = (0..=n / 2)
+        .into_par_iter()
+        .map(|k| frequency_pairs(&rows, &roots, k, n, c))
+        .collect::<Result<_>>()?;
     let mut by_frequency: Vec<Vec<Triple>> = vec![Vec::new(); n];
-    for k in 0..=n / 2 {
-        // Left eigenvectors of frequency k's right ones are right eigenvectors of Aᵀ of
-        // frequency −k: only those pair with frequency k under lᵀ r.
+    for (k, pairs) in halves.into_iter().enumerate() {
         let dual = (n - k) % n;
-        let b = rows.block(&roots, k);
-        let rights: Vec<Pair> = decompose(&b)?
-            .into_iter()
-            .map(|(z, w)| (z, mode(k, w)))
-            .collect();
-        let mut lefts: Vec<Option<Pair>> = decompose(&dual_block(&b, n, c))?
-            .into_iter()
-            .map(|(z, y)| Some((z, mode(dual, y))))
-            .collect();
-        // Pair right and left vectors within the block: a left vector of another
-        // frequency with the same eigenvalue would not be dual to this right vector.
-        for (z, r) in rights {
-            let best = (0..lefts.len())
-                .filter(|&i| lefts[i].is_some())
-                .min_by(|&a, &b| {
-                    let d = |i: usize| {
-                        lefts[i]
-                            .as_ref()
-                            .map_or(f64::INFINITY, |l| distance(&z, &l.0))
-                    };
-                    d(a).total_cmp(&d(b))
-                })
-                .ok_or_else(|| Error::Internal("Fourier block pairing ran out".into()))?;
-            let (_, l) = lefts[best].take().expect("unused left vector");
-            by_frequency[k].push((z, r, l));
-        }
         if k != dual {
-            let twins = by_frequency[k]
+            by_frequency[dual] = pairs
                 .iter()
                 .map(|(z, r, l)| {
                     (
@@ -167,8 +156,8 @@ pub fn symmetric_spectrum(m: &LocalMatrix) -> Result<Spectrum> {
                     )
                 })
                 .collect();
-            by_frequency[dual] = twins;
         }
+        by_frequency[k] = pairs;
     }
     let triples: Vec<Triple> = by_frequency.into_iter().flatten().collect();
     let values: Vec<Eigenvalue> = triples.iter().map(|t| t.0).collect();
@@ -182,6 +171,53 @@ pub fn symmetric_spectrum(m: &LocalMatrix) -> Result<Spectrum> {
         left.push(l);
     }
     Ok(Spectrum::fourier(values, right, left))
+}
+
+/// The eigentriples (value, right, left) of frequency `k`'s block.
+fn frequency_pairs(
+    rows: &SectorRows,
+    roots: &Roots,
+    k: usize,
+    n: usize,
+    c: usize,
+) -> Result<Vec<Triple>> {
+    let mode = |k: usize, w: Vec<c64>| Mode {
+        valence: n,
+        classes: c,
+        frequency: k,
+        amplitudes: w,
+    };
+    // Left eigenvectors of frequency k's right ones are right eigenvectors of Aᵀ of
+    // frequency −k: only those pair with frequency k under lᵀ r.
+    let dual = (n - k) % n;
+    let b = rows.block(roots, k);
+    let rights: Vec<Pair> = decompose(&b)?
+        .into_iter()
+        .map(|(z, w)| (z, mode(k, w)))
+        .collect();
+    let mut lefts: Vec<Option<Pair>> = decompose(&dual_block(&b, n, c))?
+        .into_iter()
+        .map(|(z, y)| Some((z, mode(dual, y))))
+        .collect();
+    // Pair right and left vectors within the block: a left vector of another
+    // frequency with the same eigenvalue would not be dual to this right vector.
+    let mut out = Vec::with_capacity(rights.len());
+    for (z, r) in rights {
+        let best = (0..lefts.len())
+            .filter(|&i| lefts[i].is_some())
+            .min_by(|&a, &b| {
+                let d = |i: usize| {
+                    lefts[i]
+                        .as_ref()
+                        .map_or(f64::INFINITY, |l| distance(&z, &l.0))
+                };
+                d(a).total_cmp(&d(b))
+            })
+            .ok_or_else(|| Error::Internal("Fourier block pairing ran out".into()))?;
+        let (_, l) = lefts[best].take().expect("unused left vector");
+        out.push((z, r, l));
+    }
+    Ok(out)
 }
 
 fn distance(a: &Eigenvalue, b: &Eigenvalue) -> f64 {
@@ -202,18 +238,12 @@ impl SectorRows {
     pub(super) fn of(m: &LocalMatrix, c: usize) -> Self {
         let n = m.valence;
         let row = |a: usize| if a == c { 0 } else { index(n, a, 0) };
-        let mut entries = Vec::with_capacity((c + 1) * (c + 1));
+        let mut entries = vec![Vec::new(); (c + 1) * (c + 1)];
         for a in 0..=c {
-            for b in 0..=c {
-                let cells: Vec<(usize, f64)> = if b == c {
-                    vec![(0, m.get(row(a), 0))]
-                } else {
-                    (0..n)
-                        .map(|s| (s, m.get(row(a), index(n, b, s))))
-                        .filter(|&(_, w)| w != 0.0)
-                        .collect()
-                };
-                entries.push(cells);
+            let (columns, values) = m.row(row(a));
+            for (&j, &w) in columns.iter().zip(values) {
+                let (b, s) = class_and_sector(n, c, j as usize);
+                entries[a * (c + 1) + b].push((s, w));
             }
         }
         SectorRows {

@@ -15,10 +15,12 @@
 
 use super::annulus::{Annulus, QUADS, SAMPLES};
 use super::patch::basis;
+use super::RealMode;
 use crate::mesh::Topology;
 use crate::refine::{gather, ChildLayout, RefineOptions, RefinementPlan};
 use crate::scheme::{Reach, Scheme};
 use crate::{Error, Result};
+use faer::c64;
 use std::collections::HashMap;
 use std::sync::{Arc, Mutex, OnceLock};
 
@@ -41,6 +43,9 @@ pub struct RingSampler {
     valence: usize,
     side: SideWeights,
     stencils: Stencils,
+    /// Per frequency k, sector 0's stencil rows contracted against the phases of k
+    /// (symmetric schemes only; filled on first use of k).
+    contracted: Mutex<HashMap<usize, Arc<Vec<Vec<c64>>>>>,
 }
 
 #[derive(Debug)]
@@ -79,30 +84,17 @@ impl RingSampler {
 
     /// Build the sampler of `scheme` at valence `n` (no cache).
     pub fn new(scheme: &dyn Scheme, n: usize) -> Result<RingSampler> {
-        let mesh = crate::shapes::fan(n, super::RING_FAN_SIZE);
-        let parent = Topology::with_options(&mesh, &super::characteristic::fan_options(n))?;
-        let plan = RefinementPlan::new(&parent, scheme, 2, &RefineOptions::default())?;
-        let ev = ChildLayout::of(plan.topology(1))
-            .vertex_point(ChildLayout::of(&parent).vertex_point(0) as usize);
-        let annulus = Annulus::around(plan.topology(2), ev)
-            .ok_or_else(|| Error::Internal("the ring fan has no level-2 annulus".into()))?;
-        let hood = gather(&parent, 0, Reach::TwoRing)
-            .ok_or_else(|| Error::Internal("the ring fan has no regular 2-ring".into()))?;
-        let columns: HashMap<u32, u32> = hood
-            .points
-            .iter()
-            .enumerate()
-            .map(|(j, &p)| (p, j as u32))
-            .collect();
+        // The twice-refined fan and the 2-ring analysis do not depend on each other:
+        // built side by side (each takes about 15 ms at valence 360).
+        let (general, analysis) = rayon::join(
+            || General::of(scheme, n),
+            || super::analyze(scheme, n, Reach::TwoRing),
+        );
+        let general = general?;
         // The spectrum was computed by symmetry exactly when the matrix is symmetric.
-        let symmetric = super::analyze(scheme, n, Reach::TwoRing)
+        let symmetric = analysis
             .map(|a| a.spectrum.frequency(0).is_some())
             .unwrap_or(false);
-        let general = General {
-            plan,
-            annulus,
-            columns,
-        };
         let stencils = if symmetric {
             Stencils::Symmetric(general.compose(0)?)
         } else {
@@ -112,6 +104,7 @@ impl RingSampler {
             valence: n,
             side: side_weights(),
             stencils,
+            contracted: Mutex::new(HashMap::new()),
         })
     }
 
@@ -146,6 +139,81 @@ impl RingSampler {
                 Ok(fields.iter().map(|f| self.evaluate(&st, f, 0)).collect())
             }
         }
+    }
+
+    /// Sector 0's samples of Re M and Im M for one complex mode of a 2-ring field.
+    /// For a symmetric scheme each stencil row is contracted once per frequency into
+    /// one weight per class, so a mode costs a few multiply-adds per row, whatever the
+    /// valence; otherwise the mode is expanded and sampled as a field.
+    pub fn sample_mode(&self, mode: &RealMode) -> Result<[Vec<[f64; 6]>; 2]> {
+        let n = self.valence;
+        let c = 6;
+        if mode.valence != n || mode.classes != c || mode.frequency >= n {
+            return Err(Error::invalid(
+                "mode",
+                format!(
+                    "frequency {} of a valence-{} field with {} classes; the sampler is \
+                     valence {n}, 2-ring ({c} classes)",
+                    mode.frequency, mode.valence, mode.classes
+                ),
+            ));
+        }
+        let Stencils::Symmetric(st) = &self.stencils else {
+            let (re, im) = (mode.re(), mode.im());
+            let mut s = self.sample(&[&re, &im], 0)?;
+            let im = s.pop().unwrap_or_default();
+            return Ok([s.pop().unwrap_or_default(), im]);
+        };
+        let rows = self.contracted_rows(st, mode.frequency);
+        let w: Vec<c64> = mode
+            .amplitudes
+            .iter()
+            .map(|&(a, b)| c64::new(a, b))
+            .collect();
+        let values: Vec<c64> = rows
+            .iter()
+            .map(|r| r.iter().zip(&w).map(|(a, b)| a * b).sum())
+            .collect();
+        let mut out = [Vec::new(), Vec::new()];
+        for (slot, part) in out.iter_mut().zip([|z: c64| z.re, |z: c64| z.im]) {
+            slot.reserve(st.nets.len() * SAMPLES * SAMPLES);
+            for net in &st.nets {
+                self.evaluate_net(&net.map(|r| part(values[r])), slot);
+            }
+        }
+        Ok(out)
+    }
+
+    /// Sector 0's rows contracted for frequency `k`: row r's weight per class c is
+    /// Σ over its points p of class c of w_p e^{2πik s(p)/n} (the EV as class 6, at
+    /// k = 0 only).
+    fn contracted_rows(&self, st: &SectorStencils, k: usize) -> Arc<Vec<Vec<c64>>> {
+        if let Some(r) = self.contracted.lock().ok().and_then(|m| m.get(&k).cloned()) {
+            return r;
+        }
+        let n = self.valence;
+        let roots = super::fourier::Roots::new(n);
+        let rows: Vec<Vec<c64>> = st
+            .rows
+            .iter()
+            .map(|row| {
+                let mut out = vec![c64::new(0.0, 0.0); 7];
+                for &(p, w) in row {
+                    let (class, sector) = super::fourier::class_and_sector(n, 6, p as usize);
+                    if class < 6 {
+                        out[class] += roots.phase(k, sector) * w;
+                    } else if k == 0 {
+                        out[6] += c64::new(w, 0.0);
+                    }
+                }
+                out
+            })
+            .collect();
+        let rows = Arc::new(rows);
+        if let Ok(mut m) = self.contracted.lock() {
+            m.insert(k, rows.clone());
+        }
+        rows
     }
 
     /// The samples of `field` from `st`, its columns rotated by `shift` sectors.
@@ -189,6 +257,30 @@ impl RingSampler {
 }
 
 impl General {
+    /// The fan of `scheme` at valence `n`, refined twice, with its annulus and 2-ring.
+    fn of(scheme: &dyn Scheme, n: usize) -> Result<General> {
+        let mesh = crate::shapes::fan(n, super::RING_FAN_SIZE);
+        let parent = Topology::with_options(&mesh, &super::characteristic::fan_options(n))?;
+        let plan = RefinementPlan::new(&parent, scheme, 2, &RefineOptions::default())?;
+        let ev = ChildLayout::of(plan.topology(1))
+            .vertex_point(ChildLayout::of(&parent).vertex_point(0) as usize);
+        let annulus = Annulus::around(plan.topology(2), ev)
+            .ok_or_else(|| Error::Internal("the ring fan has no level-2 annulus".into()))?;
+        let hood = gather(&parent, 0, Reach::TwoRing)
+            .ok_or_else(|| Error::Internal("the ring fan has no regular 2-ring".into()))?;
+        let columns: HashMap<u32, u32> = hood
+            .points
+            .iter()
+            .enumerate()
+            .map(|(j, &p)| (p, j as u32))
+            .collect();
+        Ok(General {
+            plan,
+            annulus,
+            columns,
+        })
+    }
+
     /// The stencils of sector `s`'s annulus nets over the old 2-ring.
     fn compose(&self, s: usize) -> Result<SectorStencils> {
         let mut index: HashMap<u32, usize> = HashMap::new();
@@ -304,23 +396,7 @@ mod tests {
         let scheme = crate::scheme::Bounded::new(0.8).unwrap();
         let sampler = RingSampler::new(&scheme, n).unwrap();
         assert!(sampler.is_symmetric());
-        let mesh = crate::shapes::fan(n, super::super::RING_FAN_SIZE);
-        let parent =
-            Topology::with_options(&mesh, &super::super::characteristic::fan_options(n)).unwrap();
-        let plan = RefinementPlan::new(&parent, &scheme, 2, &RefineOptions::default()).unwrap();
-        let ev = ChildLayout::of(plan.topology(1))
-            .vertex_point(ChildLayout::of(&parent).vertex_point(0) as usize);
-        let hood = gather(&parent, 0, Reach::TwoRing).unwrap();
-        let general = General {
-            annulus: Annulus::around(plan.topology(2), ev).unwrap(),
-            plan,
-            columns: hood
-                .points
-                .iter()
-                .enumerate()
-                .map(|(j, &p)| (p, j as u32))
-                .collect(),
-        };
+        let general = General::of(&scheme, n).unwrap();
         let field: Vec<f64> = (0..Reach::TwoRing.len(n))
             .map(|p| ((p * 37 + 5) % 23) as f64 - 11.0)
             .collect();
@@ -334,5 +410,42 @@ mod tests {
                 );
             }
         }
+    }
+
+    /// A mode sampled through the contracted rows equals the expanded mode sampled as a
+    /// field, for every frequency class (0, 1, 2 and n/2).
+    #[test]
+    fn contracted_modes_equal_expanded_fields() {
+        let n = 6;
+        let scheme = crate::scheme::Bounded::new(0.8).unwrap();
+        let sampler = RingSampler::new(&scheme, n).unwrap();
+        for k in [0, 1, 2, 3] {
+            let count = if k == 0 { 7 } else { 6 };
+            let mode = RealMode {
+                frequency: k,
+                valence: n,
+                classes: 6,
+                amplitudes: (0..count)
+                    .map(|c| (c as f64 * 0.3 - 0.7, 0.2 * c as f64 - 0.4))
+                    .collect(),
+            };
+            let [re, im] = sampler.sample_mode(&mode).unwrap();
+            let fields = sampler.sample(&[&mode.re(), &mode.im()], 0).unwrap();
+            for (ours, theirs) in [(&re, &fields[0]), (&im, &fields[1])] {
+                for (a, b) in ours.iter().flatten().zip(theirs.iter().flatten()) {
+                    assert!(
+                        (a - b).abs() < 1e-12 * a.abs().max(1.0),
+                        "k = {k}: {a} vs {b}"
+                    );
+                }
+            }
+        }
+        let wrong = RealMode {
+            frequency: 1,
+            valence: n + 1,
+            classes: 6,
+            amplitudes: vec![(0.0, 0.0); 6],
+        };
+        assert!(sampler.sample_mode(&wrong).is_err());
     }
 }

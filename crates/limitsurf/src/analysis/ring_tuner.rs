@@ -47,7 +47,7 @@ pub struct RingTuned {
 /// points of e_i f_i and f_i e_{i+1}).
 pub fn standard_ring_stencils(n: usize) -> Result<RingStencils> {
     let m = local_matrix(&CatmullClark, n, Reach::TwoRing)?;
-    let row = |i: usize| (0..m.size).map(|j| m.get(i, j)).collect::<Vec<f64>>();
+    let row = |i: usize| m.dense_row(i);
     let outer = |i: usize, k: usize| row(1 + 2 * n + 4 * i + k);
     let mut vertices: Vec<Vec<f64>> = (0..n).map(|i| outer(i, 0)).collect();
     vertices.extend((0..n).map(|i| outer(i, 2)));

@@ -137,7 +137,7 @@ pub fn export_scheme(
     };
     for &n in valences.iter().filter(|&&n| n != 4) {
         let m = local_matrix(scheme, n, reach)?;
-        let row = |i: usize| (0..m.size).map(|j| m.get(i, j)).collect::<Vec<f64>>();
+        let row = |i: usize| m.dense_row(i);
         let outer = |k: usize| {
             (0..n)
                 .map(|i| row(1 + 2 * n + 4 * i + k))

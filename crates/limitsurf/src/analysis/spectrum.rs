@@ -124,8 +124,9 @@ pub fn spectrum(m: &LocalMatrix) -> Result<Spectrum> {
 
 /// [`spectrum`] by one dense eigendecomposition, whatever the matrix.
 pub fn dense_spectrum(m: &LocalMatrix) -> Result<Spectrum> {
-    let a = Mat::<f64>::from_fn(m.size, m.size, |i, j| m.get(i, j));
-    let at = Mat::<f64>::from_fn(m.size, m.size, |i, j| m.get(j, i));
+    let d = m.to_dense();
+    let a = Mat::<f64>::from_fn(m.size, m.size, |i, j| d[i * m.size + j]);
+    let at = Mat::<f64>::from_fn(m.size, m.size, |i, j| d[j * m.size + i]);
     let (values, right) = decompose(&a)?;
     let (values_t, left) = decompose(&at)?;
     sort_and_pair(values, right, &values_t, left)

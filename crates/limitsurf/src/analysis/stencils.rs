@@ -98,8 +98,9 @@ fn real_plane(a: &[(f64, f64)], b: &[(f64, f64)]) -> Result<[Vec<f64>; 2]> {
 /// smallest singular values of an SVD.
 fn null_plane(matrix: &LocalMatrix, lambda: f64) -> Result<[Vec<f64>; 2]> {
     let m = matrix.size;
+    let d = matrix.to_dense();
     let a = faer::Mat::<f64>::from_fn(m, m, |i, j| {
-        matrix.get(j, i) - if i == j { lambda } else { 0.0 }
+        d[j * m + i] - if i == j { lambda } else { 0.0 }
     });
     let svd = a
         .svd()

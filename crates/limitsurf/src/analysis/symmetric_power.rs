@@ -144,10 +144,10 @@ impl SymmetricPower {
 
     /// Each field as a sum of real parts of complex modes, Σ_k Re M_k, one per frequency
     /// k ≤ n/2 it carries (k and n − k merged: a real field's amplitudes there are
-    /// conjugate), each M_k given as its real and imaginary parts over the
-    /// neighbourhood. Read s sectors on, Re M_k becomes cos(2πks/n) Re M_k −
-    /// sin(2πks/n) Im M_k, which is how a rotation-symmetric sampler serves every sector
-    /// from sector 0. `None` when the frequencies are not closed under k ↦ n − k.
+    /// conjugate), each M_k held as its class amplitudes. Read s sectors on, Re M_k
+    /// becomes cos(2πks/n) Re M_k − sin(2πks/n) Im M_k, which is how a
+    /// rotation-symmetric sampler serves every sector from sector 0. `None` when the
+    /// frequencies are not closed under k ↦ n − k.
     pub fn real_modes(&self) -> Option<Vec<Vec<RealMode>>> {
         let n = self.roots.len();
         let frequencies = self.frequencies();
@@ -166,11 +166,14 @@ impl SymmetricPower {
                         .map(|(&k, w)| {
                             let twice = k != 0 && 2 * k != n;
                             let scale = if twice { 2.0 } else { 1.0 };
-                            let w: Vec<c64> = w.iter().map(|z| *z * scale).collect();
                             RealMode {
                                 frequency: k,
-                                re: expand(&self.roots, self.classes, k, &w, |z| z.re),
-                                im: expand(&self.roots, self.classes, k, &w, |z| z.im),
+                                valence: n,
+                                classes: self.classes,
+                                amplitudes: w
+                                    .iter()
+                                    .map(|z| (z.re * scale, z.im * scale))
+                                    .collect(),
                             }
                         })
                         .collect()
@@ -189,15 +192,46 @@ impl SymmetricPower {
     }
 }
 
-/// One complex mode of a real field ([`SymmetricPower::real_modes`]).
+/// One complex mode of a real field ([`SymmetricPower::real_modes`]): M_k has the value
+/// w_c e^{2πiks/n} at the point of class c in sector s (and w_c at the EV, c = the
+/// class count, for k = 0).
 #[derive(Debug, Clone, PartialEq)]
 pub struct RealMode {
     /// Its frequency k (0 ≤ k ≤ n/2).
     pub frequency: usize,
+    /// The valence n.
+    pub valence: usize,
+    /// Point classes per sector (2 for the 1-ring, 6 for the 2-ring).
+    pub classes: usize,
+    /// The class amplitudes w_c as (re, im); the EV's last at k = 0.
+    pub amplitudes: Vec<(f64, f64)>,
+}
+
+impl RealMode {
     /// Re M_k over the neighbourhood.
-    pub re: Vec<f64>,
+    pub fn re(&self) -> Vec<f64> {
+        self.expanded(|z| z.re)
+    }
+
     /// Im M_k over the neighbourhood.
-    pub im: Vec<f64>,
+    pub fn im(&self) -> Vec<f64> {
+        self.expanded(|z| z.im)
+    }
+
+    fn expanded(&self, part: impl Fn(c64) -> f64) -> Vec<f64> {
+        let w: Vec<c64> = self
+            .amplitudes
+            .iter()
+            .map(|&(a, b)| c64::new(a, b))
+            .collect();
+        expand(
+            &Roots::new(self.valence),
+            self.classes,
+            self.frequency,
+            &w,
+            part,
+        )
+    }
 }
 
 /// `part` of the complex vector of frequency `k` with class amplitudes `w`.

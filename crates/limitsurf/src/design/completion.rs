@@ -46,11 +46,7 @@ pub(crate) fn complete(
 ) -> Result<Completed> {
     let cc = local_matrix(&CatmullClark, n, Reach::TwoRing)?;
     let size = cc.size;
-    let apply = |x: &[f64]| -> Vec<f64> {
-        (0..size)
-            .map(|i| (0..size).map(|j| cc.get(i, j) * x[j]).sum())
-            .collect()
-    };
+    let apply = |x: &[f64]| cc.apply(x);
     let ones = vec![1.0; size];
     let mut ev = vec![0.0; size];
     ev[0] = 1.0;
@@ -101,7 +97,7 @@ pub(crate) fn complete(
         for (j, c) in coef.iter_mut().enumerate() {
             *c = solve(g, std::array::from_fn(|col| x[col][j])).ok_or_else(singular)?;
         }
-        let mut data = cc.data.clone();
+        let mut data = cc.to_dense();
         let (mut max_change, mut change2) = (0.0f64, 0.0);
         for i in 0..size {
             for j in 0..size {
@@ -111,12 +107,7 @@ pub(crate) fn complete(
                 change2 += d * d;
             }
         }
-        let matrix = LocalMatrix {
-            valence: n,
-            reach: Reach::TwoRing,
-            size,
-            data,
-        };
+        let matrix = LocalMatrix::from_dense(n, Reach::TwoRing, &data)?;
         Ok(Completed {
             matrix,
             max_change,

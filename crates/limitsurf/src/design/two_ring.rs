@@ -176,7 +176,7 @@ fn build(n: usize, lambda: f64) -> Result<TwoRingDesign> {
     }
     let stencils = eigen_stencils(&spec, &done.matrix, n, Reach::TwoRing)?;
     let m = &done.matrix;
-    let row = |i: usize| (0..m.size).map(|j| m.get(i, j)).collect::<Vec<f64>>();
+    let row = |i: usize| m.dense_row(i);
     let outer = |k: usize| {
         (0..n)
             .map(|i| row(1 + 2 * n + 4 * i + k))
@@ -211,7 +211,7 @@ fn build(n: usize, lambda: f64) -> Result<TwoRingDesign> {
         change_norm: done.change_norm,
         cup_share,
         saddle_share,
-        min_weight: m.data.iter().copied().fold(f64::INFINITY, f64::min),
+        min_weight: m.to_dense().into_iter().fold(f64::INFINITY, f64::min),
         rules: Arc::new(rules),
     })
 }

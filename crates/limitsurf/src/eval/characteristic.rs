@@ -47,12 +47,7 @@ pub(crate) fn characteristic_net(t: &Template) -> Result<Option<CharacteristicNe
             data[position[i] * n2 + position[j as usize]] = w;
         }
     }
-    let m = LocalMatrix {
-        valence: n,
-        reach: Reach::TwoRing,
-        size: n2,
-        data,
-    };
+    let m = LocalMatrix::from_dense(n, Reach::TwoRing, &data)?;
     let s = spectrum(&m)?;
     // Eigenvectors back in the canonical order.
     let canonical =
@@ -156,8 +151,9 @@ fn reach_order(t: &Template, n: usize) -> Option<Vec<usize>> {
 /// both are (numerically) zero: the plane of a double, semisimple eigenvalue.
 fn right_null_plane(m: &LocalMatrix, lambda: f64) -> Result<Option<[Vec<f64>; 2]>> {
     let size = m.size;
+    let d = m.to_dense();
     let a = faer::Mat::<f64>::from_fn(size, size, |i, j| {
-        m.get(i, j) - if i == j { lambda } else { 0.0 }
+        d[i * size + j] - if i == j { lambda } else { 0.0 }
     });
     let svd = a
         .svd()

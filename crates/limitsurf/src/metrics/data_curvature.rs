@@ -267,9 +267,7 @@ fn turned_samples(
             field
                 .iter()
                 .map(|m| {
-                    let mut s = sampler.sample(&[&m.re, &m.im], 0)?;
-                    let im = s.pop().unwrap_or_default();
-                    let re = s.pop().unwrap_or_default();
+                    let [re, im] = sampler.sample_mode(m)?;
                     Ok((m.frequency, re, im))
                 })
                 .collect::<Result<_>>()
@@ -283,7 +281,17 @@ fn turned_samples(
                     let len = field.first().map_or(0, |m| m.1.len());
                     let mut out = vec![[0.0; 6]; len];
                     for (k, re, im) in field {
-                        let a = 2.0 * std::f64::consts::PI * ((k * sigma) % n) as f64 / n as f64;
+                        let turn = (k * sigma) % n;
+                        if turn == 0 {
+                            // Unturned (frequency 0, or sector 0): the real part as it is.
+                            for (o, r) in out.iter_mut().zip(re) {
+                                for d in 0..6 {
+                                    o[d] += r[d];
+                                }
+                            }
+                            continue;
+                        }
+                        let a = 2.0 * std::f64::consts::PI * turn as f64 / n as f64;
                         let (cos, sin) = (a.cos(), a.sin());
                         for ((o, r), i) in out.iter_mut().zip(re).zip(im) {
                             for d in 0..6 {
