@@ -10,10 +10,7 @@ pub fn parse_scheme(text: &str) -> Result<Box<dyn Scheme>> {
         "catmull-clark" | "cc" => Ok(Box::new(CatmullClark)),
         "bounded" => Ok(Box::new(Bounded::tuned())),
         "bounded-2ring" => Ok(Box::new(BoundedTwoRing::tuned())),
-        t if t.starts_with("bounded-2ring:") => Ok(Box::new(BoundedTwoRing::new(parse_lambda(
-            &t["bounded-2ring:".len()..],
-            "bounded-2ring",
-        )?)?)),
+        t if t.starts_with("bounded-2ring:") => parse_two_ring(&t["bounded-2ring:".len()..]),
         t if t.starts_with("bounded:") => Ok(Box::new(Bounded::new(parse_lambda(
             &t["bounded:".len()..],
             "bounded",
@@ -36,10 +33,41 @@ pub fn parse_scheme(text: &str) -> Result<Box<dyn Scheme>> {
             "--scheme",
             format!(
                 "unknown scheme '{t}'; expected catmull-clark (alias cc), bounded, \
-                 bounded:lambda=X, bounded-2ring, bounded-2ring:lambda=X or file:PATH"
+                 bounded:lambda=X, bounded-2ring, bounded-2ring:lambda=X (optionally \
+                 ,limit=catmull-clark) or file:PATH"
             )
         )),
     }
+}
+
+/// `bounded-2ring`'s parameters: `lambda=X`, `limit=catmull-clark`, or both separated
+/// by a comma.
+fn parse_two_ring(params: &str) -> Result<Box<dyn Scheme>> {
+    use limitsurf::design::LimitChoice;
+    let bad = |why: String| limitsurf::Error::invalid("--scheme", why);
+    let (mut lambda, mut limit) = (None, LimitChoice::default());
+    for part in params.split(',') {
+        if let Some(choice) = part.strip_prefix("limit=") {
+            limit = match choice {
+                "catmull-clark" => LimitChoice::CatmullClark,
+                "minimal-change" => LimitChoice::MinimalChange,
+                other => {
+                    return Err(bad(format!(
+                        "unknown bounded-2ring limit '{other}'; expected catmull-clark or \
+                         minimal-change"
+                    ))
+                    .into())
+                }
+            };
+        } else {
+            lambda = Some(parse_lambda(part, "bounded-2ring")?);
+        }
+    }
+    let family = match lambda {
+        Some(l) => BoundedTwoRing::new(l)?,
+        None => BoundedTwoRing::tuned(),
+    };
+    Ok(Box::new(family.with_limit(limit)))
 }
 
 /// `lambda=X` (the only parameter of the bounded families).

@@ -221,6 +221,15 @@ fn bad_options_exit_2_with_one_line() {
         &["x.toml"],
     );
     assert_bad_input(
+        &refine(&[
+            "--levels",
+            "1",
+            "--scheme",
+            "bounded-2ring:lambda=0.9,limit=convex",
+        ]),
+        &["unknown bounded-2ring limit 'convex'"],
+    );
+    assert_bad_input(
         &refine(&["--levels", "1", "--boundary", "none"]),
         &["unknown boundary rule 'none'"],
     );
@@ -266,6 +275,27 @@ fn bundled_assets_are_regenerable() {
         checked += 1;
     }
     assert!(checked >= 5);
+}
+
+#[test]
+fn a_two_ring_limit_choice_is_named_and_convex() {
+    let o = limitsurf(&[
+        "scheme",
+        "analyze",
+        "--valence",
+        "8",
+        "--scheme",
+        "bounded-2ring:lambda=0.9,limit=catmull-clark",
+        "--json",
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let v: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+    assert_eq!(v["scheme"], "bounded-2ring:lambda=0.9,limit=catmull-clark");
+    let limit = &v["limit_stencil"];
+    assert!((limit["center"].as_f64().unwrap() - 64.0 / 104.0).abs() < 1e-12);
+    for w in limit["edge"].as_array().unwrap() {
+        assert!((w.as_f64().unwrap() - 4.0 / 104.0).abs() < 1e-12);
+    }
 }
 
 #[test]

@@ -1,14 +1,22 @@
 //! Design `bounded-2ring` at the given valences and λ and print what it reaches:
-//! `cargo run --release -p limitsurf --example design_two_ring -- 0.9 5 8 12`.
+//! `cargo run --release -p limitsurf --example design_two_ring -- 0.9 5 8 12`; add
+//! `limit=catmull-clark` anywhere to impose Catmull-Clark's limit stencil.
 
 use limitsurf::analysis::characteristic;
-use limitsurf::design::BoundedTwoRing;
+use limitsurf::design::{BoundedTwoRing, LimitChoice};
 
 fn main() {
     let args: Vec<String> = std::env::args().skip(1).collect();
     let lambda: f64 = args.first().and_then(|a| a.parse().ok()).unwrap_or(0.9);
     let valences: Vec<usize> = args.iter().skip(1).filter_map(|a| a.parse().ok()).collect();
-    let scheme = BoundedTwoRing::new(lambda).expect("lambda in range");
+    let limit = if args.iter().any(|a| a == "limit=catmull-clark") {
+        LimitChoice::CatmullClark
+    } else {
+        LimitChoice::MinimalChange
+    };
+    let scheme = BoundedTwoRing::new(lambda)
+        .expect("lambda in range")
+        .with_limit(limit);
     for n in if valences.is_empty() {
         vec![8]
     } else {

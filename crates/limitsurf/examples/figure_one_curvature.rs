@@ -1,8 +1,9 @@
 //! Gaussian curvature of the Figure-1 surface (z = x² + ½y² on `shapes::figure_one(8, 4)`)
 //! per ring of base faces around the EV, from exact evaluation on a 16 × 16 grid per face:
-//! `cargo run --release -p limitsurf --example figure_one_curvature -- bounded-2ring:0.9`.
+//! `cargo run --release -p limitsurf --example figure_one_curvature -- bounded-2ring:0.9`
+//! (or `bounded-2ring:0.9,limit=catmull-clark`, `bounded:0.9`, `catmull-clark`).
 
-use limitsurf::design::BoundedTwoRing;
+use limitsurf::design::{BoundedTwoRing, LimitChoice};
 use limitsurf::eval::{EvalOptions, Evaluator};
 use limitsurf::mesh::Topology;
 use limitsurf::scheme::{Bounded, CatmullClark, Scheme};
@@ -12,7 +13,18 @@ fn main() {
         .nth(1)
         .unwrap_or_else(|| "bounded-2ring:0.9".into());
     let scheme: Box<dyn Scheme> = match arg.split_once(':') {
-        Some(("bounded-2ring", l)) => Box::new(BoundedTwoRing::new(l.parse().unwrap()).unwrap()),
+        Some(("bounded-2ring", l)) => {
+            // `bounded-2ring:0.9,limit=catmull-clark` imposes Catmull-Clark's limit stencil.
+            let (l, limit) = match l.split_once(",limit=") {
+                Some((l, "catmull-clark")) => (l, LimitChoice::CatmullClark),
+                _ => (l, LimitChoice::MinimalChange),
+            };
+            Box::new(
+                BoundedTwoRing::new(l.parse().unwrap())
+                    .unwrap()
+                    .with_limit(limit),
+            )
+        }
         Some(("bounded", l)) => Box::new(Bounded::new(l.parse().unwrap()).unwrap()),
         _ => Box::new(CatmullClark),
     };

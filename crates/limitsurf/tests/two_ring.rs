@@ -184,3 +184,58 @@ fn the_tuned_table_is_a_local_optimum_and_the_frontier_is_sharp() {
     assert!((scheme.lambda_at(8).unwrap() - lambda).abs() < 1e-15);
     assert!(scheme.lambda_at(4).is_err() && scheme.lambda_at(17).is_err());
 }
+
+/// `limit=catmull-clark` imposes Catmull-Clark's (convex) limit stencil without moving
+/// any designed eigenvector: the spectrum and the cup's shape stay, the cup's share of
+/// quadratic data drops (so the EV is no longer a blister), and real data keeps the
+/// sign of its curvature on the star fan.
+#[test]
+fn a_catmull_clark_limit_keeps_the_eigenvectors_and_is_convex() {
+    use limitsurf::design::LimitChoice;
+    let n = 8;
+    let plain = BoundedTwoRing::new(0.9).unwrap();
+    let convex = BoundedTwoRing::new(0.9)
+        .unwrap()
+        .with_limit(LimitChoice::CatmullClark);
+    assert_eq!(
+        convex.name(),
+        "bounded-2ring:lambda=0.9,limit=catmull-clark"
+    );
+    let a = analyze(&convex, n, Reach::TwoRing).unwrap();
+    for (z, t) in a
+        .spectrum
+        .values
+        .iter()
+        .zip([1.0, 0.9, 0.9, 0.81, 0.81, 0.81])
+    {
+        assert!(
+            (z.re - t).abs() < 1e-10 && z.im.abs() < 1e-10,
+            "{z:?} vs {t}"
+        );
+    }
+    let nf = n as f64;
+    let d = nf * (nf + 5.0);
+    let limit = &a.stencils.limit;
+    assert!((limit[0] - nf * nf / d).abs() < 1e-12, "{}", limit[0]);
+    for i in 0..n {
+        assert!((limit[1 + i] - 4.0 / d).abs() < 1e-12);
+        assert!((limit[1 + n + i] - 1.0 / d).abs() < 1e-12);
+    }
+    assert!(limit[1 + 2 * n..].iter().all(|w| w.abs() < 1e-12));
+    let (p, c) = (plain.design(n).unwrap(), convex.design(n).unwrap());
+    assert!(
+        c.cup_share < 0.5 * p.cup_share,
+        "{} vs {}",
+        c.cup_share,
+        p.cup_share
+    );
+    assert!(c.max_change < 0.25 && c.min_weight > -0.04, "{c:?}");
+    let (kp, kc) = (
+        characteristic(&plain, n).unwrap(),
+        characteristic(&convex, n).unwrap(),
+    );
+    assert!((kp.cup.ratio - kc.cup.ratio).abs() < 1e-9);
+    let q = Quadratic { a: 1.0, b: 1.0 };
+    let rings = data_curvature(&convex, n, FanLayout::Star, q, 3..=20).unwrap();
+    assert!(rings.iter().all(|r| r.k_min > 0.0), "{rings:?}");
+}

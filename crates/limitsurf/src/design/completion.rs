@@ -14,7 +14,13 @@
 //! instead was tried: a cup share equal to the saddle's (about 1.15 at valence 8,
 //! λ = 0.9) brings the curvature at the EV down from 9× to 1.3× the data's, but the first
 //! ring of faces then ripples (K from −124 to 109 on TR-689's Figure-1 data, against
-//! −38 to 12 here: `cargo run --release -p limitsurf --example figure_one_curvature`). (A multiple of the constant vector is not free: Catmull-Clark's outer rules
+//! −38 to 12 here: `cargo run --release -p limitsurf --example figure_one_curvature`).
+//! Imposing a limit stencil (`limit`: Catmull-Clark's, convex) is a further rank-one
+//! change that keeps every designed eigenvector; it fixes the cup's EV value through
+//! ℓ·cup = 0, lowers the cup's share (3.1 to 1.2 at valence 8, λ = 0.9) and ripples the
+//! first ring similarly (K from −112 to 117; `-- bounded-2ring:0.9,limit=catmull-clark`;
+//! the shares: `cargo run --release -p limitsurf --example design_two_ring -- 0.9 8
+//! limit=catmull-clark`). (A multiple of the constant vector is not free: Catmull-Clark's outer rules
 //! scale it by 1 where the 2-ring scales it by μ, so it changes the cup's shape.)
 
 use super::fit::solve;
@@ -43,6 +49,7 @@ pub(crate) fn complete(
     lambda: f64,
     mu: f64,
     columns: [Vec<f64>; 5],
+    limit: Option<&[f64]>,
 ) -> Result<Completed> {
     let cc = local_matrix(&CatmullClark, n, Reach::TwoRing)?;
     let size = cc.size;
@@ -127,8 +134,49 @@ pub(crate) fn complete(
         }
         Ok(trace)
     };
-    let (knob, _) = nelder_mead(objective, [0.0], 0.5, 80)?;
-    build(&knob)
+    let Some(ell) = limit else {
+        let (knob, _) = nelder_mead(objective, [0.0], 0.5, 80)?;
+        return build(&knob);
+    };
+    // The limit stencil ℓ is a left eigenvector of 1 exactly when ℓ·x = 0 for every
+    // other designed column: automatic for the rotating ones (ℓ is rotation-invariant),
+    // and for the cup it fixes the EV value.
+    if ell.len() != size || ell[0].abs() < 1e-12 {
+        return Err(Error::Internal(
+            "bounded-2ring: unusable limit stencil".into(),
+        ));
+    }
+    let k = -dot(ell, &cup) / ell[0];
+    let mut done = build(&[k])?;
+    with_limit(&mut done, ell, &cc)?;
+    Ok(done)
+}
+
+/// Add the smallest change that makes `ell` a left eigenvector of 1 while keeping the
+/// right eigenvectors: E = ℓ cᵀ/‖ℓ‖² with c = ℓ − A₀ᵀℓ. E X = 0 because c ⊥ X (ℓ is
+/// dual to none of the designed columns but the constant), and E is orthogonal to the
+/// right-eigenvector change, so the total is the smallest with both properties.
+fn with_limit(done: &mut Completed, ell: &[f64], cc: &LocalMatrix) -> Result<()> {
+    let size = ell.len();
+    let mut a = done.matrix.to_dense();
+    let c: Vec<f64> = (0..size)
+        .map(|j| ell[j] - (0..size).map(|i| a[i * size + j] * ell[i]).sum::<f64>())
+        .collect();
+    let norm2: f64 = ell.iter().map(|x| x * x).sum();
+    let base = cc.to_dense();
+    let (mut max_change, mut change2) = (0.0f64, 0.0);
+    for i in 0..size {
+        for j in 0..size {
+            a[i * size + j] += ell[i] * c[j] / norm2;
+            let d = a[i * size + j] - base[i * size + j];
+            max_change = max_change.max(d.abs());
+            change2 += d * d;
+        }
+    }
+    done.matrix = LocalMatrix::from_dense(done.matrix.valence, Reach::TwoRing, &a)?;
+    done.max_change = max_change;
+    done.change_norm = change2.sqrt();
+    Ok(())
 }
 
 fn singular() -> Error {

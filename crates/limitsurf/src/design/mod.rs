@@ -27,4 +27,4 @@ mod two_ring;
 
 pub use search::{design_eigenvectors, Eigenvectors, MIN_JACOBIAN_RATIO};
 pub use tune::{cup_ratio, tune_two_ring, TwoRingTuned, GRID};
-pub use two_ring::{BoundedTwoRing, TwoRingDesign, TUNED_LAMBDA_2RING};
+pub use two_ring::{BoundedTwoRing, LimitChoice, TwoRingDesign, TUNED_LAMBDA_2RING};

@@ -57,10 +57,27 @@ enum Lambda {
     Table,
 }
 
+/// Which limit stencil the completed matrix has (its left eigenvector of 1).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum LimitChoice {
+    /// Whatever the smallest change from Catmull-Clark's matrix gives, with the cup's
+    /// EV value chosen to make that change smallest (the default). Not a convex
+    /// combination: the EV's weight is 1.30 at valence 8, λ = 0.9, and the limit of
+    /// quadratic data is about 9 times as curved at the EV as the data.
+    #[default]
+    MinimalChange,
+    /// Catmull-Clark's limit stencil (convex), imposed by the smallest further change;
+    /// it fixes the cup's EV value. The curvature at the EV comes close to the data's,
+    /// but the first ring of faces ripples more (`design/completion.rs` says by how
+    /// much, and how to measure it). CLI: `bounded-2ring:lambda=X,limit=catmull-clark`.
+    CatmullClark,
+}
+
 /// The eigenvector-designed 2-ring family (module docs).
 #[derive(Debug)]
 pub struct BoundedTwoRing {
     lambda: Lambda,
+    limit: LimitChoice,
     designs: Mutex<HashMap<usize, Arc<TwoRingDesign>>>,
 }
 
@@ -95,14 +112,24 @@ impl BoundedTwoRing {
         }
         Ok(BoundedTwoRing {
             lambda: Lambda::Fixed(lambda),
+            limit: LimitChoice::default(),
             designs: Mutex::new(HashMap::new()),
         })
+    }
+
+    /// The same family with limit stencil `limit` (default
+    /// [`LimitChoice::MinimalChange`]).
+    pub fn with_limit(mut self, limit: LimitChoice) -> Self {
+        self.limit = limit;
+        self.designs = Mutex::new(HashMap::new());
+        self
     }
 
     /// The family with the tuned λ table.
     pub fn tuned() -> Self {
         BoundedTwoRing {
             lambda: Lambda::Table,
+            limit: LimitChoice::default(),
             designs: Mutex::new(HashMap::new()),
         }
     }
@@ -129,7 +156,7 @@ impl BoundedTwoRing {
         if let Some(d) = self.designs.lock().ok().and_then(|c| c.get(&n).cloned()) {
             return Ok(d);
         }
-        let built = Arc::new(build(n, self.lambda_at(n)?)?);
+        let built = Arc::new(build(n, self.lambda_at(n)?, self.limit)?);
         if let Ok(mut c) = self.designs.lock() {
             c.insert(n, built.clone());
         }
@@ -137,8 +164,8 @@ impl BoundedTwoRing {
     }
 }
 
-/// Design, complete and check valence `n` at `lambda`.
-fn build(n: usize, lambda: f64) -> Result<TwoRingDesign> {
+/// Design, complete and check valence `n` at `lambda`, with limit stencil `limit`.
+fn build(n: usize, lambda: f64, limit: LimitChoice) -> Result<TwoRingDesign> {
     if n < 3 || n == 4 {
         return Err(Error::Internal(format!(
             "bounded-2ring: valence {n} has no EV rules"
@@ -149,7 +176,11 @@ fn build(n: usize, lambda: f64) -> Result<TwoRingDesign> {
     let [cx, cy] = symmetric(n, 1, &e.chi, 0.0);
     let [cup, _] = symmetric(n, 0, &e.cup, 0.0);
     let [sr, si] = symmetric(n, 2, &e.saddle, 0.0);
-    let done = complete(n, lambda, mu, [cx, cy, cup, sr, si])?;
+    let imposed = match limit {
+        LimitChoice::MinimalChange => None,
+        LimitChoice::CatmullClark => Some(catmull_clark_limit(n)),
+    };
+    let done = complete(n, lambda, mu, [cx, cy, cup, sr, si], imposed.as_deref())?;
     let spec = spectrum(&done.matrix)?;
     let x = &done.columns;
     let [cup_share, saddle_share] =
@@ -216,11 +247,31 @@ fn build(n: usize, lambda: f64) -> Result<TwoRingDesign> {
     })
 }
 
+/// Catmull-Clark's limit stencil at valence `n`, over the 2-ring (the outer ring's
+/// weights zero): n² for the EV, 4 for each edge neighbour and 1 for each face
+/// neighbour, over n(n + 5).
+fn catmull_clark_limit(n: usize) -> Vec<f64> {
+    let nf = n as f64;
+    let d = nf * (nf + 5.0);
+    let mut ell = vec![0.0; Reach::TwoRing.len(n)];
+    ell[0] = nf * nf / d;
+    for i in 0..n {
+        ell[1 + i] = 4.0 / d;
+        ell[1 + n + i] = 1.0 / d;
+    }
+    ell
+}
+
 impl Scheme for BoundedTwoRing {
     fn name(&self) -> String {
-        match self.lambda {
+        let base = match self.lambda {
             Lambda::Fixed(l) => format!("bounded-2ring:lambda={l}"),
             Lambda::Table => "bounded-2ring".into(),
+        };
+        match (self.limit, self.lambda) {
+            (LimitChoice::MinimalChange, _) => base,
+            (LimitChoice::CatmullClark, Lambda::Fixed(_)) => format!("{base},limit=catmull-clark"),
+            (LimitChoice::CatmullClark, Lambda::Table) => format!("{base}:limit=catmull-clark"),
         }
     }
 
