@@ -6,11 +6,8 @@ use limitsurf::design::BoundedTwoRing;
 use limitsurf::metrics::{data_curvature, FanLayout, Quadratic};
 use limitsurf::scheme::{Reach, Scheme};
 
-#[test]
-fn spectrum_is_as_designed_and_weights_stay_modest() {
-    let scheme = BoundedTwoRing::new(0.9).unwrap();
-    let d = scheme.design(8).unwrap();
-    let a = analyze(&scheme, 8, Reach::TwoRing).unwrap();
+/// The leading eigenvalues are 1, λ, λ, μ, μ, μ for λ = 0.9, to 1e-10.
+fn assert_designed_spectrum(a: &limitsurf::analysis::Analysis) {
     for (z, t) in a
         .spectrum
         .values
@@ -22,6 +19,14 @@ fn spectrum_is_as_designed_and_weights_stay_modest() {
             "{z:?} vs {t}"
         );
     }
+}
+
+#[test]
+fn spectrum_is_as_designed_and_weights_stay_modest() {
+    let scheme = BoundedTwoRing::new(0.9).unwrap();
+    let d = scheme.design(8).unwrap();
+    let a = analyze(&scheme, 8, Reach::TwoRing).unwrap();
+    assert_designed_spectrum(&a);
     assert!(a.spectrum.values[6].modulus() < 0.81 * 0.5);
     assert!(d.max_change < 0.16 && d.min_weight > -0.04, "{d:?}");
     // The limit stencil is closer to a convex combination than the 1-ring family's
@@ -202,17 +207,7 @@ fn a_catmull_clark_limit_keeps_the_eigenvectors_and_is_convex() {
         "bounded-2ring:lambda=0.9,limit=catmull-clark"
     );
     let a = analyze(&convex, n, Reach::TwoRing).unwrap();
-    for (z, t) in a
-        .spectrum
-        .values
-        .iter()
-        .zip([1.0, 0.9, 0.9, 0.81, 0.81, 0.81])
-    {
-        assert!(
-            (z.re - t).abs() < 1e-10 && z.im.abs() < 1e-10,
-            "{z:?} vs {t}"
-        );
-    }
+    assert_designed_spectrum(&a);
     let nf = n as f64;
     let d = nf * (nf + 5.0);
     let limit = &a.stencils.limit;
