@@ -89,9 +89,37 @@ pub fn parse_boundary(text: &str) -> Result<BoundaryInterpolation> {
     BoundaryInterpolation::parse(text).ok_or_else(|| {
         limitsurf::Error::invalid(
             "--boundary",
-            format!("unknown boundary rule '{text}'; expected edge-only or edge-and-corner"),
+            format!("unknown boundary rule '{text}'; expected none, edge-only or edge-and-corner"),
         )
         .into()
+    })
+}
+
+/// The rules named on the command line (each `None` when not given).
+pub fn parse_rules(
+    boundary: Option<&str>,
+    crease_method: Option<&str>,
+    triangles: Option<&str>,
+) -> Result<limitsurf::mesh::FileRules> {
+    use limitsurf::mesh::{CreaseMethod, TriangleSubdivision};
+    let bad = |flag: &str, text: &str, expected: &str| -> anyhow::Error {
+        limitsurf::Error::invalid(flag, format!("unknown value '{text}'; expected {expected}"))
+            .into()
+    };
+    Ok(limitsurf::mesh::FileRules {
+        boundary: boundary.map(parse_boundary).transpose()?,
+        crease_method: crease_method
+            .map(|t| {
+                CreaseMethod::parse(t)
+                    .ok_or_else(|| bad("--crease-method", t, "uniform or chaikin"))
+            })
+            .transpose()?,
+        triangles: triangles
+            .map(|t| {
+                TriangleSubdivision::parse(t)
+                    .ok_or_else(|| bad("--triangles", t, "catmull-clark or smooth"))
+            })
+            .transpose()?,
     })
 }
 

@@ -230,8 +230,12 @@ fn bad_options_exit_2_with_one_line() {
         &["unknown bounded-2ring limit 'convex'"],
     );
     assert_bad_input(
-        &refine(&["--levels", "1", "--boundary", "none"]),
-        &["unknown boundary rule 'none'"],
+        &refine(&["--levels", "1", "--boundary", "nowhere"]),
+        &["unknown boundary rule 'nowhere'"],
+    );
+    assert_bad_input(
+        &refine(&["--levels", "1", "--crease-method", "steep"]),
+        &["--crease-method", "unknown value 'steep'"],
     );
     assert_bad_input(&refine(&["--levels", "40"]), &["40 levels"]);
     assert_bad_input(&refine(&["--levels", "12"]), &["fewer levels"]);

@@ -23,7 +23,7 @@ pub struct EvalArgs {
     /// Subdivision scheme: catmull-clark (cc), bounded, bounded:lambda=X, file:PATH.
     #[arg(long, default_value = "catmull-clark")]
     pub scheme: String,
-    /// Boundary rule: edge-only or edge-and-corner.
+    /// Boundary rule: none, edge-only or edge-and-corner.
     #[arg(long, default_value = "edge-only")]
     pub boundary: String,
     /// Append the unit normal to each line.

@@ -43,7 +43,15 @@ fn text(name: &str, i: &MeshInfo) -> String {
             .join(", ")
     };
     let genus = i.genus.map(|g| format!(", genus {g}")).unwrap_or_default();
-    format!(
+    let tags = if i.sharp_edges + i.sharp_vertices + i.holes > 0 {
+        format!(
+            "  tags         {} sharp edges ({} infinitely sharp), {} sharp vertices, {} holes\n",
+            i.sharp_edges, i.infinitely_sharp_edges, i.sharp_vertices, i.holes
+        )
+    } else {
+        String::new()
+    };
+    let body = format!(
         "{name}\n  vertices {}  faces {}  edges {}\n  face sizes   {}\n  valences     {}\n  \
          boundary     {} edges, {} vertices ({} with other than 2 faces)\n  \
          extraordinary {} (interior vertices of valence other than 4)\n  \
@@ -60,5 +68,6 @@ fn text(name: &str, i: &MeshInfo) -> String {
         if i.closed { "closed" } else { "open" },
         i.components,
         i.euler_characteristic,
-    )
+    );
+    body + &tags
 }

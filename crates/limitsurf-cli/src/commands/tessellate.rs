@@ -22,7 +22,7 @@ pub struct SurfaceArgs {
     /// Uniform levels n.
     #[arg(long, short = 'n', default_value_t = 3)]
     pub levels: u32,
-    /// Boundary rule: edge-only or edge-and-corner.
+    /// Boundary rule: none, edge-only or edge-and-corner.
     #[arg(long, default_value = "edge-only")]
     pub boundary: String,
     /// Rings per step of γ = (1 − λ)/λ in exact, bezier-spokes and bezier-triangles

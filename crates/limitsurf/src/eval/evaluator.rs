@@ -205,6 +205,7 @@ impl Evaluator {
     /// The evaluator of `mesh` under `scheme`.
     pub fn new(mesh: &PolyMesh, scheme: &dyn Scheme, options: &EvalOptions) -> Result<Self> {
         let base = Topology::new(mesh)?;
+        crate::refine::require_untagged(&base, options.boundary, "exact evaluation")?;
         let refine = options.refine_options();
         for level in 1..=MAX_ISOLATION_LEVELS {
             let plan = RefinementPlan::new(&base, scheme, level, &refine)?;

@@ -36,6 +36,7 @@
 //! line, or the element and its index, or the byte offset at fault.
 
 mod obj;
+mod obj_tags;
 mod off;
 mod ply;
 
@@ -129,6 +130,14 @@ pub fn write_mesh_to(
     mesh: &PolyMesh,
     format: MeshFormat,
 ) -> std::io::Result<()> {
+    let carries_tags = mesh.tags != crate::mesh::SubdivisionTags::default();
+    if carries_tags && format != MeshFormat::Obj {
+        // Dropping creases or holes would change the surface the file describes.
+        return Err(std::io::Error::new(
+            std::io::ErrorKind::InvalidInput,
+            "only OBJ carries creases, corners, holes and rule tags; write .obj",
+        ));
+    }
     match format {
         MeshFormat::Obj => write_obj(mesh, w),
         MeshFormat::Ply => write_ply(mesh, w, PlyEncoding::BinaryLittleEndian),

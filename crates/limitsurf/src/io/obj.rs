@@ -1,4 +1,6 @@
-//! Wavefront OBJ: `v`, `vn` and `f` are read; every other keyword is ignored.
+//! Wavefront OBJ: `v`, `vn`, `f` and OpenSubdiv's `t` tag lines (`io/obj_tags.rs`) are
+//! read; every other keyword (`vt`, `g`, `o`, `s`, `mtllib`, `usemtl`, `l`, `p`) is
+//! ignored.
 //!
 //! Faces take indices as `i`, `i/t`, `i//n` or `i/t/n`; positive indices are 1-based and
 //! may refer forward (they are checked against the final vertex count), negative ones
@@ -43,6 +45,7 @@ pub fn write_obj(mesh: &PolyMesh, w: &mut impl Write) -> std::io::Result<()> {
         }
         w.write_all(b"\n")?;
     }
+    super::obj_tags::write_tags(&mesh.tags, &mut w)?;
     w.flush()
 }
 
@@ -89,6 +92,7 @@ struct ObjReader {
     /// The `vn` index named by each corner, parallel to `face_vertices`.
     corner_normals: Vec<Option<u32>>,
     pending: Vec<Pending>,
+    tags: crate::mesh::SubdivisionTags,
 }
 
 impl ObjReader {
@@ -106,7 +110,8 @@ impl ObjReader {
                 self.vn.extend_from_slice(&p);
             }
             Some("f") => self.face(n, tokens)?,
-            // vt, g, o, s, mtllib, usemtl, l, p, t (OpenSubdiv tags), and anything unknown.
+            Some("t") => super::obj_tags::read_tag(n, tokens, &mut self.tags)?,
+            // vt, g, o, s, mtllib, usemtl, l, p, and anything unknown.
             _ => {}
         }
         Ok(())
@@ -204,6 +209,7 @@ impl ObjReader {
             face_sizes: self.face_sizes,
             face_vertices: self.face_vertices,
             normals,
+            tags: self.tags,
         })
     }
 

@@ -46,6 +46,7 @@ pub struct LimitPlan {
 impl LimitPlan {
     /// Limit stencils of every vertex of `topology` under `scheme`.
     pub fn new(topology: &Topology, scheme: &dyn Scheme, options: &RefineOptions) -> Result<Self> {
+        crate::refine::require_untagged(topology, options.boundary, "limit evaluation")?;
         let mut rows: Vec<usize> = (0..topology.vertex_count()).collect();
         let mut pre_steps = Vec::new();
         let mut child: Topology;

@@ -40,6 +40,14 @@ pub struct MeshInfo {
     pub face_sizes: BTreeMap<String, usize>,
     /// Largest valence.
     pub max_valence: usize,
+    /// Edges tagged sharp (sharpness > 0), infinitely sharp ones included.
+    pub sharp_edges: usize,
+    /// Edges tagged infinitely sharp (sharpness ≥ 10).
+    pub infinitely_sharp_edges: usize,
+    /// Vertices tagged sharp (corners).
+    pub sharp_vertices: usize,
+    /// Faces tagged as holes.
+    pub holes: usize,
 }
 
 impl MeshInfo {
@@ -64,6 +72,9 @@ impl MeshInfo {
             *size_counts.entry(topology.face(f).len()).or_default() += 1;
         }
         let components = component_count(topology);
+        let count = |values: &[f32], min: f32| values.iter().filter(|&&s| s >= min).count();
+        let tags = topology.tags();
+        let tagged = |f: &dyn Fn(&super::TagArrays) -> usize| tags.map_or(0, f);
         let chi = topology.euler_characteristic();
         let closed = topology.is_closed();
         MeshInfo {
@@ -83,6 +94,10 @@ impl MeshInfo {
             max_valence: valence_counts.keys().copied().max().unwrap_or(0),
             valences: keyed(valence_counts),
             face_sizes: keyed(size_counts),
+            sharp_edges: tagged(&|t| count(&t.edge_sharpness, f32::MIN_POSITIVE)),
+            infinitely_sharp_edges: tagged(&|t| count(&t.edge_sharpness, super::INFINITELY_SHARP)),
+            sharp_vertices: tagged(&|t| count(&t.vertex_sharpness, f32::MIN_POSITIVE)),
+            holes: tagged(&|t| t.holes.iter().filter(|&&h| h).count()),
         }
     }
 }

@@ -11,6 +11,8 @@ mod polymesh;
 mod region;
 mod ring;
 mod rings;
+mod tag_arrays;
+mod tags;
 mod topology;
 mod validate;
 
@@ -19,4 +21,9 @@ pub use polymesh::PolyMesh;
 pub(crate) use region::Region;
 pub use ring::VertexRing;
 pub(crate) use rings::Rings as RingArrays;
+pub use tag_arrays::TagArrays;
+pub use tags::{
+    BoundaryInterpolation, Corner, Crease, CreaseMethod, FileRules, SubdivisionTags,
+    TriangleSubdivision, INFINITELY_SHARP,
+};
 pub use topology::{Topology, TopologyOptions, INVALID};

@@ -17,6 +17,8 @@ pub struct PolyMesh {
     pub face_vertices: Vec<u32>,
     /// Optional per-vertex unit normals, `3 * vertex_count()` values.
     pub normals: Option<Vec<f64>>,
+    /// Creases, corners, holes and the rules the file names (empty by default).
+    pub tags: super::SubdivisionTags,
 }
 
 impl PolyMesh {
@@ -27,6 +29,7 @@ impl PolyMesh {
             face_sizes: faces.iter().map(|f| f.len() as u32).collect(),
             face_vertices: faces.iter().flatten().copied().collect(),
             normals: None,
+            tags: Default::default(),
         }
     }
 

@@ -55,6 +55,9 @@ pub struct Topology {
     ring_faces: Vec<u32>,
     ring_corners: Vec<u32>,
     boundary: Vec<bool>,
+    /// The base mesh's tags per element; `None` when it has none (and on refined
+    /// levels, whose sharpness the refinement carries).
+    tags: Option<std::sync::Arc<super::TagArrays>>,
 }
 
 impl Topology {
@@ -74,7 +77,7 @@ impl Topology {
         check_duplicate_faces(mesh)?;
         let face_offsets = offsets(&mesh.face_sizes);
         let (edges, face_edges) = number_edges(&face_offsets, &mesh.face_vertices)?;
-        let topology = Self::assemble(
+        let mut topology = Self::assemble(
             mesh.vertex_count(),
             face_offsets,
             mesh.face_vertices.clone(),
@@ -82,6 +85,12 @@ impl Topology {
             edges,
         )?;
         topology.check_valences(options.max_valence)?;
+        if !mesh.tags.is_empty() {
+            let arrays = super::TagArrays::of(&mesh.tags, &topology)?;
+            if !arrays.is_trivial() {
+                topology.tags = Some(std::sync::Arc::new(arrays));
+            }
+        }
         Ok(topology)
     }
 
@@ -107,6 +116,7 @@ impl Topology {
             ring_faces: Vec::new(),
             ring_corners: Vec::new(),
             boundary: Vec::new(),
+            tags: None,
         };
         t.build_rings()?;
         Ok(t)
@@ -134,6 +144,7 @@ impl Topology {
             ring_faces: rings.faces,
             ring_corners: rings.corners,
             boundary: rings.boundary,
+            tags: None,
         })
     }
 
@@ -147,6 +158,11 @@ impl Topology {
             corners: self.ring_corners.clone(),
             boundary: self.boundary.clone(),
         }
+    }
+
+    /// The base mesh's creases, corners and holes per element, when it has any.
+    pub fn tags(&self) -> Option<&super::TagArrays> {
+        self.tags.as_deref()
     }
 
     /// Number of vertices.

@@ -15,11 +15,14 @@
 //! oracle tests do).
 
 mod config;
+mod creasing;
 mod level;
 mod level_rings;
 mod neighbourhood;
 mod override_rules;
 mod plan;
+mod sharp_stencils;
+mod sharpness;
 mod stencil;
 
 pub use config::vertex_config;
@@ -35,7 +38,7 @@ pub(crate) mod internal {
     pub(crate) use super::plan::{level_stencils, mesh_of, LevelStencils};
 }
 
-use crate::mesh::{PolyMesh, Topology};
+use crate::mesh::{CreaseMethod, PolyMesh, Topology, TriangleSubdivision};
 use crate::scheme::{BoundaryInterpolation, Scheme};
 use crate::Result;
 
@@ -44,9 +47,13 @@ use crate::Result;
 #[non_exhaustive]
 pub struct RefineOptions {
     /// Boundary rule. Default: [`BoundaryInterpolation::EdgeOnly`]. (OpenSubdiv's own
-    /// default, in `Sdc::Options`, is *none*, which limitsurf does not offer yet; its
-    /// regression shapes use edge-only where a file names no rule.)
+    /// default, in `Sdc::Options`, is [`BoundaryInterpolation::None`]; its regression
+    /// shapes use edge-only where a file names no rule.)
     pub boundary: BoundaryInterpolation,
+    /// How semi-sharp creases decay. Default: [`CreaseMethod::Uniform`].
+    pub crease_method: CreaseMethod,
+    /// The edge rule next to triangles. Default: [`TriangleSubdivision::CatmullClark`].
+    pub triangles: TriangleSubdivision,
     /// Largest number of faces a plan may produce at its last level, checked before any
     /// work starts so that an absurd level count fails at once instead of exhausting
     /// memory. Default: [`RefineOptions::DEFAULT_MAX_FACES`].
@@ -57,6 +64,8 @@ impl Default for RefineOptions {
     fn default() -> Self {
         RefineOptions {
             boundary: BoundaryInterpolation::default(),
+            crease_method: CreaseMethod::default(),
+            triangles: TriangleSubdivision::default(),
             max_faces: Self::DEFAULT_MAX_FACES,
         }
     }
@@ -80,6 +89,57 @@ impl RefineOptions {
         self.boundary = boundary;
         self
     }
+
+    /// Set [`RefineOptions::crease_method`].
+    pub fn with_crease_method(mut self, method: CreaseMethod) -> Self {
+        self.crease_method = method;
+        self
+    }
+
+    /// Set [`RefineOptions::triangles`].
+    pub fn with_triangles(mut self, triangles: TriangleSubdivision) -> Self {
+        self.triangles = triangles;
+        self
+    }
+
+    /// These options with the rules `mesh`'s file names taking the place of the
+    /// defaults: what a caller wants when the command line named none.
+    pub fn with_file_rules(mut self, rules: &crate::mesh::FileRules) -> Self {
+        if let Some(b) = rules.boundary {
+            self.boundary = b;
+        }
+        if let Some(m) = rules.crease_method {
+            self.crease_method = m;
+        }
+        if let Some(t) = rules.triangles {
+            self.triangles = t;
+        }
+        self
+    }
+}
+
+/// Refuse, for `what`, a base mesh with creases, corners or holes, or the boundary rule
+/// `none`: refinement applies their rules exactly, but limit points, exact evaluation
+/// and the polygonizations do not yet. The error says so rather than ignoring a tag.
+pub fn require_untagged(
+    topology: &Topology,
+    boundary: BoundaryInterpolation,
+    what: &str,
+) -> Result<()> {
+    let tagged = topology.tags().is_some();
+    let none = boundary == BoundaryInterpolation::None && !topology.is_closed();
+    if tagged || none {
+        let why = if tagged {
+            "creases, corners or holes"
+        } else {
+            "the boundary rule none"
+        };
+        return Err(crate::Error::Unsupported(format!(
+            "{what} does not support {why} yet (refine applies them exactly); remove the \
+             tags or use refine"
+        )));
+    }
+    Ok(())
 }
 
 /// Validate `mesh`, refine it `levels` times with `scheme`, and return the last level.

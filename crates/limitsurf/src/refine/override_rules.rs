@@ -61,6 +61,17 @@ pub(crate) fn tuned_evs(
     scheme: &dyn Scheme,
     options: &RefineOptions,
 ) -> Result<Vec<(Neighbourhood, Arc<NeighbourhoodRules>)>> {
+    tuned_evs_where(level, scheme, options, &|_| true)
+}
+
+/// As [`tuned_evs`], over the vertices `smooth` accepts only: the neighbourhood's every
+/// point must pass (a tuned rule never reads across a sharp feature).
+fn tuned_evs_where(
+    level: &Topology,
+    scheme: &dyn Scheme,
+    options: &RefineOptions,
+    smooth: &dyn Fn(usize) -> bool,
+) -> Result<Vec<(Neighbourhood, Arc<NeighbourhoodRules>)>> {
     let mut cache = RulesCache::new(scheme);
     let configs: ConfigCache<()> = ConfigCache::new(level, options.boundary);
     let mut out = Vec::new();
@@ -75,7 +86,9 @@ pub(crate) fn tuned_evs(
         }
         if let Some(rules) = cache.get(config.edges)? {
             if let Some(hood) = gather(level, v, rules.reach) {
-                out.push((hood, rules));
+                if hood.points.iter().all(|&p| smooth(p as usize)) {
+                    out.push((hood, rules));
+                }
             }
         }
     }
@@ -88,7 +101,17 @@ pub(crate) fn neighbourhood_overrides(
     scheme: &dyn Scheme,
     options: &RefineOptions,
 ) -> Result<Overrides> {
-    Ok(collect(parent, scheme, options)?.0)
+    Ok(collect(parent, scheme, options, &|_| true)?.0)
+}
+
+/// As [`neighbourhood_overrides`], at EVs whose whole neighbourhood `smooth` accepts.
+pub(crate) fn neighbourhood_overrides_where(
+    parent: &Topology,
+    scheme: &dyn Scheme,
+    options: &RefineOptions,
+    smooth: &dyn Fn(usize) -> bool,
+) -> Result<Overrides> {
+    Ok(collect(parent, scheme, options, smooth)?.0)
 }
 
 /// True when some EV of the level would get tuned rules but cannot, because another
@@ -98,7 +121,7 @@ pub(crate) fn has_conflicts(
     scheme: &dyn Scheme,
     options: &RefineOptions,
 ) -> Result<bool> {
-    Ok(collect(level, scheme, options)?.1 > 0)
+    Ok(collect(level, scheme, options, &|_| true)?.1 > 0)
 }
 
 /// The exclusive overrides of a level and the number of EVs dropped for conflicts.
@@ -106,8 +129,9 @@ fn collect(
     level: &Topology,
     scheme: &dyn Scheme,
     options: &RefineOptions,
+    smooth: &dyn Fn(usize) -> bool,
 ) -> Result<(Overrides, usize)> {
-    let candidates = tuned_evs(level, scheme, options)?;
+    let candidates = tuned_evs_where(level, scheme, options, smooth)?;
     let rows: Vec<Overrides> = candidates
         .iter()
         .map(|(hood, rules)| rows_of(hood, rules))

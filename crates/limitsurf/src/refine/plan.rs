@@ -3,10 +3,11 @@
 
 use super::config::ConfigCache;
 use super::level::{child_topology, ChildLayout};
-use super::override_rules::neighbourhood_overrides;
+use super::override_rules::{neighbourhood_overrides, neighbourhood_overrides_where};
+use super::sharpness::LevelSharpness;
 use super::stencil::{Source, StencilTable};
 use super::RefineOptions;
-use crate::mesh::{PolyMesh, Topology};
+use crate::mesh::{PolyMesh, Topology, TriangleSubdivision};
 use crate::scheme::{Scheme, VertexConfig, VertexMask};
 use crate::{Error, Result};
 
@@ -94,6 +95,9 @@ pub struct RefinementPlan {
     topologies: Vec<Topology>,
     stencils: Vec<LevelStencils>,
     scheme_name: String,
+    /// Per level, the sharpness state, when the base has sharp features, holes or
+    /// options that need them (`None`: the plain rules apply everywhere).
+    sharpness: Option<Vec<LevelSharpness>>,
 }
 
 impl RefinementPlan {
@@ -117,9 +121,22 @@ impl RefinementPlan {
         }
         let mut topologies = vec![topology.clone()];
         let mut stencils = Vec::with_capacity(levels);
+        let base = LevelSharpness::base(topology, options.boundary);
+        let plain = base.is_plain(topology)
+            && (options.triangles == TriangleSubdivision::CatmullClark || topology.is_all_quads());
+        let mut sharpness = (!plain).then(|| vec![base]);
         for _ in 0..levels {
             let parent = topologies.last().expect("level 0 exists");
-            let level = level_stencils(parent, scheme, options)?;
+            let level = match sharpness.as_mut() {
+                None => level_stencils(parent, scheme, options)?,
+                Some(states) => {
+                    let state = states.last().expect("the base state exists");
+                    let child = state.child(parent, options.crease_method);
+                    let level = sharp_level_stencils(parent, scheme, options, state, &child)?;
+                    states.push(child);
+                    level
+                }
+            };
             let child = child_topology(parent)?;
             stencils.push(level);
             topologies.push(child);
@@ -128,7 +145,24 @@ impl RefinementPlan {
             topologies,
             stencils,
             scheme_name: scheme.name(),
+            sharpness,
         })
+    }
+
+    /// True when the base mesh has sharp features or holes, or options that change the
+    /// plain rules (boundary faces made holes under `none`, smooth triangles): the
+    /// limit-surface layers do not serve such plans yet.
+    pub fn is_tagged(&self) -> bool {
+        self.sharpness.is_some()
+    }
+
+    /// The faces of `level` that are holes (produce no surface), or `None` when none is.
+    pub fn holes(&self, level: usize) -> Option<&[bool]> {
+        let state = self.sharpness.as_ref()?.get(level)?;
+        state
+            .holes
+            .contains(&true)
+            .then_some(state.holes.as_slice())
     }
 
     /// Number of refinement steps.
@@ -204,10 +238,15 @@ impl RefinementPlan {
         Ok(&buffers.levels[self.levels() - 1])
     }
 
-    /// The refined mesh of the last level, from the base positions.
+    /// The refined mesh of the last level, from the base positions. Faces that are
+    /// holes are left out; every vertex is kept (OpenSubdiv's numbering).
     pub fn refine(&self, base: &[f64]) -> Result<PolyMesh> {
         let positions = self.refine_positions(base)?;
-        Ok(mesh_of(self.topology(self.levels()), positions))
+        let mut mesh = mesh_of(self.topology(self.levels()), positions);
+        if let Some(holes) = self.holes(self.levels()) {
+            mesh = without_faces(&mesh, holes);
+        }
+        Ok(mesh)
     }
 
     fn check_base(&self, base: &[f64]) -> Result<()> {
@@ -251,7 +290,58 @@ pub(crate) fn mesh_of(topology: &Topology, positions: Vec<f64>) -> PolyMesh {
         face_sizes: offsets.windows(2).map(|w| w[1] - w[0]).collect(),
         face_vertices: topology.face_vertices().to_vec(),
         normals: None,
+        tags: Default::default(),
     }
+}
+
+/// `mesh` without the faces flagged in `drop`.
+fn without_faces(mesh: &PolyMesh, drop: &[bool]) -> PolyMesh {
+    let mut out = PolyMesh {
+        positions: mesh.positions.clone(),
+        normals: mesh.normals.clone(),
+        ..PolyMesh::default()
+    };
+    for (face, &gone) in mesh.faces().zip(drop) {
+        if !gone {
+            out.face_sizes.push(face.len() as u32);
+            out.face_vertices.extend_from_slice(face);
+        }
+    }
+    out
+}
+
+/// The stencils of one step of a level with sharp features (`refine/sharp_stencils.rs`);
+/// a tuned scheme's overrides apply only at EVs whose neighbourhood is entirely smooth.
+fn sharp_level_stencils(
+    parent: &Topology,
+    scheme: &dyn Scheme,
+    options: &RefineOptions,
+    state: &LevelSharpness,
+    child: &LevelSharpness,
+) -> Result<LevelStencils> {
+    let layout = ChildLayout::of(parent);
+    let mut face_points = face_stencils(parent, scheme)?;
+    let mut edge_points =
+        super::sharp_stencils::edge_stencils(parent, scheme, options, state, child)?;
+    let mut vertex_points =
+        super::sharp_stencils::vertex_stencils(parent, scheme, options, state, child)?;
+    let overrides = neighbourhood_overrides_where(parent, scheme, options, &|v| {
+        state.rules[v] == super::creasing::Rule::Smooth
+            && parent
+                .ring(v)
+                .edges
+                .iter()
+                .all(|&e| !super::creasing::is_sharp(state.edges[e as usize]))
+    })?;
+    face_points.replace_rows(&overrides.faces);
+    edge_points.replace_rows(&overrides.edges);
+    vertex_points.replace_rows(&overrides.vertices);
+    Ok(LevelStencils {
+        layout,
+        face_points,
+        edge_points,
+        vertex_points,
+    })
 }
 
 /// Ask the scheme for its rules at every EV valence the refinement will meet (the

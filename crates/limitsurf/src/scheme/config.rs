@@ -1,37 +1,6 @@
 //! What a scheme is told about a vertex: its rule and the size of its neighbourhood.
 
-/// How boundary vertices are interpolated (OpenSubdiv's `VtxBoundaryInterpolation`).
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default)]
-pub enum BoundaryInterpolation {
-    /// Boundary edges are infinitely sharp; every boundary vertex follows the crease
-    /// rule, including vertices with a single face. limitsurf's default, and what
-    /// OpenSubdiv's regression shapes use where a file names no rule (OpenSubdiv's own
-    /// `Sdc::Options` default is *none*, not offered yet).
-    #[default]
-    EdgeOnly,
-    /// As `EdgeOnly`, and boundary vertices with a single face are corners: they stay
-    /// where they are.
-    EdgeAndCorner,
-}
-
-impl BoundaryInterpolation {
-    /// Parse the CLI spelling: `edge-only` or `edge-and-corner`.
-    pub fn parse(text: &str) -> Option<Self> {
-        match text {
-            "edge-only" => Some(Self::EdgeOnly),
-            "edge-and-corner" => Some(Self::EdgeAndCorner),
-            _ => None,
-        }
-    }
-
-    /// The CLI spelling.
-    pub fn name(self) -> &'static str {
-        match self {
-            Self::EdgeOnly => "edge-only",
-            Self::EdgeAndCorner => "edge-and-corner",
-        }
-    }
-}
+pub use crate::mesh::BoundaryInterpolation;
 
 /// The rule that moves a vertex (OpenSubdiv's `Sdc::Crease::Rule`).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]

@@ -138,6 +138,7 @@ impl TriMesh {
             face_sizes: vec![3; self.triangles.len()],
             face_vertices: self.triangles.iter().flatten().copied().collect(),
             normals: Some(self.normals.clone()),
+            tags: Default::default(),
         }
     }
 

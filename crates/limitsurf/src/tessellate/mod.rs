@@ -156,6 +156,7 @@ pub fn tessellate(
     options: &TessellateOptions,
 ) -> Result<TriMesh> {
     let topology = Topology::new(mesh)?;
+    crate::refine::require_untagged(&topology, options.boundary, "tessellation")?;
     let domains = Domains::new(&topology);
     let n = options.levels;
     if !(1..=MAX_RING_DENSITY).contains(&options.ring_density) {

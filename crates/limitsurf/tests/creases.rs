@@ -1,0 +1,215 @@
+//! Sharp features in refinement, checked against facts that need no reference
+//! implementation: infinitely sharp creases follow the cubic B-spline rules along the
+//! crease, infinitely sharp corners never move, zero sharpness changes nothing, and
+//! holes and the boundary rule `none` remove faces without moving any point. (The
+//! agreement with OpenSubdiv itself, to 1e-12, is in `tests/osd_creases.rs`.)
+
+use limitsurf::mesh::{
+    BoundaryInterpolation, Corner, Crease, CreaseMethod, PolyMesh, SubdivisionTags, Topology,
+};
+use limitsurf::refine::{RefineOptions, RefinementPlan};
+use limitsurf::scheme::CatmullClark;
+use limitsurf::shapes;
+
+fn refine_all(mesh: &PolyMesh, levels: usize, options: &RefineOptions) -> Vec<Vec<f64>> {
+    let topology = Topology::new(mesh).unwrap();
+    let plan = RefinementPlan::new(&topology, &CatmullClark, levels, options).unwrap();
+    plan.refine_all(&mesh.positions).unwrap()
+}
+
+fn tagged(mesh: &PolyMesh, tags: SubdivisionTags) -> PolyMesh {
+    PolyMesh {
+        tags,
+        ..mesh.clone()
+    }
+}
+
+fn point(p: &[f64], v: usize) -> [f64; 3] {
+    [p[3 * v], p[3 * v + 1], p[3 * v + 2]]
+}
+
+/// The four edges of the cube's bottom face (vertices 0, 2, 3, 1 in `shapes::cube`),
+/// infinitely sharp: every level's points on that loop are the uniform cubic B-spline
+/// subdivision of the loop, whatever the surface does around it.
+#[test]
+fn an_infinitely_sharp_loop_subdivides_as_a_cubic_b_spline() {
+    let cube = shapes::cube();
+    let face: Vec<u32> = cube.faces().next().unwrap().to_vec();
+    let creases = (0..4)
+        .map(|i| Crease {
+            vertices: [face[i], face[(i + 1) % 4]],
+            sharpness: 10.0,
+        })
+        .collect();
+    let mesh = tagged(
+        &cube,
+        SubdivisionTags {
+            creases,
+            ..Default::default()
+        },
+    );
+    let topology = Topology::new(&mesh).unwrap();
+    let plan = RefinementPlan::new(&topology, &CatmullClark, 1, &RefineOptions::default()).unwrap();
+    let level = plan.refine_all(&mesh.positions).unwrap().pop().unwrap();
+    let layout = limitsurf::refine::ChildLayout::of(&topology);
+    for i in 0..4 {
+        let (prev, v, next) = (face[(i + 3) % 4], face[i], face[(i + 1) % 4]);
+        let want: Vec<f64> = (0..3)
+            .map(|k| {
+                let c = |u: u32| mesh.positions[3 * u as usize + k];
+                (c(prev) + 6.0 * c(v) + c(next)) / 8.0
+            })
+            .collect();
+        let got = point(&level, layout.vertex_point(v as usize) as usize);
+        for k in 0..3 {
+            assert!(
+                (got[k] - want[k]).abs() < 1e-15,
+                "vertex {v}: {got:?} vs {want:?}"
+            );
+        }
+    }
+    assert!(plan.is_tagged());
+}
+
+#[test]
+fn an_infinitely_sharp_corner_never_moves_and_a_semi_sharp_one_does_later() {
+    let cube = shapes::cube();
+    for (sharpness, still) in [(10.0f32, 4usize), (3.0, 3)] {
+        let mesh = tagged(
+            &cube,
+            SubdivisionTags {
+                corners: vec![Corner {
+                    vertex: 0,
+                    sharpness,
+                }],
+                ..Default::default()
+            },
+        );
+        let levels = refine_all(&mesh, 4, &RefineOptions::default());
+        let topology = Topology::new(&mesh).unwrap();
+        let plan =
+            RefinementPlan::new(&topology, &CatmullClark, 4, &RefineOptions::default()).unwrap();
+        // Follow vertex 0 through the levels (a vertex point's index moves each level).
+        let mut v = 0usize;
+        for (k, positions) in levels.iter().enumerate().skip(1) {
+            v = limitsurf::refine::ChildLayout::of(plan.topology(k - 1)).vertex_point(v) as usize;
+            let moved = point(positions, v) != point(&mesh.positions, 0);
+            assert_eq!(moved, k > still, "sharpness {sharpness}, level {k}");
+        }
+    }
+}
+
+#[test]
+fn zero_sharpness_and_no_holes_change_nothing() {
+    let cube = shapes::cube();
+    let mesh = tagged(
+        &cube,
+        SubdivisionTags {
+            creases: vec![Crease {
+                vertices: [0, 1],
+                sharpness: 0.0,
+            }],
+            corners: vec![Corner {
+                vertex: 3,
+                sharpness: -1.0,
+            }],
+            ..Default::default()
+        },
+    );
+    let options = RefineOptions::default();
+    assert_eq!(
+        refine_all(&mesh, 3, &options),
+        refine_all(&cube, 3, &options)
+    );
+}
+
+#[test]
+fn holes_and_boundary_none_drop_faces_but_move_no_point() {
+    let grid = shapes::grid(4, 4);
+    let holed = tagged(
+        &grid,
+        SubdivisionTags {
+            holes: vec![5],
+            ..Default::default()
+        },
+    );
+    let options = RefineOptions::default();
+    assert_eq!(
+        refine_all(&holed, 2, &options),
+        refine_all(&grid, 2, &options)
+    );
+    let topology = Topology::new(&holed).unwrap();
+    let plan = RefinementPlan::new(&topology, &CatmullClark, 2, &options).unwrap();
+    let out = plan.refine(&holed.positions).unwrap();
+    assert_eq!(out.face_count(), 16 * 16 - 16);
+    // Under `none`, the faces at boundary vertices go: only the inner 2 × 2 of the
+    // 4 × 4 grid keeps a surface; the points are those of edge-only.
+    let none = options.clone().with_boundary(BoundaryInterpolation::None);
+    assert_eq!(refine_all(&grid, 2, &none), refine_all(&grid, 2, &options));
+    let topology = Topology::new(&grid).unwrap();
+    let plan = RefinementPlan::new(&topology, &CatmullClark, 2, &none).unwrap();
+    assert_eq!(plan.refine(&grid.positions).unwrap().face_count(), 4 * 16);
+}
+
+#[test]
+fn chaikin_equals_uniform_for_a_constant_integral_crease() {
+    let cube = shapes::cube();
+    let face: Vec<u32> = cube.faces().next().unwrap().to_vec();
+    let creases = (0..4)
+        .map(|i| Crease {
+            vertices: [face[i], face[(i + 1) % 4]],
+            sharpness: 2.0,
+        })
+        .collect();
+    let mesh = tagged(
+        &cube,
+        SubdivisionTags {
+            creases,
+            ..Default::default()
+        },
+    );
+    let uniform = refine_all(&mesh, 3, &RefineOptions::default());
+    let chaikin = refine_all(
+        &mesh,
+        3,
+        &RefineOptions::default().with_crease_method(CreaseMethod::Chaikin),
+    );
+    assert_eq!(uniform, chaikin);
+}
+
+#[test]
+fn bad_tags_are_refused_with_the_tag_named() {
+    let cube = shapes::cube();
+    for (tags, expect) in [
+        (
+            SubdivisionTags {
+                creases: vec![Crease {
+                    vertices: [0, 7],
+                    sharpness: 1.0,
+                }],
+                ..Default::default()
+            },
+            "crease 0",
+        ),
+        (
+            SubdivisionTags {
+                corners: vec![Corner {
+                    vertex: 99,
+                    sharpness: 1.0,
+                }],
+                ..Default::default()
+            },
+            "corner 0",
+        ),
+        (
+            SubdivisionTags {
+                holes: vec![6],
+                ..Default::default()
+            },
+            "hole 0",
+        ),
+    ] {
+        let e = Topology::new(&tagged(&cube, tags)).unwrap_err().to_string();
+        assert!(e.contains(expect), "{e}");
+    }
+}
