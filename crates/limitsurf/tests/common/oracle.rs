@@ -20,13 +20,160 @@ use std::time::{SystemTime, UNIX_EPOCH};
 const INSTALL_HINT: &str = "(install libosd-dev: apt-get install -y libosd-dev)";
 
 /// One refinement level as reported by OpenSubdiv, in OpenSubdiv's order.
+///
+/// `limit`, `tan1` and `tan2` come from `Far::PrimvarRefiner::Limit`, which
+/// is not the true limit at vertices that still have semi-sharp sharpness
+/// left at this level, at darts and at interior valence-2 vertices (see the
+/// oracle's header comment); compare those with a deep `patch` evaluation.
 #[derive(Debug, Clone, Default)]
 pub struct OracleLevel {
     pub positions: Vec<[f64; 3]>,
+    /// Every refined face, holes included (so the child numbering is the
+    /// same with and without holes); see `hole`.
     pub faces: Vec<Vec<u32>>,
+    /// `hole[f]`: refined face `f` is a hole (OpenSubdiv refines it, but it
+    /// has no surface): a child of a `t hole` face, or of a boundary face
+    /// that boundary `none` excludes.  Same length as `faces`.
+    pub hole: Vec<bool>,
     pub limit: Vec<[f64; 3]>,
     pub tan1: Vec<[f64; 3]>,
     pub tan2: Vec<[f64; 3]>,
+}
+
+/// Sharpness tags and scheme options for the `*_tagged` functions, written
+/// into the cage's OBJ file as OpenSubdiv's regression-shape `t` lines, so
+/// tests need no tag support in limitsurf.  All indices are 0-based, into
+/// the `positions` and `faces` passed alongside.
+///
+/// Sharpness is `f32` because OpenSubdiv stores it so (1.4 is
+/// 1.39999998); values `<= 0` are smooth (negative ones are raised to 0 as
+/// OpenSubdiv's regression harness does), `>= 10` infinitely sharp.  A later
+/// entry for the same edge or vertex overrides an earlier one.
+#[derive(Debug, Clone, Default, PartialEq)]
+pub struct OracleTags {
+    /// `(v0, v1, sharpness)`: the edge between base vertices `v0` and `v1`,
+    /// which must be an edge of some face (the oracle rejects it otherwise).
+    pub creases: Vec<(u32, u32, f32)>,
+    /// `(vertex, sharpness)`.
+    pub corners: Vec<(u32, f32)>,
+    /// Base faces that are holes: refined, but without a surface.
+    pub holes: Vec<u32>,
+    /// Scheme options stored in the file as `t interpolateboundary`,
+    /// `t creasemethod` and `t smoothtriangles` lines (same values as
+    /// [`OracleOptions`]); options given to the call override them.
+    pub file_options: OracleOptions,
+    /// Lines appended verbatim after the generated tags, e.g. raw `t` lines
+    /// for testing the oracle's reader.
+    pub extra_lines: Vec<String>,
+}
+
+/// Scheme options passed on the oracle's command line; `None` leaves the
+/// choice to the file's tags, and failing those to OpenSubdiv's regression
+/// defaults: boundary edge-only, uniform creases, Catmark triangles.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
+pub struct OracleOptions {
+    /// `"none"`, `"edge-only"` or `"edge-and-corner"`.  Under `"none"`
+    /// boundary faces at non-sharp boundary vertices become holes.
+    pub boundary: Option<&'static str>,
+    /// `"uniform"` (OpenSubdiv's `CREASE_UNIFORM`, tag value `normal`) or
+    /// `"chaikin"`.
+    pub crease_method: Option<&'static str>,
+    /// `"catmark"` or `"smooth"` (`TRI_SUB_SMOOTH`).
+    pub triangles: Option<&'static str>,
+}
+
+impl OracleOptions {
+    /// The `--boundary`, `--crease-method` and `--triangles` flags for the
+    /// options that are set; the oracle validates the values.
+    fn flags(&self) -> Vec<OsString> {
+        let mut out = Vec::new();
+        for (flag, value) in [
+            ("--boundary", self.boundary),
+            ("--crease-method", self.crease_method),
+            ("--triangles", self.triangles),
+        ] {
+            if let Some(v) = value {
+                out.push(flag.into());
+                out.push(v.into());
+            }
+        }
+        out
+    }
+
+    /// The options as `t` lines (values checked here, since the tag
+    /// spellings differ from the flags').
+    fn tag_lines(&self) -> Result<Vec<String>, String> {
+        let mut out = Vec::new();
+        if let Some(b) = self.boundary {
+            let n = match b {
+                "none" => 0,
+                "edge-and-corner" => 1,
+                "edge-only" => 2,
+                _ => return Err(format!("unknown boundary rule {b:?}")),
+            };
+            out.push(format!("t interpolateboundary 1/0/0 {n}"));
+        }
+        if let Some(c) = self.crease_method {
+            let name = match c {
+                "uniform" => "normal",
+                "chaikin" => "chaikin",
+                _ => return Err(format!("unknown crease method {c:?}")),
+            };
+            out.push(format!("t creasemethod 0/0/1 {name}"));
+        }
+        if let Some(t) = self.triangles {
+            if t != "catmark" && t != "smooth" {
+                return Err(format!("unknown triangle subdivision {t:?}"));
+            }
+            out.push(format!("t smoothtriangles 0/0/1 {t}"));
+        }
+        Ok(out)
+    }
+}
+
+impl OracleTags {
+    /// The OBJ `t` lines for these tags: one `t crease 2k/k/0 ...` line
+    /// with a sharpness per pair, one `t corner k/k/0 ...`, one
+    /// `t hole k/0/0 ...`, then `file_options` and `extra_lines`.
+    /// Sharpness is printed in Rust's shortest round-trip form for `f32`,
+    /// which the oracle reads back with `strtof` bit-exactly.
+    pub fn tag_lines(&self) -> Result<Vec<String>, String> {
+        let mut out = Vec::new();
+        if !self.creases.is_empty() {
+            let mut line = format!(
+                "t crease {}/{}/0",
+                2 * self.creases.len(),
+                self.creases.len()
+            );
+            for &(a, b, _) in &self.creases {
+                let _ = write!(line, " {a} {b}");
+            }
+            for &(_, _, s) in &self.creases {
+                let _ = write!(line, " {s:?}");
+            }
+            out.push(line);
+        }
+        if !self.corners.is_empty() {
+            let mut line = format!("t corner {}/{}/0", self.corners.len(), self.corners.len());
+            for &(v, _) in &self.corners {
+                let _ = write!(line, " {v}");
+            }
+            for &(_, s) in &self.corners {
+                let _ = write!(line, " {s:?}");
+            }
+            out.push(line);
+        }
+        if !self.holes.is_empty() {
+            let mut line = format!("t hole {}/0/0", self.holes.len());
+            for &f in &self.holes {
+                let _ = write!(line, " {f}");
+            }
+            out.push(line);
+        }
+        out.extend(self.file_options.tag_lines()?);
+        out.extend(self.extra_lines.iter().cloned());
+        Ok(out)
+    }
 }
 
 fn manifest_dir() -> PathBuf {
@@ -167,6 +314,19 @@ pub fn scratch_file(stem: &str, ext: &str) -> Result<TempFile, String> {
 }
 
 fn write_obj(positions: &[[f64; 3]], faces: &[Vec<u32>]) -> Result<TempFile, String> {
+    write_tagged_obj(positions, faces, &OracleTags::default())
+}
+
+/// Writes `positions` and `faces` (0-based) as an OBJ file followed by the
+/// `t` lines of `tags` (see [`OracleTags::tag_lines`]) to a fresh temp file,
+/// removed when the guard is dropped.  For reusing one tagged cage across
+/// several oracle runs, e.g. with [`oracle_eval_file`].
+pub fn write_tagged_obj(
+    positions: &[[f64; 3]],
+    faces: &[Vec<u32>],
+    tags: &OracleTags,
+) -> Result<TempFile, String> {
+    let tag_lines = tags.tag_lines()?;
     let path = std::env::temp_dir().join(format!("limitsurf-osd-{}.obj", unique_suffix()));
     let guard = TempFile(path);
     let file = fs::File::create(&guard.0)
@@ -184,6 +344,9 @@ fn write_obj(positions: &[[f64; 3]], faces: &[Vec<u32>]) -> Result<TempFile, Str
                 write!(w, " {}", u64::from(i) + 1)?;
             }
             writeln!(w)?;
+        }
+        for line in &tag_lines {
+            writeln!(w, "{line}")?;
         }
         w.flush()
     };
@@ -238,7 +401,8 @@ fn single_json_line(mode: &str, text: &str) -> Result<String, String> {
 }
 
 /// Refines with OpenSubdiv; element `k` of the result is level `k + 1`.
-/// `boundary` is `"edge-only"` or `"edge-and-corner"`.
+/// `boundary` is `"edge-only"`, `"edge-and-corner"` or `"none"` (under
+/// which boundary faces become holes, flagged in [`OracleLevel::hole`]).
 pub fn oracle_refine(
     positions: &[[f64; 3]],
     faces: &[Vec<u32>],
@@ -247,6 +411,28 @@ pub fn oracle_refine(
 ) -> Result<Vec<OracleLevel>, String> {
     let obj = write_obj(positions, faces)?;
     let text = run_oracle("refine", &obj.0, levels, boundary, &[])?;
+    parse_refine_output(&text, levels)
+}
+
+/// Refines a tagged cage with OpenSubdiv; element `k` of the result is level
+/// `k + 1`, as for [`oracle_refine`].  `tags` go into the OBJ file as `t`
+/// lines, `options` onto the command line (overriding the file's scheme
+/// tags).  Non-manifold cages go to OpenSubdiv unchanged; if it refuses one,
+/// the error carries its messages.  Each level's `hole` flags say which
+/// refined faces are holes.
+pub fn oracle_refine_tagged(
+    positions: &[[f64; 3]],
+    faces: &[Vec<u32>],
+    tags: &OracleTags,
+    levels: u32,
+    options: &OracleOptions,
+) -> Result<Vec<OracleLevel>, String> {
+    let obj = write_tagged_obj(positions, faces, tags)?;
+    let mut args: Vec<OsString> = vec![obj.0.as_os_str().into()];
+    args.push("--levels".into());
+    args.push(levels.to_string().into());
+    args.extend(options.flags());
+    let text = run_oracle_args("refine", &args)?;
     parse_refine_output(&text, levels)
 }
 
@@ -305,7 +491,9 @@ fn eval_args(
 /// [`oracle_param`]).  Row `i` is `[P, dP/du, dP/dv]` (x, y, z each) at
 /// `points[i]`.
 ///
-/// `boundary` is `"edge-only"` or `"edge-and-corner"`; `method` is `"bfr"`
+/// `boundary` is `"edge-only"` or `"edge-and-corner"` (`"none"` is accepted
+/// but makes points on boundary faces errors: they have no surface, see
+/// [`oracle_eval_tagged`]); `method` is `"bfr"`
 /// (`Bfr::Surface<double>`; `level` sets its smooth and sharp approximation
 /// levels, `None` keeps OpenSubdiv's defaults 2 and 6) or `"patch"` (a
 /// double-precision `Far::PatchTable` with Gregory end caps after adaptive
@@ -324,6 +512,49 @@ pub fn oracle_eval(
         &eval_args(mesh_obj, &file.0, boundary, method, level),
     )?;
     parse_eval_output(&text, points.len())
+}
+
+/// Evaluates OpenSubdiv's limit surface of a tagged cage at `points`, as
+/// [`oracle_eval`] does (same `(face, u, v)` convention, `method` and
+/// `level`), with `tags` written into the OBJ file and `options` on the
+/// command line.  Row `i` is `None` when `points[i]` lies on a face without a
+/// limit surface: a hole, or a boundary face that boundary `"none"`
+/// excludes.  The `"patch"` table is built with `useInfSharpPatch`, exact on
+/// infinitely sharp features; Bfr is the weaker reference with Chaikin
+/// creases and next to darts.
+pub fn oracle_eval_tagged(
+    positions: &[[f64; 3]],
+    faces: &[Vec<u32>],
+    tags: &OracleTags,
+    points: &[(usize, f64, f64)],
+    method: &str,
+    level: Option<u32>,
+    options: &OracleOptions,
+) -> Result<Vec<Option<[f64; 9]>>, String> {
+    let obj = write_tagged_obj(positions, faces, tags)?;
+    oracle_eval_file(&obj.0, points, method, level, options)
+}
+
+/// [`oracle_eval_tagged`] for an OBJ file that may carry `t` lines itself
+/// (e.g. from [`write_tagged_obj`]); `options` override its scheme tags.
+pub fn oracle_eval_file(
+    mesh_obj: &Path,
+    points: &[(usize, f64, f64)],
+    method: &str,
+    level: Option<u32>,
+    options: &OracleOptions,
+) -> Result<Vec<Option<[f64; 9]>>, String> {
+    let file = write_points(points)?;
+    let mut args: Vec<OsString> = vec![mesh_obj.into(), "--points".into(), file.0.clone().into()];
+    args.push("--method".into());
+    args.push(method.into());
+    if let Some(l) = level {
+        args.push("--level".into());
+        args.push(l.to_string().into());
+    }
+    args.extend(options.flags());
+    let text = run_oracle_args("eval", &args)?;
+    parse_eval_rows(&text, points.len())
 }
 
 /// Runs `osd_oracle eval --reps reps` over the same inputs as
@@ -424,6 +655,24 @@ fn parse_face(fields: &[&str], line: usize, nv: usize) -> Result<Vec<u32>, Strin
     }
 }
 
+/// `holes K f_1 .. f_K` (increasing face indices) as one flag per face.
+fn parse_holes(fields: &[&str], line: usize, nf: usize) -> Result<Vec<bool>, String> {
+    let k: usize = parse_nums(fields.get(..1).unwrap_or(&[]), 1, line)?[0];
+    let list: Vec<usize> = parse_nums(&fields[1..], k, line)?;
+    let mut hole = vec![false; nf];
+    for f in list {
+        match hole.get_mut(f) {
+            Some(h) if !*h => *h = true,
+            _ => {
+                return Err(format!(
+                    "oracle output line {line}: bad hole face {f} ({nf} faces)"
+                ))
+            }
+        }
+    }
+    Ok(hole)
+}
+
 fn parse_level(lines: &mut Lines, expect_level: u32) -> Result<OracleLevel, String> {
     let (ln, head) = lines.next_tagged("level")?;
     let head: Vec<usize> = parse_nums(&head, 3, ln)?;
@@ -443,6 +692,8 @@ fn parse_level(lines: &mut Lines, expect_level: u32) -> Result<OracleLevel, Stri
         let (ln, f) = lines.next_tagged("f")?;
         lvl.faces.push(parse_face(&f, ln, nv)?);
     }
+    let (ln, f) = lines.next_tagged("holes")?;
+    lvl.hole = parse_holes(&f, ln, nf)?;
     for _ in 0..nv {
         let (ln, f) = lines.next_tagged("l")?;
         let v = parse_nums::<f64>(&f, 9, ln)?;
@@ -469,16 +720,20 @@ fn parse_refine_output(text: &str, levels: u32) -> Result<Vec<OracleLevel>, Stri
     }
 }
 
-fn parse_eval_output(text: &str, n: usize) -> Result<Vec<[f64; 9]>, String> {
+/// Rows of `osd_oracle eval`: nine numbers, or `none` (no limit surface).
+fn parse_eval_rows(text: &str, n: usize) -> Result<Vec<Option<[f64; 9]>>, String> {
     let rows = text
         .lines()
         .enumerate()
         .map(|(i, line)| {
             let fields: Vec<&str> = line.split_ascii_whitespace().collect();
+            if fields == ["none"] {
+                return Ok(None);
+            }
             let v = parse_nums::<f64>(&fields, 9, i + 1)?;
             let mut row = [0.0; 9];
             row.copy_from_slice(&v);
-            Ok(row)
+            Ok(Some(row))
         })
         .collect::<Result<Vec<_>, String>>()?;
     if rows.len() == n {
@@ -489,6 +744,15 @@ fn parse_eval_output(text: &str, n: usize) -> Result<Vec<[f64; 9]>, String> {
             rows.len()
         ))
     }
+}
+
+/// As [`parse_eval_rows`], for callers that expect a surface everywhere.
+fn parse_eval_output(text: &str, n: usize) -> Result<Vec<[f64; 9]>, String> {
+    parse_eval_rows(text, n)?
+        .into_iter()
+        .enumerate()
+        .map(|(i, r)| r.ok_or_else(|| format!("osd_oracle eval: point {i} has no limit surface")))
+        .collect()
 }
 
 fn parse_param_output(text: &str, n: usize) -> Result<(Vec<[f64; 2]>, [f64; 2]), String> {

@@ -1,19 +1,47 @@
 // OpenSubdiv reference oracle for the limitsurf test-suite.
 //
-//   osd_oracle refine MESH.obj --levels N [--boundary edge-only|edge-and-corner]
-//   osd_oracle bench  MESH.obj --levels N --reps R [--boundary ...]
-//   osd_oracle eval   MESH.obj --points FILE [--boundary ...] [--method bfr|patch]
+//   osd_oracle refine MESH.obj --levels N [SCHEME]
+//   osd_oracle bench  MESH.obj --levels N --reps R [SCHEME]
+//   osd_oracle eval   MESH.obj --points FILE [SCHEME] [--method bfr|patch]
 //                     [--level N] [--reps R]
 //   osd_oracle param  N
 //
-// "refine" prints, for every level 1..N, the refined positions, faces and the
-// limit position/tangents of that level's vertices (see printLevel).  "bench"
-// prints one JSON line of median timings.  "eval" evaluates the limit surface
-// (position and first derivatives) at "face u v" points, through Bfr or
-// through a Far patch table (see runEval).  "param" prints Bfr's
-// parameterization of an N-gon (see runParam).  Any usage, input or OpenSubdiv
-// error is reported on stderr with exit status 2, so the Rust harness can tell
-// "oracle rejected the input" apart from a crash.
+//   SCHEME: [--boundary none|edge-only|edge-and-corner]
+//           [--crease-method uniform|chaikin] [--triangles catmark|smooth]
+//
+// MESH.obj holds "v x y z" and "f i j k ..." lines (1-based, "i/t/n" and
+// negative indices allowed) and optionally OpenSubdiv's regression-shape
+// tag lines "t crease|corner|hole|interpolateboundary|creasemethod|
+// smoothtriangles ..." (0-based indices; syntax at readObj).  Other lines
+// are ignored, except that an unknown tag is an error.  The SCHEME flags
+// override the file's tags; with neither, the boundary rule is edge-only,
+// creases uniform ("normal") and triangles Catmark, as in OpenSubdiv's
+// regression harness.  The cage goes to OpenSubdiv unchanged: non-manifold
+// edges, bowtie vertices, degenerate faces and back-to-back faces are
+// OpenSubdiv's to accept or refuse (refusal is exit 2 with its messages).
+//
+// "refine" prints, for every level 1..N, the refined positions, faces (hole
+// faces included, listed on a "holes" line) and the limit position/tangents
+// of that level's vertices (see printLevel).  "bench" prints one JSON line
+// of median timings.  "eval" evaluates the limit surface (position and first
+// derivatives) at "face u v" points, through Bfr or through a Far patch
+// table (see runEval); a point on a face without a limit surface (a hole, or
+// a boundary face excluded by boundary "none") prints "none".  "param"
+// prints Bfr's parameterization of an N-gon (see runParam).  Any usage,
+// input or OpenSubdiv error is reported on stderr with exit status 2, so the
+// Rust harness can tell "oracle rejected the input" apart from a crash.
+//
+// Exactness.  The refined positions (PrimvarRefiner::Interpolate) apply the
+// rules exactly.  The "l" lines come from PrimvarRefiner::Limit, which is
+// NOT the true limit at (1) vertices that still have semi-sharp sharpness
+// left at that level (it applies the crease or corner mask although the
+// sharpness decays later), (2) darts (smooth mask; OpenSubdiv has no exact
+// dart limit at any level: Limit converges only by a factor ~0.3-0.6 per
+// level there), and (3) interior valence-2 vertices (corner mask).  Compare
+// such vertices with "eval --method patch" at the vertex instead.  The patch
+// table is built with useInfSharpPatch, which makes it exact on infinitely
+// sharp features; Bfr is the weaker reference with Chaikin creases (about
+// 1e-3 off even at level 10) and next to darts.
 //
 // Build: g++ -O2 -std=c++14 osd_oracle.cpp -o osd_oracle -losdCPU
 
@@ -68,10 +96,34 @@ struct Point3 {
     }
 };
 
+// Scheme options that a "t" tag line or a command-line flag may set; each
+// "has" flag says whether it was given.  Resolution order: command line,
+// then the file's tags, then the defaults of OpenSubdiv's regression harness
+// (edge-only boundaries, uniform creases, Catmark triangles).
+struct SchemeChoice {
+    bool hasBoundary = false, hasCreaseMethod = false, hasTriangles = false;
+    Sdc::Options::VtxBoundaryInterpolation boundary = Sdc::Options::VTX_BOUNDARY_EDGE_ONLY;
+    Sdc::Options::CreasingMethod creaseMethod = Sdc::Options::CREASE_UNIFORM;
+    Sdc::Options::TriangleSubdivision triangles = Sdc::Options::TRI_SUB_CATMARK;
+};
+
+// Sharpness tags, in the form Far::TopologyDescriptor takes them.
+struct MeshTags {
+    std::vector<Far::Index> creasePairs;  // two vertices per crease edge
+    std::vector<float> creaseWeights;     // one per crease edge
+    std::vector<Far::Index> cornerVerts;
+    std::vector<float> cornerWeights;
+    std::vector<Far::Index> holes;
+    // Source line of each crease edge / corner / hole, for error messages.
+    std::vector<int> creaseLines, cornerLines, holeLines;
+    SchemeChoice scheme;
+};
+
 struct ObjMesh {
     std::vector<Point3> positions;
     std::vector<int> vertsPerFace;
     std::vector<Far::Index> faceVerts;
+    MeshTags tags;
 };
 
 struct Args {
@@ -79,7 +131,7 @@ struct Args {
     std::string path;
     int levels = -1;
     int reps = -1;
-    Sdc::Options::VtxBoundaryInterpolation boundary = Sdc::Options::VTX_BOUNDARY_EDGE_ONLY;
+    SchemeChoice scheme;  // --boundary, --crease-method, --triangles
     // eval only:
     std::string pointsPath;
     std::string method = "bfr";
@@ -96,8 +148,13 @@ void onOsdError(Far::ErrorType, const char *message) {
     throw OracleError(std::string("OpenSubdiv error: ") + message);
 }
 
+// Warnings since createRefiner last cleared them, so that a refusal to build
+// a refiner can report what OpenSubdiv complained about.
+std::vector<std::string> g_warnings;
+
 void onOsdWarning(const char *message) {
     std::fprintf(stderr, "OpenSubdiv warning: %s\n", message);
+    g_warnings.push_back(message);
 }
 
 // ---------------------------------------------------------------- input ---
@@ -135,6 +192,191 @@ void parseFaceLine(std::istringstream &ls, ObjMesh &mesh, int lineNo) {
     mesh.vertsPerFace.push_back(n);
 }
 
+// ---- tags
+//
+// OpenSubdiv's regression shapes (regression/common/shape_utils.cpp and
+// far_utils.h) carry sharpness and scheme options in OBJ lines
+//   t NAME nints/nfloats/nstrings  ints...  floats...  strings...
+// with 0-based vertex and face indices.  Accepted here, with the counts
+// required to match the arguments exactly:
+//   t crease 2k/1/0 or 2k/k/0  i0 i1 i2 i3 ...  s | s0 s1 ...
+//       edges (i0,i1), (i2,i3), ... (pairs, not a chain), each an edge of
+//       some face, with one sharpness each or one shared by all;
+//   t corner k/1/0 or k/k/0  v0 v1 ...  s | s0 s1 ...
+//   t hole k/0/0  f0 f1 ...
+//   t interpolateboundary 1/0/0 0|1|2     none | edge-and-corner | edge-only
+//   t creasemethod 0/0/1 normal|chaikin   (normal is the uniform rule)
+//   t smoothtriangles 0/0/1 catmark|smooth
+// Sharpness is read as a float, as OpenSubdiv stores it; negative values are
+// raised to 0 (smooth), as the regression harness does.  Later tags for the
+// same edge or vertex override earlier ones.  Any other tag is an error.
+
+struct TagLine {
+    std::string name;
+    std::vector<int> ints;
+    std::vector<float> floats;
+    std::vector<std::string> strings;
+};
+
+std::string lineRef(int lineNo) { return "line " + std::to_string(lineNo) + ": "; }
+
+TagLine parseTagLine(std::istringstream &ls, int lineNo) {
+    const std::string where = lineRef(lineNo);
+    TagLine t;
+    std::string counts;
+    if (!(ls >> t.name >> counts))
+        throw OracleError(where + "expected 't NAME nints/nfloats/nstrings ...'");
+    int n[3];
+    char slash1 = 0, slash2 = 0, extra = 0;
+    if (std::sscanf(counts.c_str(), "%d%c%d%c%d%c", &n[0], &slash1, &n[1], &slash2, &n[2],
+                    &extra) != 5 ||
+        slash1 != '/' || slash2 != '/' || n[0] < 0 || n[1] < 0 || n[2] < 0)
+        throw OracleError(where + "tag '" + t.name + "': expected counts 'nints/nfloats/nstrings', got '" +
+                          counts + "'");
+    std::string tok;
+    for (int i = 0; i < n[0]; ++i) {
+        char *end = nullptr;
+        long v = 0;
+        if (ls >> tok) v = std::strtol(tok.c_str(), &end, 10);
+        if (!end || end == tok.c_str() || *end != '\0' || v < -0x7fffffffL || v > 0x7fffffffL)
+            throw OracleError(where + "tag '" + t.name + "': integer " + std::to_string(i + 1) +
+                              " of " + std::to_string(n[0]) + " missing or malformed");
+        t.ints.push_back(static_cast<int>(v));
+    }
+    for (int i = 0; i < n[1]; ++i) {
+        char *end = nullptr;
+        float v = 0.0f;
+        // strtof, not strtod: OpenSubdiv keeps sharpness as float, and the
+        // direct conversion avoids double rounding.
+        if (ls >> tok) v = std::strtof(tok.c_str(), &end);
+        if (!end || end == tok.c_str() || *end != '\0' || !std::isfinite(v))
+            throw OracleError(where + "tag '" + t.name + "': float " + std::to_string(i + 1) +
+                              " of " + std::to_string(n[1]) + " missing or malformed");
+        t.floats.push_back(v);
+    }
+    for (int i = 0; i < n[2]; ++i) {
+        if (!(ls >> tok))
+            throw OracleError(where + "tag '" + t.name + "': string " + std::to_string(i + 1) +
+                              " of " + std::to_string(n[2]) + " missing");
+        t.strings.push_back(tok);
+    }
+    if (ls >> tok)
+        throw OracleError(where + "tag '" + t.name + "': unexpected extra argument '" + tok +
+                          "' after " + counts + " arguments");
+    return t;
+}
+
+void requireCounts(const TagLine &t, int lineNo, bool ok, const char *expected) {
+    if (!ok)
+        throw OracleError(lineRef(lineNo) + "tag '" + t.name + "' expects " + expected + ", got " +
+                          std::to_string(t.ints.size()) + "/" + std::to_string(t.floats.size()) +
+                          "/" + std::to_string(t.strings.size()));
+}
+
+// Index k's sharpness: one per item, or one shared by all.
+float tagSharpness(const TagLine &t, size_t k) {
+    return std::max(0.0f, t.floats.size() == 1 ? t.floats[0] : t.floats[k]);
+}
+
+void applyTag(const TagLine &t, MeshTags &tags, int lineNo) {
+    const std::string where = lineRef(lineNo);
+    const size_t ni = t.ints.size(), nf = t.floats.size();
+    const bool noStrings = t.strings.empty();
+    if (t.name == "crease") {
+        requireCounts(t, lineNo, ni >= 2 && ni % 2 == 0 && (nf == 1 || nf == ni / 2) && noStrings,
+                      "2k/1/0 or 2k/k/0 (vertex pairs, one shared or one sharpness per pair)");
+        for (size_t k = 0; k < ni / 2; ++k) {
+            tags.creasePairs.push_back(t.ints[2 * k]);
+            tags.creasePairs.push_back(t.ints[2 * k + 1]);
+            tags.creaseWeights.push_back(tagSharpness(t, k));
+            tags.creaseLines.push_back(lineNo);
+        }
+    } else if (t.name == "corner") {
+        requireCounts(t, lineNo, ni >= 1 && (nf == 1 || nf == ni) && noStrings,
+                      "k/1/0 or k/k/0 (vertices, one shared or one sharpness each)");
+        for (size_t k = 0; k < ni; ++k) {
+            tags.cornerVerts.push_back(t.ints[k]);
+            tags.cornerWeights.push_back(tagSharpness(t, k));
+            tags.cornerLines.push_back(lineNo);
+        }
+    } else if (t.name == "hole") {
+        requireCounts(t, lineNo, ni >= 1 && nf == 0 && noStrings, "k/0/0 (face indices)");
+        for (size_t k = 0; k < ni; ++k) {
+            tags.holes.push_back(t.ints[k]);
+            tags.holeLines.push_back(lineNo);
+        }
+    } else if (t.name == "interpolateboundary") {
+        requireCounts(t, lineNo, ni == 1 && nf == 0 && noStrings, "1/0/0");
+        static const Sdc::Options::VtxBoundaryInterpolation rule[3] = {
+            Sdc::Options::VTX_BOUNDARY_NONE, Sdc::Options::VTX_BOUNDARY_EDGE_AND_CORNER,
+            Sdc::Options::VTX_BOUNDARY_EDGE_ONLY};
+        if (t.ints[0] < 0 || t.ints[0] > 2)
+            throw OracleError(where + "interpolateboundary expects 0 (none), 1 (edge-and-corner) "
+                                      "or 2 (edge-only), got " + std::to_string(t.ints[0]));
+        tags.scheme.boundary = rule[t.ints[0]];
+        tags.scheme.hasBoundary = true;
+    } else if (t.name == "creasemethod") {
+        requireCounts(t, lineNo, ni == 0 && nf == 0 && t.strings.size() == 1, "0/0/1");
+        if (t.strings[0] == "normal") tags.scheme.creaseMethod = Sdc::Options::CREASE_UNIFORM;
+        else if (t.strings[0] == "chaikin") tags.scheme.creaseMethod = Sdc::Options::CREASE_CHAIKIN;
+        else
+            throw OracleError(where + "creasemethod expects normal or chaikin, got '" +
+                              t.strings[0] + "'");
+        tags.scheme.hasCreaseMethod = true;
+    } else if (t.name == "smoothtriangles") {
+        requireCounts(t, lineNo, ni == 0 && nf == 0 && t.strings.size() == 1, "0/0/1");
+        if (t.strings[0] == "catmark") tags.scheme.triangles = Sdc::Options::TRI_SUB_CATMARK;
+        else if (t.strings[0] == "smooth") tags.scheme.triangles = Sdc::Options::TRI_SUB_SMOOTH;
+        else
+            throw OracleError(where + "smoothtriangles expects catmark or smooth, got '" +
+                              t.strings[0] + "'");
+        tags.scheme.hasTriangles = true;
+    } else {
+        throw OracleError(where + "unsupported tag '" + t.name +
+                          "' (supported: crease, corner, hole, interpolateboundary, "
+                          "creasemethod, smoothtriangles)");
+    }
+}
+
+// Index checks OpenSubdiv does not make (or only warns about), done once the
+// whole file is read since tags may precede the elements they name.  Edges
+// are looked up among the faces' consecutive vertex pairs, so creases on
+// non-manifold or degenerate edges are found as OpenSubdiv would find them.
+void validateTags(const ObjMesh &mesh) {
+    const MeshTags &t = mesh.tags;
+    const long nv = static_cast<long>(mesh.positions.size());
+    const long nf = static_cast<long>(mesh.vertsPerFace.size());
+    std::vector<std::pair<Far::Index, Far::Index> > edges;
+    for (size_t f = 0, base = 0; f < mesh.vertsPerFace.size(); base += mesh.vertsPerFace[f++]) {
+        const int n = mesh.vertsPerFace[f];
+        for (int k = 0; k < n; ++k) {
+            Far::Index a = mesh.faceVerts[base + k], b = mesh.faceVerts[base + (k + 1) % n];
+            edges.push_back(std::make_pair(std::min(a, b), std::max(a, b)));
+        }
+    }
+    std::sort(edges.begin(), edges.end());
+    for (size_t k = 0; k < t.creaseWeights.size(); ++k) {
+        const Far::Index a = t.creasePairs[2 * k], b = t.creasePairs[2 * k + 1];
+        const std::string pair = "(" + std::to_string(a) + ", " + std::to_string(b) + ")";
+        if (a < 0 || a >= nv || b < 0 || b >= nv)
+            throw OracleError(lineRef(t.creaseLines[k]) + "crease " + pair +
+                              ": vertex out of range (" + std::to_string(nv) + " vertices)");
+        if (!std::binary_search(edges.begin(), edges.end(),
+                                std::make_pair(std::min(a, b), std::max(a, b))))
+            throw OracleError(lineRef(t.creaseLines[k]) + "crease " + pair +
+                              " is not an edge of any face");
+    }
+    for (size_t k = 0; k < t.cornerVerts.size(); ++k)
+        if (t.cornerVerts[k] < 0 || t.cornerVerts[k] >= nv)
+            throw OracleError(lineRef(t.cornerLines[k]) + "corner vertex " +
+                              std::to_string(t.cornerVerts[k]) + " out of range (" +
+                              std::to_string(nv) + " vertices)");
+    for (size_t k = 0; k < t.holes.size(); ++k)
+        if (t.holes[k] < 0 || t.holes[k] >= nf)
+            throw OracleError(lineRef(t.holeLines[k]) + "hole face " + std::to_string(t.holes[k]) +
+                              " out of range (" + std::to_string(nf) + " faces)");
+}
+
 ObjMesh readObj(const std::string &path) {
     std::ifstream in(path.c_str());
     if (!in) throw OracleError("cannot open '" + path + "'");
@@ -148,8 +390,10 @@ ObjMesh readObj(const std::string &path) {
         if (!(ls >> kind)) continue;
         if (kind == "v") parseVertexLine(ls, mesh, lineNo);
         else if (kind == "f") parseFaceLine(ls, mesh, lineNo);
+        else if (kind == "t") applyTag(parseTagLine(ls, lineNo), mesh.tags, lineNo);
     }
     if (mesh.vertsPerFace.empty()) throw OracleError("'" + path + "' has no faces");
+    validateTags(mesh);
     return mesh;
 }
 
@@ -172,23 +416,41 @@ std::string parseMethod(const std::string &s) {
     throw OracleError("--method expects bfr or patch, got '" + s + "'");
 }
 
-Sdc::Options::VtxBoundaryInterpolation parseBoundary(const std::string &s) {
-    if (s == "edge-only") return Sdc::Options::VTX_BOUNDARY_EDGE_ONLY;
-    if (s == "edge-and-corner") return Sdc::Options::VTX_BOUNDARY_EDGE_AND_CORNER;
-    throw OracleError("--boundary expects edge-only or edge-and-corner, got '" + s + "'");
+void parseBoundary(const std::string &s, SchemeChoice &c) {
+    if (s == "edge-only") c.boundary = Sdc::Options::VTX_BOUNDARY_EDGE_ONLY;
+    else if (s == "edge-and-corner") c.boundary = Sdc::Options::VTX_BOUNDARY_EDGE_AND_CORNER;
+    else if (s == "none") c.boundary = Sdc::Options::VTX_BOUNDARY_NONE;
+    else throw OracleError("--boundary expects none, edge-only or edge-and-corner, got '" + s + "'");
+    c.hasBoundary = true;
+}
+
+void parseCreaseMethod(const std::string &s, SchemeChoice &c) {
+    if (s == "uniform") c.creaseMethod = Sdc::Options::CREASE_UNIFORM;
+    else if (s == "chaikin") c.creaseMethod = Sdc::Options::CREASE_CHAIKIN;
+    else throw OracleError("--crease-method expects uniform or chaikin, got '" + s + "'");
+    c.hasCreaseMethod = true;
+}
+
+void parseTriangles(const std::string &s, SchemeChoice &c) {
+    if (s == "catmark") c.triangles = Sdc::Options::TRI_SUB_CATMARK;
+    else if (s == "smooth") c.triangles = Sdc::Options::TRI_SUB_SMOOTH;
+    else throw OracleError("--triangles expects catmark or smooth, got '" + s + "'");
+    c.hasTriangles = true;
 }
 
 const char *USAGE =
-    "usage: osd_oracle refine MESH.obj --levels N [--boundary edge-only|edge-and-corner]\n"
-    "       osd_oracle bench  MESH.obj --levels N --reps R [--boundary ...]\n"
-    "       osd_oracle eval   MESH.obj --points FILE [--boundary ...] [--method bfr|patch]\n"
+    "usage: osd_oracle refine MESH.obj --levels N [SCHEME]\n"
+    "       osd_oracle bench  MESH.obj --levels N --reps R [SCHEME]\n"
+    "       osd_oracle eval   MESH.obj --points FILE [SCHEME] [--method bfr|patch]\n"
     "                         [--level N] [--reps R]\n"
-    "       osd_oracle param  N";
+    "       osd_oracle param  N\n"
+    "SCHEME: [--boundary none|edge-only|edge-and-corner] [--crease-method uniform|chaikin]\n"
+    "        [--triangles catmark|smooth]  (override the file's t tags)";
 
 // Flags each mode accepts; anything else is a usage error, so a typo or a
 // flag meant for another mode can never be silently ignored.
 bool flagAllowed(const std::string &mode, const std::string &flag) {
-    if (flag == "--boundary") return true;
+    if (flag == "--boundary" || flag == "--crease-method" || flag == "--triangles") return true;
     if (mode == "refine") return flag == "--levels";
     if (mode == "bench") return flag == "--levels" || flag == "--reps";
     return flag == "--points" || flag == "--method" || flag == "--level" || flag == "--reps";
@@ -214,7 +476,9 @@ Args parseArgs(int argc, char **argv) {
         if (flag == "--levels") a.levels = parsePositiveInt("--levels", argv[i + 1], 15);
         else if (flag == "--reps")
             a.reps = parseIntInRange("--reps", argv[i + 1], a.mode == "eval" ? 0 : 1, 1000000);
-        else if (flag == "--boundary") a.boundary = parseBoundary(argv[i + 1]);
+        else if (flag == "--boundary") parseBoundary(argv[i + 1], a.scheme);
+        else if (flag == "--crease-method") parseCreaseMethod(argv[i + 1], a.scheme);
+        else if (flag == "--triangles") parseTriangles(argv[i + 1], a.scheme);
         else if (flag == "--points") a.pointsPath = argv[i + 1];
         else if (flag == "--method") a.method = parseMethod(argv[i + 1]);
         // PatchParam packs a patch's depth in 4 bits and its (u,v) index in
@@ -234,22 +498,52 @@ Args parseArgs(int argc, char **argv) {
 
 // ------------------------------------------------------------ refinement ---
 
-// The unrefined base mesh; every mode derives its refiner from this.
-RefinerPtr createRefiner(const ObjMesh &mesh, const Args &args) {
+// Command line over file tags over the regression harness' defaults.
+Sdc::Options schemeOptions(const ObjMesh &mesh, const Args &args) {
+    const SchemeChoice &cli = args.scheme, &file = mesh.tags.scheme;
     Sdc::Options sdc;
-    sdc.SetVtxBoundaryInterpolation(args.boundary);
-    sdc.SetCreasingMethod(Sdc::Options::CREASE_UNIFORM);
-    sdc.SetTriangleSubdivision(Sdc::Options::TRI_SUB_CATMARK);
+    sdc.SetVtxBoundaryInterpolation(cli.hasBoundary ? cli.boundary : file.boundary);
+    sdc.SetCreasingMethod(cli.hasCreaseMethod ? cli.creaseMethod : file.creaseMethod);
+    sdc.SetTriangleSubdivision(cli.hasTriangles ? cli.triangles : file.triangles);
+    return sdc;
+}
 
+// The unrefined base mesh; every mode derives its refiner from this.  The
+// topology goes to OpenSubdiv as it is (non-manifold edges, bowties,
+// degenerate faces included); if OpenSubdiv refuses it, the error carries
+// the warnings it printed on the way.
+RefinerPtr createRefiner(const ObjMesh &mesh, const Args &args) {
+    const MeshTags &tags = mesh.tags;
     Far::TopologyDescriptor desc;
     desc.numVertices = static_cast<int>(mesh.positions.size());
     desc.numFaces = static_cast<int>(mesh.vertsPerFace.size());
     desc.numVertsPerFace = mesh.vertsPerFace.data();
     desc.vertIndicesPerFace = mesh.faceVerts.data();
+    desc.numCreases = static_cast<int>(tags.creaseWeights.size());
+    desc.creaseVertexIndexPairs = tags.creasePairs.data();
+    desc.creaseWeights = tags.creaseWeights.data();
+    desc.numCorners = static_cast<int>(tags.cornerWeights.size());
+    desc.cornerVertexIndices = tags.cornerVerts.data();
+    desc.cornerWeights = tags.cornerWeights.data();
+    desc.numHoles = static_cast<int>(tags.holes.size());
+    desc.holeIndices = tags.holes.data();
 
     typedef Far::TopologyRefinerFactory<Far::TopologyDescriptor> Factory;
-    RefinerPtr refiner(Factory::Create(desc, Factory::Options(Sdc::SCHEME_CATMARK, sdc)));
-    if (!refiner) throw OracleError("OpenSubdiv rejected the mesh topology");
+    g_warnings.clear();
+    RefinerPtr refiner(
+        Factory::Create(desc, Factory::Options(Sdc::SCHEME_CATMARK, schemeOptions(mesh, args))));
+    // TopologyDescriptor only warns about (and drops) a crease or corner it
+    // cannot find; validateTags should have caught those, but never go on
+    // with a tag silently lost.
+    bool lostTag = false;
+    for (const std::string &w : g_warnings)
+        lostTag = lostTag || w.find("specified to be sharp does not exist") != std::string::npos;
+    if (!refiner || lostTag) {
+        std::string msg = refiner ? "OpenSubdiv dropped a sharpness tag"
+                                  : "OpenSubdiv rejected the mesh topology";
+        for (const std::string &w : g_warnings) msg += "; " + w;
+        throw OracleError(msg);
+    }
     return refiner;
 }
 
@@ -286,6 +580,14 @@ void printPoint(const char *tag, const Point3 &v) {
     std::printf("%s %.17g %.17g %.17g", tag, v.p[0], v.p[1], v.p[2]);
 }
 
+// One level:
+//   level L NV NF
+//   v x y z                     NV lines, the refined positions
+//   f n i0 .. i(n-1)            NF lines, all refined faces, holes included
+//   holes K f1 .. fK            the faces among them that are holes
+//   l x y z t1x t1y t1z t2x t2y t2z   NV lines, PrimvarRefiner::Limit
+// Hole faces are still refined (and numbered) by OpenSubdiv, so the child
+// numbering is the same with and without holes; they just have no surface.
 void printLevel(const Far::TopologyRefiner &refiner, const std::vector<Point3> &pos) {
     const int level = refiner.GetMaxLevel();
     const Far::TopologyLevel &tl = refiner.GetLevel(level);
@@ -301,6 +603,12 @@ void printLevel(const Far::TopologyRefiner &refiner, const std::vector<Point3> &
         for (int k = 0; k < fv.size(); ++k) std::printf(" %d", fv[k]);
         std::printf("\n");
     }
+    std::vector<int> holes;
+    for (int f = 0; f < nf; ++f)
+        if (tl.IsFaceHole(f)) holes.push_back(f);
+    std::printf("holes %d", static_cast<int>(holes.size()));
+    for (int f : holes) std::printf(" %d", f);
+    std::printf("\n");
     std::vector<Point3> lim(nv), t1(nv), t2(nv);
     Far::PrimvarRefinerReal<double>(refiner).Limit(pos, lim, t1, t2);
     for (int i = 0; i < nv; ++i) {
@@ -568,10 +876,26 @@ void checkPoints(const ObjMesh &mesh, const std::vector<EvalPoint> &pts,
     }
 }
 
-// One result row: P, dP/du, dP/dv.
+// One result row: P, dP/du, dP/dv; or, for a point on a face that has no
+// limit surface (a hole, including the boundary faces that boundary "none"
+// turns into holes), none.
 struct EvalResult {
     double v[9];
+    bool none;
 };
+
+// Base faces without a limit surface, as OpenSubdiv tagged them.
+std::vector<bool> baseHoles(const Far::TopologyRefiner &refiner) {
+    const Far::TopologyLevel &base = refiner.GetLevel(0);
+    std::vector<bool> holes(base.GetNumFaces());
+    for (int f = 0; f < base.GetNumFaces(); ++f) holes[f] = base.IsFaceHole(f);
+    return holes;
+}
+
+void setNone(EvalResult &r) {
+    std::fill(r.v, r.v + 9, 0.0);
+    r.none = true;
+}
 
 // ---- Bfr
 
@@ -610,6 +934,7 @@ const BfrFace &bfrFace(const BfrFactory &factory, const std::vector<double> &mes
 void evalBfr(const BfrFace &f, const double uv[2], EvalResult &r) {
     const Bfr::Surface<double>::PointDescriptor desc(3);
     f.surface.Evaluate(uv, f.patchPoints.data(), desc, r.v, r.v + 3, r.v + 6);
+    r.none = false;
 }
 
 std::vector<double> flatPositions(const ObjMesh &mesh) {
@@ -619,10 +944,13 @@ std::vector<double> flatPositions(const ObjMesh &mesh) {
     return flat;
 }
 
-void evalAllBfr(const BfrFactory &factory, const std::vector<double> &meshPoints, BfrCache &cache,
-                const std::vector<EvalPoint> &pts, std::vector<EvalResult> &out) {
-    for (size_t i = 0; i < pts.size(); ++i)
-        evalBfr(bfrFace(factory, meshPoints, cache, pts[i].face), pts[i].uv, out[i]);
+void evalAllBfr(const BfrFactory &factory, const std::vector<double> &meshPoints,
+                const std::vector<bool> &holes, BfrCache &cache, const std::vector<EvalPoint> &pts,
+                std::vector<EvalResult> &out) {
+    for (size_t i = 0; i < pts.size(); ++i) {
+        if (holes[pts[i].face]) setNone(out[i]);
+        else evalBfr(bfrFace(factory, meshPoints, cache, pts[i].face), pts[i].uv, out[i]);
+    }
 }
 
 // ---- Far patch table
@@ -632,6 +960,7 @@ struct PatchEvaluator {
     std::unique_ptr<Far::PatchTable> table;
     std::unique_ptr<Far::PatchMap> patchMap;
     std::unique_ptr<Far::PtexIndices> ptex;
+    std::vector<bool> holes;     // base faces without patches
     std::vector<Point3> points;  // all refined levels, then the end-cap local points
 };
 
@@ -651,11 +980,20 @@ std::unique_ptr<PatchEvaluator> buildPatchEvaluator(const ObjMesh &mesh, const A
     // corner into a sharp regular corner patch, which is off by ~1e-7 at the
     // corner even at isolation 10; Bfr never does this.
     po.generateLegacySharpCornerPatches = false;
+    // Infinitely sharp interior features (tagged creases and corners) get
+    // exact patches instead of being isolated to the last level and
+    // end-capped, which was 2.4e-4 off along a sharp crease loop and 3.7e-3
+    // at a sharpness-10 corner of a cube even at isolation 10.  On the
+    // untagged cages checked (grids under both boundary rules, fins,
+    // bowties, degenerate and back-to-back quads) it changed no output bit,
+    // and the suite's 1e-12 comparisons stay green, so it is always on.
+    po.useInfSharpPatch = true;
     pe->refiner->RefineAdaptive(po.GetRefineAdaptiveOptions());
     pe->table.reset(Far::PatchTableFactory::Create(*pe->refiner, po));
     if (!pe->table) throw OracleError("PatchTableFactory::Create returned null");
     pe->patchMap.reset(new Far::PatchMap(*pe->table));
     pe->ptex.reset(new Far::PtexIndices(*pe->refiner));
+    pe->holes = baseHoles(*pe->refiner);
 
     // One buffer: base vertices, each refined level in turn, local points.
     const Far::TopologyRefiner &r = *pe->refiner;
@@ -685,9 +1023,13 @@ std::unique_ptr<PatchEvaluator> buildPatchEvaluator(const ObjMesh &mesh, const A
 // given (verified with finite differences of its own positions); halve them.
 void evalPatch(const PatchEvaluator &pe, const EvalPoint &p, const SubFacePoint &s,
                EvalResult &r) {
+    if (pe.holes[p.face]) {
+        setNone(r);
+        return;
+    }
     const int ptexFace = pe.ptex->GetFaceId(p.face) + s.subFace;
     const Far::PatchTable::PatchHandle *h = pe.patchMap->FindPatch(ptexFace, s.st[0], s.st[1]);
-    if (!h) throw OracleError("no patch for point " + describePoint(p));
+    if (!h) throw OracleError("no patch for point " + describePoint(p) + " of a face that is not a hole");
     // Gregory basis patches have 20 points, B-spline patches 16.
     double wP[20], wDs[20], wDt[20];
     pe.table->EvaluateBasis(*h, s.st[0], s.st[1], wP, wDs, wDt);
@@ -710,6 +1052,7 @@ void evalPatch(const PatchEvaluator &pe, const EvalPoint &p, const SubFacePoint 
         r.v[3 + j] = Ds[j] * s.duv[0][0] + Dt[j] * s.duv[1][0];
         r.v[6 + j] = Ds[j] * s.duv[0][1] + Dt[j] * s.duv[1][1];
     }
+    r.none = false;
 }
 
 // Locating a point (sub-face, Ptex coordinates) is per-point work, so the
@@ -730,6 +1073,10 @@ void sinkResults(const std::vector<EvalResult> &r) {
 
 int printResults(const std::vector<EvalResult> &res) {
     for (const EvalResult &r : res) {
+        if (r.none) {
+            std::printf("none\n");
+            continue;
+        }
         std::printf("%.17g", r.v[0]);
         for (int k = 1; k < 9; ++k) std::printf(" %.17g", r.v[k]);
         std::printf("\n");
@@ -753,16 +1100,17 @@ int benchEval(const ObjMesh &mesh, const Args &args, const std::vector<EvalPoint
         if (args.method == "bfr") {
             RefinerPtr refiner = createRefiner(mesh, args);
             BfrFactory factory(*refiner, bfrOptions(args));
+            const std::vector<bool> holes = baseHoles(*refiner);
             setup.push_back(secondsSince(t0));
 
             BfrCache cache(mesh.vertsPerFace.size());
             t0 = Clock::now();
-            evalAllBfr(factory, meshPoints, cache, pts, out);
+            evalAllBfr(factory, meshPoints, holes, cache, pts, out);
             eval.push_back(secondsSince(t0));
             sinkResults(out);
 
             t0 = Clock::now();
-            evalAllBfr(factory, meshPoints, cache, pts, out);
+            evalAllBfr(factory, meshPoints, holes, cache, pts, out);
             evalCached.push_back(secondsSince(t0));
             sinkResults(out);
         } else {
@@ -802,7 +1150,7 @@ int runEval(const ObjMesh &mesh, const Args &args) {
         RefinerPtr refiner = createRefiner(mesh, args);
         BfrFactory factory(*refiner, bfrOptions(args));
         BfrCache cache(mesh.vertsPerFace.size());
-        evalAllBfr(factory, flatPositions(mesh), cache, pts, out);
+        evalAllBfr(factory, flatPositions(mesh), baseHoles(*refiner), cache, pts, out);
     } else {
         std::unique_ptr<PatchEvaluator> pe = buildPatchEvaluator(mesh, args);
         evalAllPatch(*pe, mesh, pts, args.pointsPath, out);
