@@ -1,0 +1,283 @@
+//! Sharp features against OpenSubdiv 3.5: semi-sharp and infinitely sharp creases,
+//! corners, darts, creases through and meeting at EVs, holes, both crease methods, the
+//! smooth-triangle rule and every boundary rule. For each case, levels 1–4: the refined
+//! positions equal OpenSubdiv's to 1e-12 relative (matched by position, since the two
+//! libraries number vertices differently) and the faces that have a surface are the
+//! same faces. Test meshes are our own (`limitsurf::shapes`).
+//!
+//! Not compared here, because limitsurf does not serve tagged meshes there yet: limit
+//! positions, exact evaluation and polygonizations (they refuse tags with an error).
+
+mod common;
+
+use common::oracle::{
+    match_points, max_rel_diff, oracle_refine_tagged, require_oracle, same_faces, OracleOptions,
+    OracleTags,
+};
+use limitsurf::mesh::{
+    BoundaryInterpolation, Corner, Crease, CreaseMethod, PolyMesh, SubdivisionTags, Topology,
+    TriangleSubdivision,
+};
+use limitsurf::refine::{RefineOptions, RefinementPlan};
+use limitsurf::scheme::CatmullClark;
+use limitsurf::shapes;
+
+const TOL: f64 = 1e-12;
+const LEVELS: usize = 4;
+
+/// One case: a cage, its tags and the options, as both libraries take them.
+struct Case {
+    name: &'static str,
+    mesh: PolyMesh,
+    options: RefineOptions,
+}
+
+fn points(flat: &[f64]) -> Vec<[f64; 3]> {
+    flat.chunks_exact(3).map(|p| [p[0], p[1], p[2]]).collect()
+}
+
+fn oracle_tags(tags: &SubdivisionTags) -> OracleTags {
+    OracleTags {
+        creases: tags
+            .creases
+            .iter()
+            .map(|c| (c.vertices[0], c.vertices[1], c.sharpness))
+            .collect(),
+        corners: tags
+            .corners
+            .iter()
+            .map(|c| (c.vertex, c.sharpness))
+            .collect(),
+        holes: tags.holes.clone(),
+        ..Default::default()
+    }
+}
+
+fn oracle_options(options: &RefineOptions) -> OracleOptions {
+    OracleOptions {
+        boundary: Some(options.boundary.name()),
+        crease_method: Some(options.crease_method.name()),
+        triangles: Some(match options.triangles {
+            TriangleSubdivision::CatmullClark => "catmark",
+            TriangleSubdivision::Smooth => "smooth",
+        }),
+    }
+}
+
+/// Refine `case` with both libraries and return the worst relative position difference.
+fn compare(case: &Case) -> f64 {
+    let mesh = &case.mesh;
+    let topology = Topology::new(mesh).unwrap_or_else(|e| panic!("{}: {e}", case.name));
+    let plan = RefinementPlan::new(&topology, &CatmullClark, LEVELS, &case.options).unwrap();
+    let ours = plan.refine_all(&mesh.positions).unwrap();
+    let faces: Vec<Vec<u32>> = mesh.faces().map(|f| f.to_vec()).collect();
+    let theirs = oracle_refine_tagged(
+        &points(&mesh.positions),
+        &faces,
+        &oracle_tags(&mesh.tags),
+        LEVELS as u32,
+        &oracle_options(&case.options),
+    )
+    .unwrap_or_else(|e| panic!("{}: oracle failed: {e}", case.name));
+    let mut worst = 0.0f64;
+    for level in 1..=LEVELS {
+        let what = format!("{} level {level}", case.name);
+        let osd = &theirs[level - 1];
+        let our_pos = points(&ours[level]);
+        let map =
+            match_points(&our_pos, &osd.positions, TOL).unwrap_or_else(|e| panic!("{what}: {e}"));
+        let d = max_rel_diff(&our_pos, &osd.positions, &map);
+        assert!(d <= TOL, "{what}: positions differ by {d:e}");
+        worst = worst.max(d);
+        let t = plan.topology(level);
+        let holes = plan.holes(level);
+        let our_faces: Vec<Vec<u32>> = (0..t.face_count())
+            .filter(|&f| !holes.is_some_and(|h| h[f]))
+            .map(|f| t.face(f).to_vec())
+            .collect();
+        let their_faces: Vec<Vec<u32>> = osd
+            .faces
+            .iter()
+            .zip(&osd.hole)
+            .filter(|(_, &h)| !h)
+            .map(|(f, _)| f.clone())
+            .collect();
+        same_faces(&our_faces, &their_faces, &map).unwrap_or_else(|e| panic!("{what}: {e}"));
+    }
+    worst
+}
+
+fn with(mesh: PolyMesh, tags: SubdivisionTags) -> PolyMesh {
+    PolyMesh { tags, ..mesh }
+}
+
+fn crease(a: u32, b: u32, sharpness: f32) -> Crease {
+    Crease {
+        vertices: [a, b],
+        sharpness,
+    }
+}
+
+/// The edges of face `f` of `mesh` as creases of the given sharpnesses (cycled).
+fn face_loop(mesh: &PolyMesh, f: usize, sharpness: &[f32]) -> Vec<Crease> {
+    let face: Vec<u32> = mesh.faces().nth(f).unwrap().to_vec();
+    (0..face.len())
+        .map(|i| {
+            crease(
+                face[i],
+                face[(i + 1) % face.len()],
+                sharpness[i % sharpness.len()],
+            )
+        })
+        .collect()
+}
+
+/// Spokes of `shapes::fan(n, m)`'s EV (vertex 0) to the given ring-1 neighbours.
+fn spokes(mesh: &PolyMesh, to: &[usize], sharpness: f32) -> Vec<Crease> {
+    let topology = Topology::new(mesh).unwrap();
+    let ring = topology.ring(0);
+    to.iter()
+        .map(|&i| crease(0, topology.other_end(ring.edges[i] as usize, 0), sharpness))
+        .collect()
+}
+
+fn cases() -> Vec<Case> {
+    let d = RefineOptions::default;
+    let cube = shapes::cube;
+    let fan5 = shapes::fan(5, 3);
+    let grid = shapes::grid(4, 4);
+    let tags = |creases: Vec<Crease>| SubdivisionTags {
+        creases,
+        ..Default::default()
+    };
+    let mut out = vec![
+        Case {
+            name: "cube, infinitely sharp loop",
+            mesh: with(cube(), tags(face_loop(&cube(), 0, &[10.0]))),
+            options: d(),
+        },
+        Case {
+            name: "cube, semi-sharp 0.5 1 1.5 2.7 and 10",
+            mesh: with(cube(), {
+                let mut c = face_loop(&cube(), 0, &[0.5, 1.0, 1.5, 2.7]);
+                c.extend(face_loop(&cube(), 1, &[10.0, 2.7, 1.4, 0.3]));
+                tags(c)
+            }),
+            options: d(),
+        },
+        Case {
+            name: "cube, corners 1.4, 3 and 10",
+            mesh: with(
+                cube(),
+                SubdivisionTags {
+                    corners: vec![
+                        Corner {
+                            vertex: 0,
+                            sharpness: 1.4,
+                        },
+                        Corner {
+                            vertex: 5,
+                            sharpness: 3.0,
+                        },
+                        Corner {
+                            vertex: 7,
+                            sharpness: 10.0,
+                        },
+                    ],
+                    ..Default::default()
+                },
+            ),
+            options: d(),
+        },
+        Case {
+            name: "grid, darts (a semi-sharp chain ending inside)",
+            mesh: with(
+                grid.clone(),
+                tags(vec![crease(6, 7, 2.5), crease(7, 8, 2.5)]),
+            ),
+            options: d(),
+        },
+        Case {
+            name: "valence-5 fan, crease through the EV",
+            mesh: with(fan5.clone(), tags(spokes(&fan5, &[0, 2], 10.0))),
+            options: d(),
+        },
+        Case {
+            name: "valence-5 fan, three semi-sharp creases meeting at the EV",
+            mesh: with(fan5.clone(), tags(spokes(&fan5, &[0, 2, 3], 1.7))),
+            options: d(),
+        },
+        Case {
+            name: "valence-5 fan, holes next to the EV",
+            mesh: with(
+                fan5.clone(),
+                SubdivisionTags {
+                    holes: vec![0, 7],
+                    ..Default::default()
+                },
+            ),
+            options: d(),
+        },
+        Case {
+            name: "cube, Chaikin with varying sharpness",
+            mesh: with(cube(), {
+                let mut c = face_loop(&cube(), 0, &[1.0, 2.0, 3.0, 2.0]);
+                c.extend(face_loop(&cube(), 2, &[0.6, 4.0, 1.3, 2.2]));
+                tags(c)
+            }),
+            options: d().with_crease_method(CreaseMethod::Chaikin),
+        },
+        Case {
+            name: "valence-5 fan, Chaikin at the EV",
+            mesh: with(fan5.clone(), tags(spokes(&fan5, &[0, 1, 3], 2.3))),
+            options: d().with_crease_method(CreaseMethod::Chaikin),
+        },
+        Case {
+            name: "pyramid, smooth triangles",
+            mesh: shapes::pyramid(5),
+            options: d().with_triangles(TriangleSubdivision::Smooth),
+        },
+        Case {
+            name: "tetrahedron, smooth triangles and a semi-sharp edge",
+            mesh: with(shapes::tetrahedron(), tags(vec![crease(0, 1, 1.5)])),
+            options: d().with_triangles(TriangleSubdivision::Smooth),
+        },
+    ];
+    for boundary in [
+        BoundaryInterpolation::None,
+        BoundaryInterpolation::EdgeOnly,
+        BoundaryInterpolation::EdgeAndCorner,
+    ] {
+        out.push(Case {
+            name: match boundary {
+                BoundaryInterpolation::None => "grid, boundary none",
+                BoundaryInterpolation::EdgeOnly => "grid, boundary edge-only",
+                BoundaryInterpolation::EdgeAndCorner => "grid, boundary edge-and-corner",
+            },
+            mesh: with(grid.clone(), tags(vec![crease(5, 6, 1.5)])),
+            options: d().with_boundary(boundary),
+        });
+    }
+    // Under `none`, a boundary vertex keeps its faces when its rim edges are tagged
+    // infinitely sharp: tag the bottom row of the grid's rim.
+    out.push(Case {
+        name: "grid, boundary none with a sharp rim edge row",
+        mesh: with(
+            grid.clone(),
+            tags((0..4).map(|i| crease(i, i + 1, 10.0)).collect()),
+        ),
+        options: d().with_boundary(BoundaryInterpolation::None),
+    });
+    out
+}
+
+#[test]
+fn sharp_features_refine_as_in_opensubdiv() {
+    if require_oracle().is_none() {
+        return;
+    }
+    for case in cases() {
+        let worst = compare(&case);
+        println!("{:<60} worst relative difference {worst:.1e}", case.name);
+    }
+}
