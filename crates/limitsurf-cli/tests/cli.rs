@@ -1064,3 +1064,68 @@ fn shape_writes_parametric_poles_and_fans() {
         assert!(!bad.exists());
     }
 }
+
+/// Tagged OBJ cages: `info` counts the tags, `refine` applies them with the file's rules
+/// unless the command line names others, stages after refinement refuse them with one
+/// line, and a bad tag names its line.
+#[test]
+fn tagged_cages_are_described_refined_and_refused_where_unsupported() {
+    let dir = scratch("tags");
+    let cube = dir.join("cube.obj");
+    shape("cube", &cube);
+    let mut text = std::fs::read_to_string(&cube).unwrap();
+    text.push_str("t crease 2/1/0 0 1 10\nt corner 1/1/0 7 2.5\nt creasemethod 0/0/1 chaikin\n");
+    let tagged = dir.join("tagged.obj");
+    std::fs::write(&tagged, &text).unwrap();
+    let v = info_json(&tagged);
+    assert_eq!(v["sharp_edges"], 1);
+    assert_eq!(v["infinitely_sharp_edges"], 1);
+    assert_eq!(v["sharp_vertices"], 1);
+    assert_eq!(v["holes"], 0);
+    let (plain_out, tagged_out) = (dir.join("plain2.obj"), dir.join("tagged2.obj"));
+    for (input, output) in [(&cube, &plain_out), (&tagged, &tagged_out)] {
+        let o = limitsurf(&["refine", s(input), "--levels", "2", "-o", s(output)]);
+        assert!(o.status.success(), "{}", stderr(&o));
+    }
+    assert_ne!(
+        std::fs::read(&plain_out).unwrap(),
+        std::fs::read(&tagged_out).unwrap(),
+        "the crease and corner must change the surface"
+    );
+    // An open grid whose file names boundary `none`: its boundary faces go, unless the
+    // command line names another rule.
+    let grid = dir.join("grid.obj");
+    shape("grid-4x3", &grid);
+    let mut text = std::fs::read_to_string(&grid).unwrap();
+    text.push_str("t interpolateboundary 1/0/0 0\n");
+    std::fs::write(&grid, &text).unwrap();
+    let out = dir.join("grid1.obj");
+    let faces = |extra: &[&str]| {
+        let mut args = vec!["refine", s(&grid), "--levels", "1", "-o", s(&out)];
+        args.extend_from_slice(extra);
+        let o = limitsurf(&args);
+        assert!(o.status.success(), "{}", stderr(&o));
+        info_json(&out)["faces"].as_u64().unwrap()
+    };
+    assert_eq!(faces(&[]), 2 * 4);
+    assert_eq!(faces(&["--boundary", "edge-only"]), 12 * 4);
+    assert_bad_input(
+        &limitsurf(&[
+            "refine",
+            s(&tagged),
+            "--levels",
+            "1",
+            "--limit",
+            "-o",
+            s(&out),
+        ]),
+        &["does not support creases, corners or holes yet"],
+    );
+    let bad = dir.join("bad.obj");
+    std::fs::write(
+        &bad,
+        "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\nt vertexedit 1/0/0 0\n",
+    )
+    .unwrap();
+    assert_bad_input(&limitsurf(&["info", s(&bad)]), &["line 5", "vertexedit"]);
+}

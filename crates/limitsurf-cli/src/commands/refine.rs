@@ -60,6 +60,16 @@ pub fn run(args: &RefineArgs) -> Result<()> {
     let plan = RefinementPlan::new(&topology, scheme.as_ref(), args.levels, &options)?;
     let mut out = plan.refine(&mesh.positions)?;
     if args.limit {
+        if plan.is_tagged() {
+            // The refined levels carry no tags of their own: limit masks there would
+            // silently smooth every crease.
+            return Err(limitsurf::Error::Unsupported(
+                "--limit does not support creases, corners or holes yet (or the boundary \
+                 rule none on an open mesh); refine without --limit"
+                    .into(),
+            )
+            .into());
+        }
         let last = plan.topology(plan.levels());
         let frame = LimitPlan::new(last, scheme.as_ref(), &options)?.apply(&out.positions)?;
         out.positions = frame.positions;

@@ -13,6 +13,16 @@
 //! faces-first option differs from the second level on, because the two number a
 //! level's edges differently. Compare the two libraries by position, not by index (the
 //! oracle tests do).
+//!
+//! Sharp features ([`crate::mesh::SubdivisionTags`]: creases, corners, holes; the
+//! boundary rules, [`CreaseMethod`] and [`TriangleSubdivision`] of [`RefineOptions`]) follow
+//! OpenSubdiv's `Sdc::Crease` and `Vtr` rules exactly, in `f32` sharpness arithmetic as
+//! OpenSubdiv's (`creasing.rs`, `sharpness.rs`, `sharp_stencils.rs`); `tests/osd_creases.rs`
+//! checks 15 tagged cages to 1e-12 against OpenSubdiv. A plan without any sharp feature
+//! takes the plain path, unchanged. Tuned schemes keep their rules only at EVs whose whole
+//! neighbourhood is smooth; at sharp or crease EVs the rules are Catmull-Clark's. Hole
+//! faces are refined (their points shape the neighbours) and left out of
+//! [`RefinementPlan::refine`]'s mesh.
 
 mod config;
 mod creasing;
