@@ -52,10 +52,11 @@ pub(super) fn read_tag<'a>(
         )));
     };
     let rest: Vec<&str> = tokens.collect();
-    if rest.len() != ni + nf + ns || ni + nf + ns > 1 << 24 {
+    let announced = ni.checked_add(nf).and_then(|x| x.checked_add(ns));
+    if announced != Some(rest.len()) {
         return Err(err(format!(
             "tag {name} announces {} arguments but has {}",
-            ni + nf + ns,
+            announced.map_or_else(|| "too many".to_string(), |a| a.to_string()),
             rest.len()
         )));
     }
@@ -285,6 +286,7 @@ mod tests {
             ("interpolateboundary 1/0/0 7", "expected 0, 1 or 2"),
             ("creasemethod 0/0/1 fancy", "normal or chaikin"),
             ("hole x/0/0", "not i/f/s"),
+            ("hole 18446744073709551615/1/0 3", "announces too many"),
         ] {
             let e = read(line).unwrap_err().to_string();
             assert!(e.contains(expect), "{line}: {e}");
