@@ -173,10 +173,13 @@ fn bad_input_exits_2_with_one_line() {
         "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 -1 0\nv 0 0 1\nf 1 2 3\nf 2 1 4\nf 1 2 5\n",
     )
     .unwrap();
-    assert_bad_input(
-        &limitsurf(&["info", s(&nonmanifold)]),
-        &["nonmanifold.obj", "edge 0-1", "non-manifold"],
-    );
+    // `info` describes what refinement refuses (issue 12); `refine` still refuses it.
+    let o = limitsurf(&["info", s(&nonmanifold), "--json"]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let v: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+    assert_eq!(v["manifold"], false);
+    assert_eq!(v["non_manifold_edges"], 1);
+    assert!(v["refusal"].as_str().unwrap().contains("edge 0-1"));
     assert_bad_input(
         &limitsurf(&[
             "refine",

@@ -2,7 +2,7 @@
 
 use anyhow::Result;
 use clap::Args;
-use limitsurf::mesh::{MeshInfo, Topology};
+use limitsurf::mesh::{MeshInfo, NonManifoldReport, Topology};
 use std::path::PathBuf;
 
 /// Arguments of `info`.
@@ -19,12 +19,53 @@ pub struct InfoArgs {
 pub fn run(args: &InfoArgs) -> Result<()> {
     let mesh = limitsurf::io::read_mesh(&args.mesh)?;
     let name = args.mesh.display().to_string();
-    let topology = Topology::new(&mesh).map_err(|e| e.in_file(&name))?;
+    let topology = match Topology::new(&mesh) {
+        Ok(t) => t,
+        Err(e) => {
+            // A mesh refinement cannot use yet is still described, element by element;
+            // anything else (bad indices, NaN, an empty mesh) is an error.
+            let report = NonManifoldReport::of(&mesh);
+            if report.is_clean() {
+                return Err(e.in_file(&name).into());
+            }
+            return describe_non_manifold(&name, &report, &e.to_string(), args.json);
+        }
+    };
     let info = MeshInfo::of(&topology);
     if args.json {
         println!("{}", serde_json::to_string(&info)?);
     } else {
         print!("{}", text(&name, &info));
+    }
+    Ok(())
+}
+
+/// `info` of a mesh that refinement refuses: its counts and why.
+fn describe_non_manifold(
+    name: &str,
+    r: &NonManifoldReport,
+    reason: &str,
+    json: bool,
+) -> Result<()> {
+    if json {
+        let mut v = serde_json::to_value(r)?;
+        v["manifold"] = serde_json::json!(false);
+        v["refusal"] = serde_json::json!(reason);
+        println!("{}", serde_json::to_string(&v)?);
+    } else {
+        print!(
+            "{name}\n  vertices {}  faces {}  edges {}\n  not manifold: {} edges with more \
+             than two faces, {} non-manifold vertices, {} degenerate faces, {} duplicate \
+             faces, {} edges of inconsistent orientation\n  refinement refuses it: {reason}\n",
+            r.vertices,
+            r.faces,
+            r.edges,
+            r.non_manifold_edges,
+            r.non_manifold_vertices,
+            r.degenerate_faces,
+            r.duplicate_faces,
+            r.inconsistent_edges,
+        );
     }
     Ok(())
 }

@@ -7,6 +7,7 @@
 //! downstream needs to re-check the mesh.
 
 mod info;
+mod non_manifold;
 mod polymesh;
 mod region;
 mod ring;
@@ -17,6 +18,7 @@ mod topology;
 mod validate;
 
 pub use info::MeshInfo;
+pub use non_manifold::NonManifoldReport;
 pub use polymesh::PolyMesh;
 pub(crate) use region::Region;
 pub use ring::VertexRing;
