@@ -233,6 +233,11 @@ fn cases() -> Vec<Case> {
             options: d().with_crease_method(CreaseMethod::Chaikin),
         },
         Case {
+            name: "folded cube (an interior valence-2 vertex), a sharp edge at the fold",
+            mesh: with(shapes::folded_cube(), tags(vec![crease(4, 8, 2.0)])),
+            options: d(),
+        },
+        Case {
             name: "pyramid, smooth triangles",
             mesh: shapes::pyramid(5),
             options: d().with_triangles(TriangleSubdivision::Smooth),

@@ -281,3 +281,33 @@ fn polygon_edges_leave_out_the_diagonals() {
     assert!(drawn < all && drawn > all / 2, "{drawn} of {all}");
     assert!(e.polygon_edges().windows(2).all(|w| w[0] < w[1]));
 }
+
+/// Interior valence-2 vertices (folds): no method makes back-to-back triangles there.
+/// Before the fix every cell at a fold was split along the diagonal that misses it, so
+/// its two faces made the same triangle twice (issue 12: 4 bad edges and 177° of normal
+/// deviation on such a cage).
+#[test]
+fn folds_tessellate_without_back_to_back_triangles() {
+    for (name, mesh) in [
+        ("folded grid", shapes::folded_grid()),
+        ("folded cube", shapes::folded_cube()),
+    ] {
+        let topology = Topology::new(&mesh).unwrap();
+        assert!((0..topology.vertex_count())
+            .any(|v| !topology.is_boundary_vertex(v) && topology.valence(v) == 2));
+        for method in available() {
+            let what = format!("{name} / {}", method.name());
+            let options = TessellateOptions::default().with_levels(3);
+            let t = tessellate(&mesh, &CatmullClark, method, &options)
+                .unwrap_or_else(|e| panic!("{what}: {e}"));
+            let edges = t.edge_counts();
+            assert_eq!(edges.bad, 0, "{what}: non-manifold or flipped edges");
+            if topology.is_closed() {
+                assert_eq!(edges.boundary, 0, "{what}: cracks");
+                let euler =
+                    t.vertex_count() as i64 - edges.manifold as i64 + t.triangles.len() as i64;
+                assert_eq!(euler, topology.euler_characteristic(), "{what}: Euler");
+            }
+        }
+    }
+}

@@ -5,10 +5,12 @@
 //! faces seen from outside); open shapes face +z.
 
 mod fan;
+mod folds;
 mod octagons;
 mod solids;
 
 pub use fan::{boundary_fan, fan, figure_one, pole};
+pub use folds::{folded_cube, folded_grid};
 pub use octagons::octagon_torus;
 pub use solids::{cube, grid, octahedron, prism, pyramid, tetrahedron, torus};
 

@@ -169,8 +169,20 @@ pub fn triangulate(domains: &Domains, cells: &[Cell], patches: &[Patch]) -> Para
     }
     for (c, ring) in cells.iter().zip(&boundaries) {
         if ring.len() == 4 {
-            push(&mut mesh, c.domain, [ring[0], ring[1], ring[2]], polygons);
-            push(&mut mesh, c.domain, [ring[0], ring[2], ring[3]], polygons);
+            // Along the diagonal from corner 0, unless another corner is a fold (an
+            // interior valence-2 vertex): then through it, since the two faces at a
+            // fold share both its edges and would otherwise each make the triangle
+            // (fold, its two neighbours), back to back.
+            let corners = c.corners();
+            let k = (0..4)
+                .find(|&k| {
+                    let (a, b) = corners[k];
+                    matches!(key(c.domain, a, b), PointKey::Vertex(v) if domains.folds[v as usize])
+                })
+                .unwrap_or(0);
+            let r = |i: usize| ring[(k + i) % 4];
+            push(&mut mesh, c.domain, [r(0), r(1), r(2)], polygons);
+            push(&mut mesh, c.domain, [r(0), r(2), r(3)], polygons);
         } else {
             let h = c.size() / 2;
             let at = (c.a + h, c.b + h);

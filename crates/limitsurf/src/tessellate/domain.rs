@@ -53,6 +53,10 @@ pub struct Domain {
 pub struct Domains {
     /// The domains, quads in face order, n-gon sub-faces in sub-face order.
     pub list: Vec<Domain>,
+    /// Per base vertex: interior with valence 2 (a fold: its two faces share both its
+    /// edges, so cells at it must be split through it, or the two faces' triangles
+    /// there coincide back to back).
+    pub folds: Vec<bool>,
 }
 
 impl Domains {
@@ -92,7 +96,13 @@ impl Domains {
                 }
             }
         }
-        Domains { list }
+        let folds = (0..topology.vertex_count())
+            .map(|v| {
+                let ring = topology.ring(v);
+                !ring.boundary && ring.valence() == 2
+            })
+            .collect();
+        Domains { list, folds }
     }
 }
 
