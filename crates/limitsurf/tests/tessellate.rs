@@ -53,6 +53,26 @@ fn near_duplicates(t: &TriMesh, tol: f64) -> usize {
     count
 }
 
+/// No bad edges; for a closed input, no boundary and the input's Euler characteristic.
+fn assert_manifold(
+    t: &TriMesh,
+    topology: &Topology,
+    what: &str,
+) -> limitsurf::tessellate::EdgeCounts {
+    let edges = t.edge_counts();
+    assert_eq!(edges.bad, 0, "{what}: non-manifold or flipped edges");
+    if topology.is_closed() {
+        assert_eq!(edges.boundary, 0, "{what}: cracks");
+        let euler = t.vertex_count() as i64 - edges.manifold as i64 + t.triangles.len() as i64;
+        assert_eq!(
+            euler,
+            topology.euler_characteristic(),
+            "{what}: Euler characteristic"
+        );
+    }
+    edges
+}
+
 /// A closed manifold input gives a closed manifold output (every edge of exactly two
 /// triangles, once each way; the Euler characteristic kept), an open one no bad edges;
 /// no two vertices coincide; normals are unit. The characteristic-map methods also at 3
@@ -71,7 +91,6 @@ fn every_method_is_crack_free_on_the_asset_suite() {
         .collect();
     for (name, mesh) in shapes::asset_suite() {
         let topology = Topology::new(&mesh).unwrap();
-        let chi = topology.euler_characteristic();
         for (scheme_name, scheme) in schemes() {
             for &(method, density) in &runs {
                 let options = TessellateOptions::default()
@@ -83,13 +102,9 @@ fn every_method_is_crack_free_on_the_asset_suite() {
                 );
                 let t = tessellate(&mesh, scheme.as_ref(), method, &options)
                     .unwrap_or_else(|e| panic!("{what}: {e}"));
-                let edges = t.edge_counts();
-                assert_eq!(edges.bad, 0, "{what}: non-manifold or flipped edges");
+                let edges = assert_manifold(&t, &topology, &what);
                 if topology.is_closed() {
-                    assert_eq!(edges.boundary, 0, "{what}: cracks");
-                    let euler =
-                        t.vertex_count() as i64 - edges.manifold as i64 + t.triangles.len() as i64;
-                    assert_eq!(euler, chi, "{what}: Euler characteristic");
+                    // assert_manifold checked the boundary and the Euler characteristic.
                 } else if method == Method::Adaptive {
                     // Boundary irregular vertices get finer cells along the boundary too.
                     assert!(
@@ -300,14 +315,7 @@ fn folds_tessellate_without_back_to_back_triangles() {
             let options = TessellateOptions::default().with_levels(3);
             let t = tessellate(&mesh, &CatmullClark, method, &options)
                 .unwrap_or_else(|e| panic!("{what}: {e}"));
-            let edges = t.edge_counts();
-            assert_eq!(edges.bad, 0, "{what}: non-manifold or flipped edges");
-            if topology.is_closed() {
-                assert_eq!(edges.boundary, 0, "{what}: cracks");
-                let euler =
-                    t.vertex_count() as i64 - edges.manifold as i64 + t.triangles.len() as i64;
-                assert_eq!(euler, topology.euler_characteristic(), "{what}: Euler");
-            }
+            assert_manifold(&t, &topology, &what);
         }
     }
 }

@@ -46,7 +46,7 @@ pub mod domain;
 mod exact;
 mod mesh;
 
-pub use mesh::{Provenance, TriMesh};
+pub use mesh::{EdgeCounts, Provenance, TriMesh};
 
 use crate::eval::{EvalOptions, Evaluator};
 use crate::mesh::{PolyMesh, Topology};
