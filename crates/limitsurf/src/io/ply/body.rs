@@ -1,0 +1,231 @@
+//! The PLY body: values of every type and encoding, and the vertex and face records.
+
+use super::header::{at_line, face_list, find, Element, Kind, Scalar};
+use super::PlyEncoding;
+use crate::mesh::PolyMesh;
+use crate::{Error, Result};
+
+/// An error message without its location, which the caller adds.
+pub(super) type Msg<T> = std::result::Result<T, String>;
+
+/// A cursor over the body; values of every type are returned as `f64`, which holds all
+/// PLY integer types exactly.
+pub(super) struct Body<'a> {
+    pub(super) data: &'a [u8],
+    pub(super) pos: usize,
+    pub(super) encoding: PlyEncoding,
+}
+
+impl<'a> Body<'a> {
+    fn value(&mut self, ty: Scalar) -> Msg<f64> {
+        if self.encoding == PlyEncoding::Ascii {
+            return self.ascii_value(ty);
+        }
+        let bytes = self.take(ty.size)?;
+        // Gather the bytes most significant first into the low bits of a u64.
+        let big = self.encoding == PlyEncoding::BinaryBigEndian;
+        let fold = |acc: u64, &b: &u8| (acc << 8) | u64::from(b);
+        let raw = match big {
+            true => bytes.iter().fold(0, fold),
+            false => bytes.iter().rev().fold(0, fold),
+        };
+        let shift = 64 - 8 * ty.size as u32;
+        Ok(match (ty.float, ty.size) {
+            (true, 4) => f64::from(f32::from_bits(raw as u32)),
+            (true, _) => f64::from_bits(raw),
+            // Sign-extend by moving the top bit of the value to bit 63 and back.
+            (false, _) if ty.signed => (((raw << shift) as i64) >> shift) as f64,
+            (false, _) => raw as f64,
+        })
+    }
+
+    fn take(&mut self, len: usize) -> Msg<&'a [u8]> {
+        let data: &'a [u8] = self.data;
+        let end = self.pos.checked_add(len);
+        let Some(bytes) = end.and_then(|end| data.get(self.pos..end)) else {
+            let (pos, size) = (self.pos, data.len());
+            return Err(format!(
+                "the data is truncated: a value at byte offset {pos} runs past the end of the \
+                 file ({size} bytes)"
+            ));
+        };
+        self.pos += len;
+        Ok(bytes)
+    }
+
+    fn ascii_value(&mut self, ty: Scalar) -> Msg<f64> {
+        let rest = self.data.get(self.pos..).unwrap_or(&[]);
+        let start = rest.iter().position(|b| !b.is_ascii_whitespace());
+        let Some(start) = start else {
+            return Err("the data ends too early: more values expected".to_string());
+        };
+        let tail = rest.get(start..).unwrap_or(&[]);
+        let len = tail
+            .iter()
+            .position(u8::is_ascii_whitespace)
+            .unwrap_or(tail.len());
+        self.pos += start + len;
+        let token = String::from_utf8_lossy(tail.get(..len).unwrap_or(&[]));
+        if ty.float {
+            return token
+                .parse()
+                .map_err(|_| format!("'{token}' is not a number"));
+        }
+        // i64 holds every PLY integer type; its conversion to f64 is exact for them.
+        let v: i64 = token
+            .parse()
+            .map_err(|_| format!("'{token}' is not an integer"))?;
+        Ok(v as f64)
+    }
+
+    /// Skip `n` values of type `ty`: by size in binary, one token at a time in ASCII.
+    fn skip(&mut self, ty: Scalar, n: u64) -> Msg<()> {
+        if self.encoding == PlyEncoding::Ascii {
+            // Each token takes at least one byte, so a huge `n` fails at the end of data.
+            let any = Scalar { float: true, ..ty };
+            return (0..n).try_for_each(|_| self.ascii_value(any).map(drop));
+        }
+        let len = usize::try_from(n).ok().and_then(|n| n.checked_mul(ty.size));
+        self.take(len.unwrap_or(usize::MAX)).map(drop)
+    }
+
+    /// A list length: a non-negative integer.
+    fn list_len(&mut self, ty: Scalar) -> Msg<u64> {
+        let v = self.value(ty)?;
+        if v < 0.0 {
+            return Err(format!("list length {v} is negative"));
+        }
+        Ok(v as u64)
+    }
+
+    fn skip_property(&mut self, kind: &Kind) -> Msg<()> {
+        match *kind {
+            Kind::Scalar(ty) => self.skip(ty, 1),
+            Kind::List(count, item) => {
+                let n = self.list_len(count)?;
+                self.skip(item, n)
+            }
+        }
+    }
+}
+
+pub(super) fn record_error(element: &Element, index: u64) -> impl Fn(String) -> Error + '_ {
+    move |msg| Error::invalid(format!("{} {index}", element.name), msg)
+}
+
+pub(super) fn skip_element(body: &mut Body, element: &Element) -> Result<()> {
+    if element.props.is_empty() {
+        return Ok(()); // Records without properties take no bytes: nothing to loop over.
+    }
+    for i in 0..element.count {
+        for p in &element.props {
+            body.skip_property(&p.kind)
+                .map_err(record_error(element, i))?;
+        }
+    }
+    Ok(())
+}
+
+/// What each vertex property feeds: a coordinate slot 0..3, a normal slot 3..6, or none.
+pub(super) fn vertex_slots(element: &Element) -> (Vec<Option<usize>>, bool) {
+    let names = ["x", "y", "z", "nx", "ny", "nz"];
+    let has_normals = names[3..].iter().all(|n| find(element, n).is_some());
+    let slot = |i| {
+        names
+            .iter()
+            .position(|&n| find(element, n).is_some_and(|(j, _)| j == i))
+    };
+    let slots = (0..element.props.len()).map(|i| slot(i).filter(|&s| s < 3 || has_normals));
+    (slots.collect(), has_normals)
+}
+
+pub(super) fn read_vertices(body: &mut Body, element: &Element, mesh: &mut PolyMesh) -> Result<()> {
+    if u32::try_from(element.count).is_err() {
+        return Err(at_line(
+            element.line,
+            "more vertices than 32-bit indices can address",
+        ));
+    }
+    // `check_sizes` bounded the count by the file size, so these reservations are too.
+    let count = usize::try_from(element.count).unwrap_or(0);
+    let (slots, has_normals) = vertex_slots(element);
+    mesh.positions = Vec::with_capacity(count.saturating_mul(3));
+    let mut normals = Vec::with_capacity(if has_normals {
+        count.saturating_mul(3)
+    } else {
+        0
+    });
+    for i in 0..element.count {
+        let mut record = [0.0f64; 6];
+        for (p, slot) in element.props.iter().zip(&slots) {
+            let err = record_error(element, i);
+            match (slot.and_then(|s| record.get_mut(s)), &p.kind) {
+                (Some(value), Kind::Scalar(ty)) => *value = body.value(*ty).map_err(err)?,
+                _ => body.skip_property(&p.kind).map_err(err)?,
+            }
+        }
+        mesh.positions.extend_from_slice(&record[..3]);
+        if has_normals {
+            normals.extend_from_slice(&record[3..]);
+        }
+    }
+    mesh.normals = has_normals.then_some(normals);
+    Ok(())
+}
+
+pub(super) fn read_faces(body: &mut Body, element: &Element, mesh: &mut PolyMesh) -> Result<()> {
+    let list = face_list(element).map(|(j, _)| j);
+    mesh.face_sizes = Vec::with_capacity(usize::try_from(element.count).unwrap_or(0));
+    for i in 0..element.count {
+        let err = record_error(element, i);
+        for (j, p) in element.props.iter().enumerate() {
+            match &p.kind {
+                Kind::List(count, item) if Some(j) == list => {
+                    read_face(body, *count, *item, mesh).map_err(&err)?;
+                }
+                kind => body.skip_property(kind).map_err(&err)?,
+            }
+        }
+    }
+    Ok(())
+}
+
+pub(super) fn read_face(
+    body: &mut Body,
+    count: Scalar,
+    item: Scalar,
+    mesh: &mut PolyMesh,
+) -> Msg<()> {
+    let n = body.list_len(count)?;
+    if n < 3 {
+        return Err(format!("face has {n} vertices; a face needs at least 3"));
+    }
+    // No reservation from `n`: every index read consumes input, so growth is bounded.
+    for _ in 0..n {
+        let v = body.value(item)?;
+        if v < 0.0 {
+            return Err(format!("vertex index {v} is negative"));
+        }
+        if v > f64::from(u32::MAX) {
+            return Err(format!("vertex index {v} does not fit in 32 bits"));
+        }
+        mesh.face_vertices.push(v as u32);
+    }
+    // A list count type is at most 32 bits wide, so `n` fits in u32.
+    mesh.face_sizes.push(u32::try_from(n).unwrap_or(u32::MAX));
+    Ok(())
+}
+
+/// Faces may precede vertices in a PLY file, so indices are checked once both are read.
+pub(super) fn check_face_indices(mesh: &PolyMesh) -> Result<()> {
+    let vertex_count = mesh.vertex_count();
+    for (f, face) in mesh.faces().enumerate() {
+        if let Some(&v) = face.iter().find(|&&v| v as usize >= vertex_count) {
+            return Err(Error::invalid(
+                format!("face {f}"),
+                format!("vertex index {v} out of range (the file has {vertex_count} vertices)"),
+            ));
+        }
+    }
+    Ok(())
+}

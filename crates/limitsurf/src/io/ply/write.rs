@@ -1,0 +1,119 @@
+//! Writing PLY: coordinates, normals, extra vertex properties, faces, and the tags.
+
+use super::{PlyEncoding, PropertyValues, VertexProperty};
+use crate::io::{usable_normals, Num};
+use crate::mesh::PolyMesh;
+use std::io::{BufWriter, Write};
+
+/// Write `mesh` as PLY in the given encoding.
+pub fn write_ply(
+    mesh: &PolyMesh,
+    w: &mut impl Write,
+    encoding: PlyEncoding,
+) -> std::io::Result<()> {
+    write_ply_with(mesh, &[], w, encoding)
+}
+
+/// Write `mesh` as PLY with extra per-vertex properties.
+pub fn write_ply_with(
+    mesh: &PolyMesh,
+    extra: &[VertexProperty],
+    w: &mut impl Write,
+    encoding: PlyEncoding,
+) -> std::io::Result<()> {
+    let mut w = BufWriter::new(w);
+    let normals = usable_normals(mesh);
+    let extra: Vec<&VertexProperty> = extra
+        .iter()
+        .filter(|p| p.values.len() == mesh.vertex_count())
+        .collect();
+    // `uchar` counts are what most tools expect; only faces over 255 corners need `uint`.
+    let uchar = mesh.faces().all(|f| f.len() <= 255);
+    write_header(&mut w, mesh, normals.is_some(), &extra, uchar, encoding)?;
+    let ascii = encoding == PlyEncoding::Ascii;
+    let big = encoding == PlyEncoding::BinaryBigEndian;
+    let f64_bytes: fn(f64) -> [u8; 8] = if big {
+        f64::to_be_bytes
+    } else {
+        f64::to_le_bytes
+    };
+    let u32_bytes: fn(u32) -> [u8; 4] = if big {
+        u32::to_be_bytes
+    } else {
+        u32::to_le_bytes
+    };
+    for (v, p) in mesh.positions.chunks_exact(3).enumerate() {
+        let n = normals.and_then(|n| n.get(3 * v..3 * v + 3)).unwrap_or(&[]);
+        for (k, &x) in p.iter().chain(n).enumerate() {
+            match ascii {
+                true => write!(w, "{}{}", if k == 0 { "" } else { " " }, Num(x))?,
+                false => w.write_all(&f64_bytes(x))?,
+            }
+        }
+        for p in &extra {
+            match (p.values, ascii) {
+                (PropertyValues::Uint(x), true) => write!(w, " {}", x[v])?,
+                (PropertyValues::Uint(x), false) => w.write_all(&u32_bytes(x[v]))?,
+                (PropertyValues::Double(x), true) => write!(w, " {}", Num(x[v]))?,
+                (PropertyValues::Double(x), false) => w.write_all(&f64_bytes(x[v]))?,
+            }
+        }
+        if ascii {
+            w.write_all(b"\n")?;
+        }
+    }
+    for face in mesh.faces() {
+        // `faces()` slices are at most a u32 face size long.
+        let len = u32::try_from(face.len()).unwrap_or(u32::MAX);
+        if ascii {
+            write!(w, "{len}")?;
+            face.iter().try_for_each(|v| write!(w, " {v}"))?;
+            w.write_all(b"\n")?;
+            continue;
+        }
+        match u8::try_from(len) {
+            Ok(len) if uchar => w.write_all(&[len])?,
+            _ => w.write_all(&u32_bytes(len))?,
+        }
+        face.iter().try_for_each(|&v| w.write_all(&u32_bytes(v)))?;
+    }
+    w.flush()
+}
+
+fn write_header(
+    w: &mut impl Write,
+    mesh: &PolyMesh,
+    normals: bool,
+    extra: &[&VertexProperty],
+    uchar: bool,
+    encoding: PlyEncoding,
+) -> std::io::Result<()> {
+    let format = match encoding {
+        PlyEncoding::Ascii => "ascii",
+        PlyEncoding::BinaryLittleEndian => "binary_little_endian",
+        PlyEncoding::BinaryBigEndian => "binary_big_endian",
+    };
+    writeln!(w, "ply\nformat {format} 1.0\ncomment limitsurf")?;
+    writeln!(w, "element vertex {}", mesh.vertex_count())?;
+    let names: &[&str] = if normals {
+        &["x", "y", "z", "nx", "ny", "nz"]
+    } else {
+        &["x", "y", "z"]
+    };
+    for name in names {
+        writeln!(w, "property double {name}")?;
+    }
+    for p in extra {
+        let kind = match p.values {
+            PropertyValues::Uint(_) => "uint",
+            PropertyValues::Double(_) => "double",
+        };
+        writeln!(w, "property {kind} {}", p.name)?;
+    }
+    let count_type = if uchar { "uchar" } else { "uint" };
+    writeln!(w, "element face {}", mesh.face_count())?;
+    writeln!(
+        w,
+        "property list {count_type} uint vertex_indices\nend_header"
+    )
+}
