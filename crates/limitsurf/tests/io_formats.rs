@@ -600,3 +600,74 @@ mod fuzz {
         }
     }
 }
+
+/// Creases, corners, holes and the rules survive OBJ and all three PLY encodings, and
+/// OFF, which cannot carry them, refuses the mesh instead of dropping them.
+#[test]
+fn tags_round_trip_through_obj_and_ply() {
+    use limitsurf::mesh::{
+        BoundaryInterpolation, Corner, Crease, CreaseMethod, FileRules, SubdivisionTags,
+        TriangleSubdivision,
+    };
+    let mut mesh = mixed_mesh(false);
+    mesh.tags = SubdivisionTags {
+        creases: vec![
+            Crease {
+                vertices: [0, 1],
+                sharpness: 1.4,
+            },
+            Crease {
+                vertices: [2, 3],
+                sharpness: 10.0,
+            },
+        ],
+        corners: vec![
+            Corner {
+                vertex: 1,
+                sharpness: 2.7,
+            },
+            Corner {
+                vertex: 4,
+                sharpness: 0.3,
+            },
+        ],
+        holes: vec![2],
+        rules: FileRules {
+            boundary: Some(BoundaryInterpolation::None),
+            crease_method: Some(CreaseMethod::Chaikin),
+            triangles: Some(TriangleSubdivision::Smooth),
+        },
+    };
+    let mut text = Vec::new();
+    write_obj(&mesh, &mut text).unwrap();
+    assert_eq!(
+        read_obj(std::str::from_utf8(&text).unwrap()).unwrap().tags,
+        mesh.tags
+    );
+    for encoding in [
+        PlyEncoding::Ascii,
+        PlyEncoding::BinaryLittleEndian,
+        PlyEncoding::BinaryBigEndian,
+    ] {
+        let mut bytes = Vec::new();
+        write_ply(&mesh, &mut bytes, encoding).unwrap();
+        let back = read_ply(&bytes).unwrap();
+        assert_eq!(back.tags, mesh.tags, "{encoding:?}");
+        assert_same(&back, &mesh, &format!("{encoding:?}"));
+    }
+    let mut sink = Vec::new();
+    let e = write_mesh_to(&mut sink, &mesh, MeshFormat::Off).unwrap_err();
+    assert!(e.to_string().contains("OFF cannot carry"), "{e}");
+    // A crease element without its sharpness, and an unknown rule comment, name the line.
+    let bad = "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n\
+               property float z\nelement face 1\nproperty list uchar int vertex_indices\n\
+               element crease 1\nproperty int vertex1\nproperty int vertex2\nend_header\n\
+               0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n0 1\n";
+    assert_mentions(&message(read_ply(bad.as_bytes())), &["line 9", "sharpness"]);
+    let bad = "ply\nformat ascii 1.0\ncomment limitsurf vertexedit 3\nelement vertex 0\n\
+               property float x\nproperty float y\nproperty float z\nend_header\n";
+    assert_mentions(
+        &message(read_ply(bad.as_bytes())),
+        &["line 3", "vertexedit"],
+    );
+}

@@ -131,11 +131,11 @@ pub fn write_mesh_to(
     format: MeshFormat,
 ) -> std::io::Result<()> {
     let carries_tags = mesh.tags != crate::mesh::SubdivisionTags::default();
-    if carries_tags && format != MeshFormat::Obj {
+    if carries_tags && format == MeshFormat::Off {
         // Dropping creases or holes would change the surface the file describes.
         return Err(std::io::Error::new(
             std::io::ErrorKind::InvalidInput,
-            "only OBJ carries creases, corners, holes and rule tags; write .obj",
+            "OFF cannot carry creases, corners, holes or rule tags; write .obj or .ply",
         ));
     }
     match format {

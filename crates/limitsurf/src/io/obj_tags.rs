@@ -188,26 +188,13 @@ pub(super) fn write_tags(tags: &SubdivisionTags, w: &mut impl Write) -> std::io:
     }
     let r = &tags.rules;
     if let Some(b) = r.boundary {
-        let code = match b {
-            BoundaryInterpolation::None => 0,
-            BoundaryInterpolation::EdgeAndCorner => 1,
-            BoundaryInterpolation::EdgeOnly => 2,
-        };
-        writeln!(w, "t interpolateboundary 1/0/0 {code}")?;
+        writeln!(w, "t interpolateboundary 1/0/0 {}", b.tag_code())?;
     }
     if let Some(m) = r.crease_method {
-        let s = match m {
-            CreaseMethod::Uniform => "normal",
-            CreaseMethod::Chaikin => "chaikin",
-        };
-        writeln!(w, "t creasemethod 0/0/1 {s}")?;
+        writeln!(w, "t creasemethod 0/0/1 {}", m.tag_name())?;
     }
     if let Some(t) = r.triangles {
-        let s = match t {
-            TriangleSubdivision::CatmullClark => "catmark",
-            TriangleSubdivision::Smooth => "smooth",
-        };
-        writeln!(w, "t smoothtriangles 0/0/1 {s}")?;
+        writeln!(w, "t smoothtriangles 0/0/1 {}", t.tag_name())?;
     }
     Ok(())
 }

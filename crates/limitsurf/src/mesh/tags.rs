@@ -64,6 +64,15 @@ impl BoundaryInterpolation {
             Self::EdgeAndCorner => "edge-and-corner",
         }
     }
+
+    /// The value of OpenSubdiv's `interpolateboundary` tag: 0, 1 or 2.
+    pub fn tag_code(self) -> u8 {
+        match self {
+            Self::None => 0,
+            Self::EdgeAndCorner => 1,
+            Self::EdgeOnly => 2,
+        }
+    }
 }
 
 /// How semi-sharp creases decay from level to level (OpenSubdiv's `CreasingMethod`).
@@ -94,6 +103,14 @@ impl CreaseMethod {
             Self::Chaikin => "chaikin",
         }
     }
+
+    /// The value of OpenSubdiv's `creasemethod` tag: `normal` or `chaikin`.
+    pub fn tag_name(self) -> &'static str {
+        match self {
+            Self::Uniform => "normal",
+            Self::Chaikin => "chaikin",
+        }
+    }
 }
 
 /// The edge rule next to triangles (OpenSubdiv's `TriangleSubdivision`).
@@ -121,6 +138,14 @@ impl TriangleSubdivision {
     pub fn name(self) -> &'static str {
         match self {
             Self::CatmullClark => "catmull-clark",
+            Self::Smooth => "smooth",
+        }
+    }
+
+    /// The value of OpenSubdiv's `smoothtriangles` tag: `catmark` or `smooth`.
+    pub fn tag_name(self) -> &'static str {
+        match self {
+            Self::CatmullClark => "catmark",
             Self::Smooth => "smooth",
         }
     }

@@ -127,15 +127,18 @@ pub(super) fn skip_element(body: &mut Body, element: &Element) -> Result<()> {
 }
 
 /// What each vertex property feeds: a coordinate slot 0..3, a normal slot 3..6, or none.
+/// What each vertex property feeds: a coordinate slot 0..3, a normal slot 3..6, the
+/// sharpness (slot 6), or none.
 pub(super) fn vertex_slots(element: &Element) -> (Vec<Option<usize>>, bool) {
-    let names = ["x", "y", "z", "nx", "ny", "nz"];
-    let has_normals = names[3..].iter().all(|n| find(element, n).is_some());
+    let names = ["x", "y", "z", "nx", "ny", "nz", "sharpness"];
+    let has_normals = names[3..6].iter().all(|n| find(element, n).is_some());
     let slot = |i| {
         names
             .iter()
             .position(|&n| find(element, n).is_some_and(|(j, _)| j == i))
     };
-    let slots = (0..element.props.len()).map(|i| slot(i).filter(|&s| s < 3 || has_normals));
+    let slots =
+        (0..element.props.len()).map(|i| slot(i).filter(|&s| s < 3 || s == 6 || has_normals));
     (slots.collect(), has_normals)
 }
 
@@ -156,7 +159,7 @@ pub(super) fn read_vertices(body: &mut Body, element: &Element, mesh: &mut PolyM
         0
     });
     for i in 0..element.count {
-        let mut record = [0.0f64; 6];
+        let mut record = [0.0f64; 7];
         for (p, slot) in element.props.iter().zip(&slots) {
             let err = record_error(element, i);
             match (slot.and_then(|s| record.get_mut(s)), &p.kind) {
@@ -166,7 +169,15 @@ pub(super) fn read_vertices(body: &mut Body, element: &Element, mesh: &mut PolyM
         }
         mesh.positions.extend_from_slice(&record[..3]);
         if has_normals {
-            normals.extend_from_slice(&record[3..]);
+            normals.extend_from_slice(&record[3..6]);
+        }
+        let sharpness = record[6] as f32;
+        if sharpness > 0.0 || sharpness.is_nan() {
+            // NaN is kept, for the topology's check to name the vertex.
+            mesh.tags.corners.push(crate::mesh::Corner {
+                vertex: i as u32,
+                sharpness,
+            });
         }
     }
     mesh.normals = has_normals.then_some(normals);
@@ -175,6 +186,7 @@ pub(super) fn read_vertices(body: &mut Body, element: &Element, mesh: &mut PolyM
 
 pub(super) fn read_faces(body: &mut Body, element: &Element, mesh: &mut PolyMesh) -> Result<()> {
     let list = face_list(element).map(|(j, _)| j);
+    let hole = find(element, "hole").map(|(j, _)| j);
     mesh.face_sizes = Vec::with_capacity(usize::try_from(element.count).unwrap_or(0));
     for i in 0..element.count {
         let err = record_error(element, i);
@@ -183,9 +195,42 @@ pub(super) fn read_faces(body: &mut Body, element: &Element, mesh: &mut PolyMesh
                 Kind::List(count, item) if Some(j) == list => {
                     read_face(body, *count, *item, mesh).map_err(&err)?;
                 }
+                Kind::Scalar(ty) if Some(j) == hole => {
+                    if body.value(*ty).map_err(&err)? != 0.0 {
+                        mesh.tags.holes.push(i as u32);
+                    }
+                }
                 kind => body.skip_property(kind).map_err(&err)?,
             }
         }
+    }
+    Ok(())
+}
+
+/// The `crease` element: scalar `vertex1`, `vertex2` (vertex indices) and `sharpness`.
+pub(super) fn read_creases(body: &mut Body, element: &Element, mesh: &mut PolyMesh) -> Result<()> {
+    let slot = |name| find(element, name).map(|(j, _)| j);
+    let slots = [slot("vertex1"), slot("vertex2"), slot("sharpness")];
+    for i in 0..element.count {
+        let err = record_error(element, i);
+        let mut record = [0.0f64; 3];
+        for (j, p) in element.props.iter().enumerate() {
+            match (slots.iter().position(|&s| s == Some(j)), &p.kind) {
+                (Some(k), Kind::Scalar(ty)) => record[k] = body.value(*ty).map_err(&err)?,
+                (_, kind) => body.skip_property(kind).map_err(&err)?,
+            }
+        }
+        let index = |x: f64| -> Result<u32> {
+            if x >= 0.0 && x <= f64::from(u32::MAX) && x.fract() == 0.0 {
+                Ok(x as u32)
+            } else {
+                Err(err(format!("vertex index {x} is not a valid index")))
+            }
+        };
+        mesh.tags.creases.push(crate::mesh::Crease {
+            vertices: [index(record[0])?, index(record[1])?],
+            sharpness: record[2] as f32,
+        });
     }
     Ok(())
 }

@@ -63,6 +63,8 @@ pub(super) struct Header {
     pub(super) encoding: PlyEncoding,
     pub(super) elements: Vec<Element>,
     pub(super) body_start: usize,
+    /// `comment limitsurf …` lines: (line number, the words after `limitsurf`).
+    pub(super) rules: Vec<(usize, Vec<String>)>,
 }
 
 pub(super) fn at_line(n: usize, msg: impl Into<String>) -> Error {
@@ -72,6 +74,7 @@ pub(super) fn at_line(n: usize, msg: impl Into<String>) -> Error {
 /// Parse the header up to and including `end_header` and its line break.
 pub(super) fn parse_header(bytes: &[u8]) -> Result<Header> {
     let (mut pos, mut encoding, mut elements) = (0, None, Vec::<Element>::new());
+    let mut rules = Vec::new();
     for n in 1.. {
         let rest = bytes.get(pos..).unwrap_or(&[]);
         let Some(len) = rest.iter().position(|&b| b == b'\n') else {
@@ -95,6 +98,9 @@ pub(super) fn parse_header(bytes: &[u8]) -> Result<Header> {
                 let element = element.ok_or_else(|| at_line(n, "a property before any element"))?;
                 element.props.push(parse_property(n, &tokens)?);
             }
+            Some("comment") if tokens.get(1) == Some(&"limitsurf") && tokens.len() > 2 => {
+                rules.push((n, tokens[2..].iter().map(|t| t.to_string()).collect()));
+            }
             Some("comment" | "obj_info") | None => {}
             Some(other) => return Err(at_line(n, format!("unknown header keyword '{other}'"))),
         }
@@ -106,6 +112,7 @@ pub(super) fn parse_header(bytes: &[u8]) -> Result<Header> {
         encoding,
         elements,
         body_start,
+        rules,
     })
 }
 
@@ -133,7 +140,7 @@ pub(super) fn parse_element(n: usize, tokens: &[&str], seen: &[Element]) -> Resu
     let count: u64 = count
         .parse()
         .map_err(|_| at_line(n, format!("element count '{count}' is not a valid count")))?;
-    if matches!(*name, "vertex" | "face") && seen.iter().any(|e| e.name == *name) {
+    if matches!(*name, "vertex" | "face" | "crease") && seen.iter().any(|e| e.name == *name) {
         return Err(at_line(n, format!("a second '{name}' element")));
     }
     let (name, props, line) = (name.to_string(), Vec::new(), n);
@@ -185,6 +192,22 @@ pub(super) fn check_element(element: &Element) -> Result<()> {
                 }
                 None if axis.len() == 1 => {
                     let msg = format!("element 'vertex' has no '{axis}' property");
+                    return Err(at_line(element.line, msg));
+                }
+                _ => {}
+            }
+        }
+    } else if element.name == "crease" {
+        for name in ["vertex1", "vertex2", "sharpness"] {
+            match find(element, name) {
+                Some((_, p)) if matches!(p.kind, Kind::List(..)) => {
+                    return Err(at_line(
+                        p.line,
+                        format!("crease '{name}' must not be a list"),
+                    ));
+                }
+                None => {
+                    let msg = format!("element 'crease' has no '{name}' property");
                     return Err(at_line(element.line, msg));
                 }
                 _ => {}

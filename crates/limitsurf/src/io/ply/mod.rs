@@ -9,6 +9,16 @@
 //! `face u v`), and a `uchar` (or `uint`, for faces of more than 255 corners) count
 //! with `uint` indices.
 //!
+//! Tags (OpenSubdiv's creases, corners and holes; `mesh::SubdivisionTags`): a `vertex`
+//! property `sharpness` (any scalar type; > 0 makes the vertex a corner), a `face`
+//! property `hole` (any scalar type; nonzero makes the face a hole), and an element
+//! `crease` with scalar properties `vertex1`, `vertex2` (0-based vertex indices) and
+//! `sharpness`. Sharpness is read as an `f32`, as OpenSubdiv stores it. The rules are
+//! header comments: `comment limitsurf interpolateboundary 0|1|2`, `comment limitsurf
+//! creasemethod normal|chaikin`, `comment limitsurf smoothtriangles catmark|smooth`
+//! (the values of the OBJ tags, `io/obj_tags.rs`). The writer writes them back the same
+//! way (sharpness as `double`, holes as `uchar`).
+//!
 //! Hostile headers: before anything is reserved, the element counts are checked against
 //! the bytes that follow the header, using each element's smallest possible record.
 
@@ -18,7 +28,7 @@ mod write;
 
 use crate::mesh::PolyMesh;
 use crate::Result;
-use body::{check_face_indices, read_faces, read_vertices, skip_element, Body};
+use body::{check_face_indices, read_creases, read_faces, read_vertices, skip_element, Body};
 use header::{check_sizes, parse_header};
 pub use write::{write_ply, write_ply_with};
 
@@ -48,10 +58,12 @@ pub fn read_ply(bytes: &[u8]) -> Result<PolyMesh> {
         match element.name.as_str() {
             "vertex" => read_vertices(&mut body, element, &mut mesh)?,
             "face" => read_faces(&mut body, element, &mut mesh)?,
+            "crease" => read_creases(&mut body, element, &mut mesh)?,
             _ => skip_element(&mut body, element)?,
         }
     }
     check_face_indices(&mesh)?;
+    mesh.tags.rules = rules(&header.rules)?;
     Ok(mesh)
 }
 
@@ -78,4 +90,31 @@ impl PropertyValues<'_> {
             PropertyValues::Double(v) => v.len(),
         }
     }
+}
+
+/// The rules of `comment limitsurf interpolateboundary|creasemethod|smoothtriangles V`
+/// lines, with the values of the OBJ tags (`io/obj_tags.rs`).
+fn rules(lines: &[(usize, Vec<String>)]) -> Result<crate::mesh::FileRules> {
+    let mut tags = crate::mesh::SubdivisionTags::default();
+    for (n, words) in lines {
+        let counts = match words.first().map(String::as_str) {
+            Some("interpolateboundary") => "1/0/0",
+            Some("creasemethod" | "smoothtriangles") => "0/0/1",
+            _ => {
+                return Err(crate::Error::invalid(
+                    format!("line {n}"),
+                    format!(
+                        "unknown limitsurf comment '{}'; expected interpolateboundary, \
+                         creasemethod or smoothtriangles",
+                        words.join(" ")
+                    ),
+                ))
+            }
+        };
+        let tokens = std::iter::once(words[0].as_str())
+            .chain(std::iter::once(counts))
+            .chain(words[1..].iter().map(String::as_str));
+        super::obj_tags::read_tag(*n, tokens, &mut tags)?;
+    }
+    Ok(tags.rules)
 }

@@ -23,13 +23,44 @@ pub fn write_ply_with(
 ) -> std::io::Result<()> {
     let mut w = BufWriter::new(w);
     let normals = usable_normals(mesh);
+    let tags = &mesh.tags;
+    // Corners as a per-vertex `sharpness`, holes as a per-face `hole`, creases as
+    // their own element (module docs of `io/ply`).
+    let sharpness: Option<Vec<f64>> = (!tags.corners.is_empty()).then(|| {
+        let mut s = vec![0.0; mesh.vertex_count()];
+        for c in &tags.corners {
+            if let Some(x) = s.get_mut(c.vertex as usize) {
+                *x = f64::from(c.sharpness);
+            }
+        }
+        s
+    });
+    let holes: Option<Vec<bool>> = (!tags.holes.is_empty()).then(|| {
+        let mut h = vec![false; mesh.face_count()];
+        for &f in &tags.holes {
+            if let Some(x) = h.get_mut(f as usize) {
+                *x = true;
+            }
+        }
+        h
+    });
+    let corner_property = sharpness.as_deref().map(|s| VertexProperty {
+        name: "sharpness",
+        values: PropertyValues::Double(s),
+    });
     let extra: Vec<&VertexProperty> = extra
         .iter()
+        .chain(corner_property.as_ref())
         .filter(|p| p.values.len() == mesh.vertex_count())
         .collect();
     // `uchar` counts are what most tools expect; only faces over 255 corners need `uint`.
     let uchar = mesh.faces().all(|f| f.len() <= 255);
-    write_header(&mut w, mesh, normals.is_some(), &extra, uchar, encoding)?;
+    let layout = Layout {
+        normals: normals.is_some(),
+        uchar,
+        holes: holes.is_some(),
+    };
+    write_header(&mut w, mesh, &layout, &extra, encoding)?;
     let ascii = encoding == PlyEncoding::Ascii;
     let big = encoding == PlyEncoding::BinaryBigEndian;
     let f64_bytes: fn(f64) -> [u8; 8] = if big {
@@ -62,12 +93,16 @@ pub fn write_ply_with(
             w.write_all(b"\n")?;
         }
     }
-    for face in mesh.faces() {
+    for (f, face) in mesh.faces().enumerate() {
         // `faces()` slices are at most a u32 face size long.
         let len = u32::try_from(face.len()).unwrap_or(u32::MAX);
+        let hole = holes.as_ref().map(|h| u8::from(h[f]));
         if ascii {
             write!(w, "{len}")?;
             face.iter().try_for_each(|v| write!(w, " {v}"))?;
+            if let Some(h) = hole {
+                write!(w, " {h}")?;
+            }
             w.write_all(b"\n")?;
             continue;
         }
@@ -76,16 +111,36 @@ pub fn write_ply_with(
             _ => w.write_all(&u32_bytes(len))?,
         }
         face.iter().try_for_each(|&v| w.write_all(&u32_bytes(v)))?;
+        if let Some(h) = hole {
+            w.write_all(&[h])?;
+        }
+    }
+    for c in &tags.creases {
+        let [a, b] = c.vertices;
+        let s = f64::from(c.sharpness);
+        if ascii {
+            writeln!(w, "{a} {b} {}", Num(s))?;
+        } else {
+            w.write_all(&u32_bytes(a))?;
+            w.write_all(&u32_bytes(b))?;
+            w.write_all(&f64_bytes(s))?;
+        }
     }
     w.flush()
+}
+
+/// What the header declares beyond the coordinates.
+struct Layout {
+    normals: bool,
+    uchar: bool,
+    holes: bool,
 }
 
 fn write_header(
     w: &mut impl Write,
     mesh: &PolyMesh,
-    normals: bool,
+    layout: &Layout,
     extra: &[&VertexProperty],
-    uchar: bool,
     encoding: PlyEncoding,
 ) -> std::io::Result<()> {
     let format = match encoding {
@@ -94,8 +149,9 @@ fn write_header(
         PlyEncoding::BinaryBigEndian => "binary_big_endian",
     };
     writeln!(w, "ply\nformat {format} 1.0\ncomment limitsurf")?;
+    write_rules(w, &mesh.tags.rules)?;
     writeln!(w, "element vertex {}", mesh.vertex_count())?;
-    let names: &[&str] = if normals {
+    let names: &[&str] = if layout.normals {
         &["x", "y", "z", "nx", "ny", "nz"]
     } else {
         &["x", "y", "z"]
@@ -110,10 +166,32 @@ fn write_header(
         };
         writeln!(w, "property {kind} {}", p.name)?;
     }
-    let count_type = if uchar { "uchar" } else { "uint" };
+    let count_type = if layout.uchar { "uchar" } else { "uint" };
     writeln!(w, "element face {}", mesh.face_count())?;
-    writeln!(
-        w,
-        "property list {count_type} uint vertex_indices\nend_header"
-    )
+    writeln!(w, "property list {count_type} uint vertex_indices")?;
+    if layout.holes {
+        writeln!(w, "property uchar hole")?;
+    }
+    if !mesh.tags.creases.is_empty() {
+        writeln!(w, "element crease {}", mesh.tags.creases.len())?;
+        writeln!(
+            w,
+            "property uint vertex1\nproperty uint vertex2\nproperty double sharpness"
+        )?;
+    }
+    writeln!(w, "end_header")
+}
+
+/// The file's rules as `comment limitsurf …` lines.
+fn write_rules(w: &mut impl Write, rules: &crate::mesh::FileRules) -> std::io::Result<()> {
+    if let Some(b) = rules.boundary {
+        writeln!(w, "comment limitsurf interpolateboundary {}", b.tag_code())?;
+    }
+    if let Some(m) = rules.crease_method {
+        writeln!(w, "comment limitsurf creasemethod {}", m.tag_name())?;
+    }
+    if let Some(t) = rules.triangles {
+        writeln!(w, "comment limitsurf smoothtriangles {}", t.tag_name())?;
+    }
+    Ok(())
 }
