@@ -53,6 +53,15 @@ fn face_with_a_repeated_vertex() {
 fn duplicate_faces() {
     let m = PolyMesh::from_faces(&square_grid_points(), &[vec![0, 1, 4, 3], vec![1, 4, 3, 0]]);
     has_all(&message(&m), &["face 1", "duplicates face 0"]);
+    // A face and its reverse are two faces back to back, which OpenSubdiv accepts; a
+    // third copy is a duplicate again.
+    let pair = [vec![0, 1, 4, 3], vec![4, 1, 0, 3]];
+    let m = PolyMesh::from_faces(&square_grid_points(), &pair);
+    assert!(limitsurf::mesh::Topology::new(&m).is_ok());
+    let mut triple = pair.to_vec();
+    triple.push(vec![3, 0, 1, 4]);
+    let m = PolyMesh::from_faces(&square_grid_points(), &triple);
+    has_all(&message(&m), &["face 2", "duplicates face 0"]);
 }
 
 #[test]

@@ -1,6 +1,6 @@
 //! Sharp features against OpenSubdiv 3.5: semi-sharp and infinitely sharp creases,
 //! corners, darts, creases through and meeting at EVs, holes, both crease methods, the
-//! smooth-triangle rule and every boundary rule. For each case, levels 1–4: the refined
+//! smooth-triangle rule, every boundary rule, folds and faces back to back. For each case, levels 1–4: the refined
 //! positions equal OpenSubdiv's to 1e-12 relative (matched by position, since the two
 //! libraries number vertices differently) and the faces that have a surface are the
 //! same faces. Test meshes are our own (`limitsurf::shapes`).
@@ -102,9 +102,64 @@ fn compare(case: &Case) -> f64 {
             .filter(|(_, &h)| !h)
             .map(|(f, _)| f.clone())
             .collect();
-        same_faces(&our_faces, &their_faces, &map).unwrap_or_else(|e| panic!("{what}: {e}"));
+        if let Err(e) = same_faces(&our_faces, &their_faces, &map) {
+            // Coincident points (faces back to back have coincident face points) make
+            // the matching by position ambiguous: compare the faces by their corners'
+            // positions instead.
+            let ours = faces_by_position(&our_faces, &our_pos);
+            let theirs = faces_by_position(&their_faces, &osd.positions);
+            if let Some(i) =
+                (0..ours.len().max(theirs.len())).find(|&i| ours.get(i) != theirs.get(i))
+            {
+                panic!(
+                    "{what}: {e}; by position, face {i} differs: {:?} vs {:?}",
+                    ours.get(i),
+                    theirs.get(i)
+                );
+            }
+        }
     }
     worst
+}
+
+/// A regular `n`-gon and its reverse: a closed cage of two faces back to back.
+fn back_to_back(n: usize) -> PolyMesh {
+    let p: Vec<[f64; 3]> = (0..n)
+        .map(|i| {
+            let a = 2.0 * std::f64::consts::PI * i as f64 / n as f64;
+            [a.cos(), a.sin(), 0.1 * (3.0 * a).sin()]
+        })
+        .collect();
+    let face: Vec<u32> = (0..n as u32).collect();
+    let back: Vec<u32> = face.iter().rev().copied().collect();
+    PolyMesh::from_faces(&p, &[face, back])
+}
+
+/// Each face as its corners' positions (to 1e-8, far above the 1e-12 agreement and far
+/// below the distance of distinct points here), in its smallest rotation, sorted.
+fn faces_by_position(faces: &[Vec<u32>], positions: &[[f64; 3]]) -> Vec<Vec<[i64; 3]>> {
+    let mut out: Vec<Vec<[i64; 3]>> = faces
+        .iter()
+        .map(|f| {
+            let corners: Vec<[i64; 3]> = f
+                .iter()
+                // The offset keeps the rounding boundaries off the dyadic values
+                // refinement produces.
+                .map(|&v| positions[v as usize].map(|x| (x * 1e8 + 0.271_828).round() as i64))
+                .collect();
+            // The smallest rotation (corners may repeat a position).
+            (0..corners.len())
+                .map(|k| {
+                    let mut r = corners.clone();
+                    r.rotate_left(k);
+                    r
+                })
+                .min()
+                .unwrap_or_default()
+        })
+        .collect();
+    out.sort();
+    out
 }
 
 fn with(mesh: PolyMesh, tags: SubdivisionTags) -> PolyMesh {
@@ -235,6 +290,16 @@ fn cases() -> Vec<Case> {
         Case {
             name: "folded cube (an interior valence-2 vertex), a sharp edge at the fold",
             mesh: with(shapes::folded_cube(), tags(vec![crease(4, 8, 2.0)])),
+            options: d(),
+        },
+        Case {
+            name: "two quads back to back",
+            mesh: back_to_back(4),
+            options: d(),
+        },
+        Case {
+            name: "two hexagons back to back, a semi-sharp edge",
+            mesh: with(back_to_back(6), tags(vec![crease(0, 1, 1.5)])),
             options: d(),
         },
         Case {

@@ -69,7 +69,8 @@ impl Topology {
     /// Validate `mesh` and build its adjacency.
     ///
     /// Errors name the culprit: out-of-range indices, faces with fewer than 3 or repeated
-    /// vertices, duplicate faces, non-finite coordinates, edges shared by more than two
+    /// vertices, duplicate faces (a face and its reverse, back to back, are accepted),
+    /// non-finite coordinates, edges shared by more than two
     /// faces, vertices whose faces form several fans, neighbouring faces of opposite
     /// orientation, an empty mesh, and valences above `options.max_valence`.
     pub fn with_options(mesh: &PolyMesh, options: &TopologyOptions) -> Result<Self> {

@@ -91,18 +91,41 @@ fn check_face(f: usize, face: &[u32], vertex_count: usize) -> Result<()> {
     Ok(())
 }
 
-/// Refuse two faces over the same set of vertices.
+/// Refuse two faces over the same set of vertices, unless they are one face and its
+/// reverse (two faces back to back, which OpenSubdiv accepts: every edge then has two
+/// faces of opposite orientation, and the pair is a closed manifold).
 pub(super) fn check_duplicate_faces(mesh: &PolyMesh) -> Result<()> {
-    let mut seen: HashMap<Vec<u32>, usize> = HashMap::with_capacity(mesh.face_count());
+    let mut seen: HashMap<Vec<u32>, (usize, Vec<u32>, bool)> =
+        HashMap::with_capacity(mesh.face_count());
     for (f, face) in mesh.faces().enumerate() {
         let mut key = face.to_vec();
         key.sort_unstable();
-        if let Some(g) = seen.insert(key, f) {
-            return Err(Error::invalid(
-                format!("face {f}"),
-                format!("duplicates face {g} (same vertices {face:?})"),
-            ));
+        match seen.get_mut(&key) {
+            None => {
+                seen.insert(key, (f, face.to_vec(), false));
+            }
+            Some((g, first, paired)) => {
+                if *paired || !reversed(first, face) {
+                    return Err(Error::invalid(
+                        format!("face {f}"),
+                        format!("duplicates face {g} (same vertices {face:?})"),
+                    ));
+                }
+                *paired = true;
+            }
         }
     }
     Ok(())
+}
+
+/// True when `b` runs through the same cycle as `a` the other way round.
+fn reversed(a: &[u32], b: &[u32]) -> bool {
+    let n = a.len();
+    if n != b.len() {
+        return false;
+    }
+    let Some(start) = b.iter().position(|&v| v == a[0]) else {
+        return false;
+    };
+    (0..n).all(|i| a[i] == b[(start + n - i) % n])
 }
