@@ -173,23 +173,36 @@ fn bad_input_exits_2_with_one_line() {
         "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 -1 0\nv 0 0 1\nf 1 2 3\nf 2 1 4\nf 1 2 5\n",
     )
     .unwrap();
-    // `info` describes what refinement refuses (issue 12); `refine` still refuses it.
+    // `info` describes what the topology refuses (issue 12); `refine` refines it through
+    // its manifold copy, as OpenSubdiv does, but not yet to the limit.
     let o = limitsurf(&["info", s(&nonmanifold), "--json"]);
     assert!(o.status.success(), "{}", stderr(&o));
     let v: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
     assert_eq!(v["manifold"], false);
     assert_eq!(v["non_manifold_edges"], 1);
     assert!(v["refusal"].as_str().unwrap().contains("edge 0-1"));
+    let refined = dir.join("x.obj");
+    let o = limitsurf(&[
+        "refine",
+        s(&nonmanifold),
+        "--levels",
+        "1",
+        "-o",
+        s(&refined),
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert_eq!(info_json(&refined)["faces"], 9);
     assert_bad_input(
         &limitsurf(&[
             "refine",
             s(&nonmanifold),
             "--levels",
             "1",
+            "--limit",
             "-o",
-            s(&dir.join("x.obj")),
+            s(&refined),
         ]),
-        &["edge 0-1"],
+        &["non-manifold"],
     );
 
     let nan = dir.join("nan.off");

@@ -11,8 +11,8 @@
 mod common;
 
 use common::oracle::{
-    match_points, max_rel_diff, oracle_refine_tagged, require_oracle, same_faces, OracleOptions,
-    OracleTags,
+    match_points, max_rel_diff, oracle_refine_tagged, require_oracle, same_faces, OracleLevel,
+    OracleOptions, OracleTags,
 };
 use limitsurf::mesh::{
     BoundaryInterpolation, Corner, Crease, CreaseMethod, PolyMesh, SubdivisionTags, Topology,
@@ -64,21 +64,26 @@ fn oracle_options(options: &RefineOptions) -> OracleOptions {
     }
 }
 
+/// OpenSubdiv's levels 1 to [`LEVELS`] of `mesh` (its tags included) under `options`.
+fn oracle_levels(name: &str, mesh: &PolyMesh, options: &RefineOptions) -> Vec<OracleLevel> {
+    let faces: Vec<Vec<u32>> = mesh.faces().map(|f| f.to_vec()).collect();
+    oracle_refine_tagged(
+        &points(&mesh.positions),
+        &faces,
+        &oracle_tags(&mesh.tags),
+        LEVELS as u32,
+        &oracle_options(options),
+    )
+    .unwrap_or_else(|e| panic!("{name}: oracle failed: {e}"))
+}
+
 /// Refine `case` with both libraries and return the worst relative position difference.
 fn compare(case: &Case) -> f64 {
     let mesh = &case.mesh;
     let topology = Topology::new(mesh).unwrap_or_else(|e| panic!("{}: {e}", case.name));
     let plan = RefinementPlan::new(&topology, &CatmullClark, LEVELS, &case.options).unwrap();
     let ours = plan.refine_all(&mesh.positions).unwrap();
-    let faces: Vec<Vec<u32>> = mesh.faces().map(|f| f.to_vec()).collect();
-    let theirs = oracle_refine_tagged(
-        &points(&mesh.positions),
-        &faces,
-        &oracle_tags(&mesh.tags),
-        LEVELS as u32,
-        &oracle_options(&case.options),
-    )
-    .unwrap_or_else(|e| panic!("{}: oracle failed: {e}", case.name));
+    let theirs = oracle_levels(case.name, mesh, &case.options);
     let mut worst = 0.0f64;
     for level in 1..=LEVELS {
         let what = format!("{} level {level}", case.name);
@@ -349,5 +354,127 @@ fn sharp_features_refine_as_in_opensubdiv() {
     for case in cases() {
         let worst = compare(&case);
         println!("{:<60} worst relative difference {worst:.1e}", case.name);
+    }
+}
+
+/// Pages of quads around the axis from (0,0,0) to (1,0,0): `pages` quads sharing that
+/// edge (a fin for 3, a book beyond), each `rows` quads deep, optionally the axis split
+/// in two edges (a non-manifold crease through its middle vertex).
+fn book(pages: usize, split_axis: bool) -> PolyMesh {
+    let axis: Vec<[f64; 3]> = if split_axis {
+        vec![[0.0, 0.0, 0.0], [0.5, 0.0, 0.02], [1.0, 0.0, 0.0]]
+    } else {
+        vec![[0.0, 0.0, 0.0], [1.0, 0.0, 0.0]]
+    };
+    let mut p = axis.clone();
+    let mut faces = Vec::new();
+    for k in 0..pages {
+        let a = 2.0 * std::f64::consts::PI * k as f64 / pages as f64 + 0.1;
+        let base = p.len() as u32;
+        for (i, q) in axis.iter().enumerate() {
+            p.push([q[0] + 0.1 * i as f64, a.cos(), a.sin()]);
+        }
+        for i in 0..axis.len() - 1 {
+            let (i0, i1) = (i as u32, i as u32 + 1);
+            faces.push(vec![i0, i1, base + i1, base + i0]);
+        }
+    }
+    PolyMesh::from_faces(&p, &faces)
+}
+
+/// Two cubes touching at one vertex (a bowtie inside a closed cage).
+fn two_cubes() -> PolyMesh {
+    let a = shapes::cube();
+    let mut positions: Vec<[f64; 3]> = a
+        .positions
+        .chunks_exact(3)
+        .map(|p| [p[0], p[1], p[2]])
+        .collect();
+    let mut faces: Vec<Vec<u32>> = a.faces().map(|f| f.to_vec()).collect();
+    // The second cube shares the first's vertex 7 at (1, 1, 1), its own vertex 0.
+    let offset = positions.len() as u32 - 1;
+    for p in &a
+        .positions
+        .chunks_exact(3)
+        .skip(1)
+        .map(|p| [p[0] + 2.0, p[1] + 2.0, p[2] + 2.0])
+        .collect::<Vec<_>>()
+    {
+        positions.push(*p);
+    }
+    for f in a.faces() {
+        faces.push(
+            f.iter()
+                .map(|&v| if v == 0 { 7 } else { v + offset })
+                .collect(),
+        );
+    }
+    PolyMesh::from_faces(&positions, &faces)
+}
+
+#[test]
+fn non_manifold_cages_refine_as_in_opensubdiv() {
+    use limitsurf::refine::GluedPlan;
+    if require_oracle().is_none() {
+        return;
+    }
+    let quad_pair = |p: &[[f64; 3]]| PolyMesh::from_faces(p, &[vec![0, 1, 2, 3], vec![0, 4, 5, 6]]);
+    let bowtie_points = [
+        [0.0, 0.0, 0.0],
+        [1.0, 0.0, 0.1],
+        [1.0, 1.0, 0.0],
+        [0.0, 1.0, 0.2],
+        [-1.0, 0.0, 0.1],
+        [-1.0, -1.0, 0.0],
+        [0.0, -1.0, -0.1],
+    ];
+    let cases: Vec<(&str, PolyMesh)> = vec![
+        ("a fin: three quads on one edge", book(3, false)),
+        ("an edge of six faces", book(6, false)),
+        (
+            "a non-manifold crease: three sheets along a line of two edges",
+            book(3, true),
+        ),
+        (
+            "two quads touching at one vertex",
+            quad_pair(&bowtie_points),
+        ),
+        ("two cubes touching at one vertex", two_cubes()),
+        (
+            "a fin with a semi-sharp edge and a corner",
+            with(
+                book(3, true),
+                SubdivisionTags {
+                    creases: vec![crease(0, 3, 1.5)],
+                    corners: vec![Corner {
+                        vertex: 4,
+                        sharpness: 2.0,
+                    }],
+                    ..Default::default()
+                },
+            ),
+        ),
+    ];
+    for (name, mesh) in cases {
+        let options = RefineOptions::default();
+        let plan = GluedPlan::new(&mesh, &CatmullClark, LEVELS, &options)
+            .unwrap_or_else(|e| panic!("{name}: {e}"))
+            .unwrap_or_else(|| panic!("{name}: the cage is manifold"));
+        let ours = plan.refine_all(&mesh.positions).unwrap();
+        let theirs = oracle_levels(name, &mesh, &options);
+        let mut worst = 0.0f64;
+        for level in 1..=LEVELS {
+            let what = format!("{name} level {level}");
+            let osd = &theirs[level - 1];
+            let our_pos = points(&ours[level]);
+            let map = match_points(&our_pos, &osd.positions, TOL)
+                .unwrap_or_else(|e| panic!("{what}: {e}"));
+            let d = max_rel_diff(&our_pos, &osd.positions, &map);
+            assert!(d <= TOL, "{what}: positions differ by {d:e}");
+            worst = worst.max(d);
+            same_faces(&plan.faces(level), &osd.faces, &map)
+                .unwrap_or_else(|e| panic!("{what}: {e}"));
+        }
+        println!("{name:<60} worst relative difference {worst:.1e}");
     }
 }

@@ -56,7 +56,7 @@ fn describe_non_manifold(
         print!(
             "{name}\n  vertices {}  faces {}  edges {}\n  not manifold: {} edges with more \
              than two faces, {} non-manifold vertices, {} degenerate faces, {} duplicate \
-             faces, {} edges of inconsistent orientation\n  refinement refuses it: {reason}\n",
+             faces, {} edges of inconsistent orientation\n  the manifold topology refuses it: {reason}; refine cuts it apart as OpenSubdiv does\n",
             r.vertices,
             r.faces,
             r.edges,

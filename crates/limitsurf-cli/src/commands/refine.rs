@@ -6,7 +6,7 @@ use anyhow::{Context, Result};
 use clap::Args;
 use limitsurf::limit::LimitPlan;
 use limitsurf::mesh::Topology;
-use limitsurf::refine::{RefineOptions, RefinementPlan};
+use limitsurf::refine::{GluedPlan, RefineOptions, RefinementPlan};
 use std::path::PathBuf;
 
 /// Arguments of `refine`.
@@ -55,7 +55,15 @@ pub fn run(args: &RefineArgs) -> Result<()> {
         .with_file_rules(&mesh.tags.rules)
         .with_file_rules(&given);
     let name = args.mesh.display().to_string();
-    let topology = Topology::new(&mesh).map_err(|e| e.in_file(&name))?;
+    let topology = match Topology::new(&mesh) {
+        Ok(t) => t,
+        // A non-manifold cage is refined through its manifold copy, as OpenSubdiv would.
+        Err(e) => match GluedPlan::new(&mesh, scheme.as_ref(), args.levels, &options) {
+            Ok(Some(plan)) => return refine_non_manifold(args, &plan, &mesh, &scheme.name()),
+            Ok(None) => return Err(e.in_file(&name).into()),
+            Err(copy) => return Err(copy.in_file(&name).into()),
+        },
+    };
     crate::scheme_arg::warn_about_shape(scheme.as_ref(), &topology);
     let plan = RefinementPlan::new(&topology, scheme.as_ref(), args.levels, &options)?;
     let mut out = plan.refine(&mesh.positions)?;
@@ -85,6 +93,33 @@ pub fn run(args: &RefineArgs) -> Result<()> {
         args.levels,
         scheme.name(),
         if args.limit { ", at the limit" } else { "" }
+    );
+    Ok(())
+}
+
+/// `refine` of a non-manifold cage (no `--limit` yet: limit masks need a manifold level).
+fn refine_non_manifold(
+    args: &RefineArgs,
+    plan: &GluedPlan,
+    mesh: &limitsurf::mesh::PolyMesh,
+    scheme: &str,
+) -> Result<()> {
+    if args.limit {
+        return Err(limitsurf::Error::Unsupported(
+            "--limit does not support non-manifold cages yet; refine without --limit".into(),
+        )
+        .into());
+    }
+    let out = plan.refine(&mesh.positions)?;
+    limitsurf::io::write_mesh(&args.output, &out)
+        .with_context(|| format!("writing {}", args.output.display()))?;
+    eprintln!(
+        "limitsurf: wrote {} ({} vertices, {} faces; level {}, {scheme}; a non-manifold \
+         cage, its non-manifold edges and vertices infinitely sharp)",
+        args.output.display(),
+        out.vertex_count(),
+        out.face_count(),
+        args.levels,
     );
     Ok(())
 }

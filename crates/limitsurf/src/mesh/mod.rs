@@ -15,6 +15,7 @@ mod rings;
 mod tag_arrays;
 mod tags;
 mod topology;
+mod unglue;
 mod validate;
 
 pub use info::MeshInfo;
@@ -29,3 +30,4 @@ pub use tags::{
     TriangleSubdivision, INFINITELY_SHARP,
 };
 pub use topology::{Topology, TopologyOptions, INVALID};
+pub use unglue::{unglue, Unglued};

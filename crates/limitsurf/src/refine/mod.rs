@@ -26,6 +26,7 @@
 
 mod config;
 mod creasing;
+mod glued;
 mod level;
 mod level_rings;
 mod neighbourhood;
@@ -36,6 +37,7 @@ mod sharpness;
 mod stencil;
 
 pub use config::vertex_config;
+pub use glued::GluedPlan;
 pub use level::{child_topology, ChildLayout};
 pub use neighbourhood::{gather, Neighbourhood};
 pub use plan::{RefineBuffers, RefinementPlan};
