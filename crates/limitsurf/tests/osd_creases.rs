@@ -107,22 +107,12 @@ fn compare(case: &Case) -> f64 {
             .filter(|(_, &h)| !h)
             .map(|(f, _)| f.clone())
             .collect();
-        if let Err(e) = same_faces(&our_faces, &their_faces, &map) {
-            // Coincident points (faces back to back have coincident face points) make
-            // the matching by position ambiguous: compare the faces by their corners'
-            // positions instead.
-            let ours = faces_by_position(&our_faces, &our_pos);
-            let theirs = faces_by_position(&their_faces, &osd.positions);
-            if let Some(i) =
-                (0..ours.len().max(theirs.len())).find(|&i| ours.get(i) != theirs.get(i))
-            {
-                panic!(
-                    "{what}: {e}; by position, face {i} differs: {:?} vs {:?}",
-                    ours.get(i),
-                    theirs.get(i)
-                );
-            }
-        }
+        assert_same_faces(
+            &what,
+            (&our_faces, &our_pos),
+            (&their_faces, &osd.positions),
+            &map,
+        );
     }
     worst
 }
@@ -138,6 +128,27 @@ fn back_to_back(n: usize) -> PolyMesh {
     let face: Vec<u32> = (0..n as u32).collect();
     let back: Vec<u32> = face.iter().rev().copied().collect();
     PolyMesh::from_faces(&p, &[face, back])
+}
+
+/// The same faces, matched through `map`; where coincident points make that matching
+/// ambiguous (faces back to back, degenerate edges), by their corners' positions.
+fn assert_same_faces(
+    what: &str,
+    (our_faces, our_pos): (&[Vec<u32>], &[[f64; 3]]),
+    (their_faces, their_pos): (&[Vec<u32>], &[[f64; 3]]),
+    map: &[usize],
+) {
+    if let Err(e) = same_faces(our_faces, their_faces, map) {
+        let ours = faces_by_position(our_faces, our_pos);
+        let theirs = faces_by_position(their_faces, their_pos);
+        if let Some(i) = (0..ours.len().max(theirs.len())).find(|&i| ours.get(i) != theirs.get(i)) {
+            panic!(
+                "{what}: {e}; by position, face {i} differs: {:?} vs {:?}",
+                ours.get(i),
+                theirs.get(i)
+            );
+        }
+    }
 }
 
 /// Each face as its corners' positions (to 1e-8, far above the 1e-12 agreement and far
@@ -382,6 +393,26 @@ fn book(pages: usize, split_axis: bool) -> PolyMesh {
     PolyMesh::from_faces(&p, &faces)
 }
 
+/// A cap of `n` quads (r_i, r_{i+1}, p, p) around a pole p, each repeating the pole, and
+/// a ring of ordinary quads outside it.
+fn degenerate_pole(n: usize) -> PolyMesh {
+    let mut p = vec![[0.0, 0.0, 1.0]];
+    for r in 1..=2 {
+        for i in 0..n {
+            let a = 2.0 * std::f64::consts::PI * i as f64 / n as f64;
+            let rad = 0.5 * r as f64;
+            p.push([rad * a.cos(), rad * a.sin(), 1.0 - 0.3 * r as f64]);
+        }
+    }
+    let ring = |r: usize, i: usize| (1 + (r - 1) * n + i % n) as u32;
+    let mut faces = Vec::new();
+    for i in 0..n {
+        faces.push(vec![ring(1, i), ring(1, i + 1), 0, 0]);
+        faces.push(vec![ring(2, i), ring(2, i + 1), ring(1, i + 1), ring(1, i)]);
+    }
+    PolyMesh::from_faces(&p, &faces)
+}
+
 /// Two cubes touching at one vertex (a bowtie inside a closed cage).
 fn two_cubes() -> PolyMesh {
     let a = shapes::cube();
@@ -440,6 +471,20 @@ fn non_manifold_cages_refine_as_in_opensubdiv() {
             quad_pair(&bowtie_points),
         ),
         ("two cubes touching at one vertex", two_cubes()),
+        ("a pole of degenerate quads (f a b p p)", degenerate_pole(6)),
+        (
+            "a degenerate quad beside a quad",
+            PolyMesh::from_faces(
+                &[
+                    [0.0, 0.0, 0.0],
+                    [1.0, 0.0, 0.1],
+                    [1.0, 1.0, 0.0],
+                    [0.0, 1.0, -0.1],
+                    [2.0, 2.0, 0.5],
+                ],
+                &[vec![3, 2, 4, 4], vec![0, 1, 2, 3]],
+            ),
+        ),
         (
             "a fin with a semi-sharp edge and a corner",
             with(
@@ -472,8 +517,12 @@ fn non_manifold_cages_refine_as_in_opensubdiv() {
             let d = max_rel_diff(&our_pos, &osd.positions, &map);
             assert!(d <= TOL, "{what}: positions differ by {d:e}");
             worst = worst.max(d);
-            same_faces(&plan.faces(level), &osd.faces, &map)
-                .unwrap_or_else(|e| panic!("{what}: {e}"));
+            assert_same_faces(
+                &what,
+                (&plan.faces(level), &our_pos),
+                (&osd.faces, &osd.positions),
+                &map,
+            );
         }
         println!("{name:<60} worst relative difference {worst:.1e}");
     }

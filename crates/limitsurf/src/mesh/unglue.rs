@@ -28,8 +28,10 @@ pub struct Unglued {
     pub origin: Vec<u32>,
 }
 
-/// Cut `mesh` apart at its non-manifold vertices, or `None` when it has none. Faces that
-/// repeat a vertex are left as they are (the caller's validation refuses them).
+/// Cut `mesh` apart at its non-manifold vertices, or `None` when it has none (or names a
+/// vertex out of range). A face that repeats a vertex gets one copy of it per corner,
+/// unless other faces join those corners into one fan (then the copy still repeats the
+/// vertex, and validation refuses it).
 pub fn unglue(mesh: &PolyMesh) -> Option<Unglued> {
     let nv = mesh.vertex_count();
     let faces: Vec<Vec<u32>> = mesh.faces().map(|f| f.to_vec()).collect();
@@ -42,11 +44,18 @@ pub fn unglue(mesh: &PolyMesh) -> Option<Unglued> {
     }
     // Uses of each undirected edge.
     let mut uses: HashMap<(u32, u32), Vec<EdgeUse>> = HashMap::new();
+    // A face that repeats a vertex has a degenerate edge from the vertex to itself,
+    // which OpenSubdiv counts as non-manifold: the vertex's corners there stay apart.
+    let mut degenerate_at = vec![0usize; nv];
     for (f, face) in faces.iter().enumerate() {
         for i in 0..face.len() {
             let (a, b) = (face[i], face[(i + 1) % face.len()]);
-            if a as usize >= nv || b as usize >= nv || a == b {
+            if a as usize >= nv || b as usize >= nv {
                 return None;
+            }
+            if a == b {
+                degenerate_at[a as usize] += 1;
+                continue;
             }
             uses.entry((a.min(b), a.max(b)))
                 .or_default()
@@ -102,7 +111,7 @@ pub fn unglue(mesh: &PolyMesh) -> Option<Unglued> {
         }
     }
     let non_manifold: Vec<bool> = (0..nv)
-        .map(|v| fans[v].len() > 1 || bad_edge_at[v] > 0)
+        .map(|v| fans[v].len() > 1 || bad_edge_at[v] > 0 || degenerate_at[v] > 0)
         .collect();
     if !non_manifold.contains(&true) {
         return None;

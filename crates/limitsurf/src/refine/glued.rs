@@ -13,9 +13,19 @@ use std::collections::HashMap;
 #[derive(Debug, Clone)]
 pub struct GluedPlan {
     plan: RefinementPlan,
-    /// Per level: the glued vertex of each vertex of the manifold copy, and the glued
-    /// vertex count.
-    glue: Vec<(Vec<u32>, usize)>,
+    /// Per level, how the manifold copy glues back.
+    glue: Vec<Glue>,
+}
+
+/// The glued vertex of each vertex of the manifold copy, and the glued edge of each
+/// edge (edges are glued by what they came from, not by their end points: OpenSubdiv
+/// keeps apart edges that join the same two vertices, as the children of a degenerate
+/// edge do).
+#[derive(Debug, Clone)]
+struct Glue {
+    vertex: Vec<u32>,
+    vertices: usize,
+    edge: Vec<u32>,
 }
 
 impl GluedPlan {
@@ -32,7 +42,7 @@ impl GluedPlan {
         };
         let topology = Topology::new(&u.mesh)?;
         let plan = RefinementPlan::new(&topology, scheme, levels, options)?;
-        let mut glue = vec![(u.origin, mesh.vertex_count())];
+        let mut glue = vec![base_glue(&topology, u.origin, mesh.vertex_count())];
         for level in 0..levels {
             let next = glue_child(plan.topology(level), &glue[level]);
             glue.push(next);
@@ -47,7 +57,7 @@ impl GluedPlan {
 
     /// Positions of every level (xyz per glued vertex), from the cage's positions.
     pub fn refine_all(&self, base: &[f64]) -> Result<Vec<Vec<f64>>> {
-        let (origin, count) = &self.glue[0];
+        let (origin, count) = (&self.glue[0].vertex, self.glue[0].vertices);
         if base.len() != 3 * count {
             return Err(Error::invalid(
                 "positions",
@@ -62,9 +72,9 @@ impl GluedPlan {
         Ok(levels
             .iter()
             .zip(&self.glue)
-            .map(|(positions, (glue, count))| {
-                let mut out = vec![0.0; 3 * count];
-                for (u, &g) in glue.iter().enumerate() {
+            .map(|(positions, glue)| {
+                let mut out = vec![0.0; 3 * glue.vertices];
+                for (u, &g) in glue.vertex.iter().enumerate() {
                     out[3 * g as usize..3 * g as usize + 3]
                         .copy_from_slice(&positions[3 * u..3 * u + 3]);
                 }
@@ -77,7 +87,7 @@ impl GluedPlan {
     /// [`GluedPlan::holes`]).
     pub fn faces(&self, level: usize) -> Vec<Vec<u32>> {
         let t = self.plan.topology(level);
-        let glue = &self.glue[level].0;
+        let glue = &self.glue[level].vertex;
         (0..t.face_count())
             .map(|f| t.face(f).iter().map(|&u| glue[u as usize]).collect())
             .collect()
@@ -108,29 +118,67 @@ impl GluedPlan {
     }
 }
 
-/// The glue of the child of `parent` from the parent's glue: face points stay (faces are
-/// never copied), edge points glue by their glued end points, vertex points by their
-/// parent's glued vertex. Glued numbering: face points, edge points (in first-seen
-/// order), vertex points.
-fn glue_child(parent: &Topology, (glue, count): &(Vec<u32>, usize)) -> (Vec<u32>, usize) {
+/// The base level's glue: each copy to its vertex; edges by their end points, except
+/// degenerate ones (a face repeating a vertex), which stay their face's own.
+fn base_glue(topology: &Topology, origin: Vec<u32>, vertices: usize) -> Glue {
+    let mut ids: HashMap<(u32, u32), u32> = HashMap::new();
+    let edge = (0..topology.edge_count())
+        .map(|e| {
+            let [a, b] = topology.edge(e).map(|v| origin[v as usize]);
+            let key = if a == b {
+                (u32::MAX, e as u32)
+            } else {
+                (a.min(b), a.max(b))
+            };
+            let next = ids.len() as u32;
+            *ids.entry(key).or_insert(next)
+        })
+        .collect();
+    Glue {
+        vertex: origin,
+        vertices,
+        edge,
+    }
+}
+
+/// The glue of the child of `parent`: face points stay (faces are never copied), edge
+/// points glue by their parent's glued edge, vertex points by their parent's glued
+/// vertex; numbered face points, edge points, vertex points. Child edges: the halves of
+/// a parent edge glue by the glued edge and the glued end they touch (by which end, for
+/// a degenerate edge, whose two ends are one vertex); the edges inside faces stay.
+fn glue_child(parent: &Topology, glue: &Glue) -> Glue {
     let layout = ChildLayout::of(parent);
-    let mut edge_ids: HashMap<(u32, u32), u32> = HashMap::new();
-    let mut edge_of = Vec::with_capacity(parent.edge_count());
-    for e in 0..parent.edge_count() {
-        let [a, b] = parent.edge(e).map(|v| glue[v as usize]);
-        let next = edge_ids.len() as u32;
-        edge_of.push(*edge_ids.entry((a.min(b), a.max(b))).or_insert(next));
-    }
-    let (nf, ne) = (layout.faces as u32, edge_ids.len() as u32);
-    let mut child = vec![0u32; layout.total()];
+    let nf = layout.faces as u32;
+    let ne = glue.edge.iter().map(|&g| g + 1).max().unwrap_or(0);
+    let mut vertex = vec![0u32; layout.total()];
     for f in 0..layout.faces {
-        child[layout.face_point(f) as usize] = f as u32;
+        vertex[layout.face_point(f) as usize] = f as u32;
     }
-    for (e, &id) in edge_of.iter().enumerate() {
-        child[layout.edge_point(e) as usize] = nf + id;
+    for (e, &g) in glue.edge.iter().enumerate() {
+        vertex[layout.edge_point(e) as usize] = nf + g;
     }
     for v in 0..layout.vertices {
-        child[layout.vertex_point(v) as usize] = nf + ne + glue[v];
+        vertex[layout.vertex_point(v) as usize] = nf + ne + glue.vertex[v];
     }
-    (child, (nf + ne) as usize + count)
+    let mut ids: HashMap<(u32, u32, u32), u32> = HashMap::new();
+    let mut edge = Vec::with_capacity(2 * parent.edge_count() + parent.corner_count());
+    let mut id = |key: (u32, u32, u32)| {
+        let next = ids.len() as u32;
+        *ids.entry(key).or_insert(next)
+    };
+    for e in 0..parent.edge_count() {
+        let ends = parent.edge(e).map(|v| glue.vertex[v as usize]);
+        for (k, &end) in ends.iter().enumerate() {
+            let by = if ends[0] == ends[1] { k as u32 } else { end };
+            edge.push(id((0, glue.edge[e], by)));
+        }
+    }
+    for c in 0..parent.corner_count() {
+        edge.push(id((1, c as u32, 0)));
+    }
+    Glue {
+        vertex,
+        vertices: (nf + ne) as usize + glue.vertices,
+        edge,
+    }
 }
