@@ -320,10 +320,9 @@ fn sharp_level_stencils(
     child: &LevelSharpness,
 ) -> Result<LevelStencils> {
     let layout = ChildLayout::of(parent);
-    let mut face_points = face_stencils(parent, scheme)?;
-    let mut edge_points =
-        super::sharp_stencils::edge_stencils(parent, scheme, options, state, child)?;
-    let mut vertex_points =
+    let face_points = face_stencils(parent, scheme)?;
+    let edge_points = super::sharp_stencils::edge_stencils(parent, scheme, options, state, child)?;
+    let vertex_points =
         super::sharp_stencils::vertex_stencils(parent, scheme, options, state, child)?;
     let overrides = neighbourhood_overrides_where(parent, scheme, options, &|v| {
         state.rules[v] == super::creasing::Rule::Smooth
@@ -333,15 +332,11 @@ fn sharp_level_stencils(
                 .iter()
                 .all(|&e| !super::creasing::is_sharp(state.edges[e as usize]))
     })?;
-    face_points.replace_rows(&overrides.faces);
-    edge_points.replace_rows(&overrides.edges);
-    vertex_points.replace_rows(&overrides.vertices);
-    Ok(LevelStencils {
+    Ok(with_overrides(
         layout,
-        face_points,
-        edge_points,
-        vertex_points,
-    })
+        [face_points, edge_points, vertex_points],
+        &overrides,
+    ))
 }
 
 /// Ask the scheme for its rules at every EV valence the refinement will meet (the
@@ -393,19 +388,15 @@ pub(crate) fn level_stencils(
     options: &RefineOptions,
 ) -> Result<LevelStencils> {
     let layout = ChildLayout::of(parent);
-    let mut face_points = face_stencils(parent, scheme)?;
-    let mut edge_points = edge_stencils(parent, scheme)?;
-    let mut vertex_points = vertex_stencils(parent, scheme, options)?;
+    let face_points = face_stencils(parent, scheme)?;
+    let edge_points = edge_stencils(parent, scheme)?;
+    let vertex_points = vertex_stencils(parent, scheme, options)?;
     let overrides = neighbourhood_overrides(parent, scheme, options)?;
-    face_points.replace_rows(&overrides.faces);
-    edge_points.replace_rows(&overrides.edges);
-    vertex_points.replace_rows(&overrides.vertices);
-    Ok(LevelStencils {
+    Ok(with_overrides(
         layout,
-        face_points,
-        edge_points,
-        vertex_points,
-    })
+        [face_points, edge_points, vertex_points],
+        &overrides,
+    ))
 }
 
 fn face_stencils(parent: &Topology, scheme: &dyn Scheme) -> Result<StencilTable> {
@@ -453,7 +444,6 @@ fn vertex_stencils(
     scheme: &dyn Scheme,
     options: &RefineOptions,
 ) -> Result<StencilTable> {
-    let nv = parent.vertex_count() as u32;
     let all_quads = parent.is_all_quads();
     StencilTable::build_blocks(parent.vertex_count(), |range| {
         let mut sets: ConfigCache<u32> =
@@ -462,25 +452,55 @@ fn vertex_stencils(
         let mut points = Vec::with_capacity(32);
         for v in range {
             let set = *sets.get(v, |config| {
-                let mask = checked_vertex_mask(scheme, config)?;
-                let mut flat = vec![mask.vertex];
-                flat.extend(&mask.edges);
-                flat.extend(&mask.faces);
-                Ok(table.add_set(&flat))
+                Ok(table.add_set(&flat_vertex_mask(scheme, config)?))
             })?;
-            let ring = parent.ring(v);
-            points.clear();
-            points.push(v as u32);
-            points.extend(
-                ring.edges
-                    .iter()
-                    .map(|&e| parent.other_end(e as usize, v as u32)),
-            );
-            points.extend(ring.faces.iter().map(|&f| nv + f));
+            vertex_neighbourhood(parent, v, &mut points);
             table.push_row(set, &points);
         }
         Ok(table)
     })
+}
+
+/// The stencil tables with the scheme's override rows put in.
+fn with_overrides(
+    layout: ChildLayout,
+    tables: [StencilTable; 3],
+    overrides: &super::override_rules::Overrides,
+) -> LevelStencils {
+    let [mut face_points, mut edge_points, mut vertex_points] = tables;
+    face_points.replace_rows(&overrides.faces);
+    edge_points.replace_rows(&overrides.edges);
+    vertex_points.replace_rows(&overrides.vertices);
+    LevelStencils {
+        layout,
+        face_points,
+        edge_points,
+        vertex_points,
+    }
+}
+
+/// The points a vertex mask of `v` is laid over: `v`, its edge neighbours in ring
+/// order, then its faces' new points (numbered after the parent's vertices).
+pub(super) fn vertex_neighbourhood(parent: &Topology, v: usize, points: &mut Vec<u32>) {
+    let nv = parent.vertex_count() as u32;
+    let ring = parent.ring(v);
+    points.clear();
+    points.push(v as u32);
+    points.extend(
+        ring.edges
+            .iter()
+            .map(|&e| parent.other_end(e as usize, v as u32)),
+    );
+    points.extend(ring.faces.iter().map(|&f| nv + f));
+}
+
+/// The scheme's vertex mask as one weight list (vertex, edges, faces), checked.
+pub(super) fn flat_vertex_mask(scheme: &dyn Scheme, config: &VertexConfig) -> Result<Vec<f64>> {
+    let mask = checked_vertex_mask(scheme, config)?;
+    let mut flat = vec![mask.vertex];
+    flat.extend(&mask.edges);
+    flat.extend(&mask.faces);
+    Ok(flat)
 }
 
 /// The scheme's vertex mask, refused if its shape does not fit the configuration.

@@ -7,6 +7,7 @@
 
 use super::config::ConfigCache;
 use super::creasing::{self, Rule};
+use super::plan::{flat_vertex_mask, vertex_neighbourhood};
 use super::sharpness::LevelSharpness;
 use super::stencil::StencilTable;
 use super::{ChildLayout, RefineOptions};
@@ -72,21 +73,13 @@ pub(super) fn vertex_stencils(
     sharp: &LevelSharpness,
     child: &LevelSharpness,
 ) -> Result<StencilTable> {
-    let nv = parent.vertex_count() as u32;
     let layout = ChildLayout::of(parent);
     let mut smooth_sets: ConfigCache<u32> = ConfigCache::new(parent, options.boundary);
     let mut table = StencilTable::new();
     let mut points = Vec::with_capacity(32);
     for v in 0..parent.vertex_count() {
         let ring = parent.ring(v);
-        points.clear();
-        points.push(v as u32);
-        points.extend(
-            ring.edges
-                .iter()
-                .map(|&e| parent.other_end(e as usize, v as u32)),
-        );
-        points.extend(ring.faces.iter().map(|&f| nv + f));
+        vertex_neighbourhood(parent, v, &mut points);
         let (ne, nf) = (ring.valence(), ring.face_count());
         let p_rule = sharp.rules[v];
         let c_rule = child.rules[layout.vertex_point(v) as usize];
@@ -100,13 +93,13 @@ pub(super) fn vertex_stencils(
                     .iter()
                     .all(|&f| parent.face(f as usize).len() == 4),
             };
-            flat(scheme.vertex_mask(&config)?)
+            flat_vertex_mask(scheme, &config)
         };
         if matches!(p_rule, Rule::Smooth | Rule::Dart) {
             let set = *smooth_sets.get(v, |config| {
                 let mut config = *config;
                 config.rule = crate::scheme::VertexRule::Smooth;
-                let mask = flat(scheme.vertex_mask(&config)?)?;
+                let mask = flat_vertex_mask(scheme, &config)?;
                 Ok(table.add_set(&mask))
             })?;
             table.push_row(set, &points);
@@ -152,11 +145,4 @@ fn rule_mask(rule: Rule, around: &[f32], ne: usize, nf: usize) -> Vec<f64> {
         _ => mask[0] = 1.0,
     }
     mask
-}
-
-fn flat(mask: crate::scheme::VertexMask) -> Result<Vec<f64>> {
-    let mut out = vec![mask.vertex];
-    out.extend(&mask.edges);
-    out.extend(&mask.faces);
-    Ok(out)
 }
