@@ -174,7 +174,7 @@ fn bad_input_exits_2_with_one_line() {
     )
     .unwrap();
     // `info` describes what the topology refuses (issue 12); `refine` refines it through
-    // its manifold copy, as OpenSubdiv does, but not yet to the limit.
+    // its manifold copy, as OpenSubdiv does.
     let o = limitsurf(&["info", s(&nonmanifold), "--json"]);
     assert!(o.status.success(), "{}", stderr(&o));
     let v: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
@@ -192,18 +192,31 @@ fn bad_input_exits_2_with_one_line() {
     ]);
     assert!(o.status.success(), "{}", stderr(&o));
     assert_eq!(info_json(&refined)["faces"], 9);
-    assert_bad_input(
-        &limitsurf(&[
-            "refine",
-            s(&nonmanifold),
-            "--levels",
-            "1",
-            "--limit",
-            "-o",
-            s(&refined),
-        ]),
-        &["non-manifold"],
-    );
+    // To the limit too: the fin's two ends are corners (three sheets meet there), so the
+    // vertex point of cage vertex 0 (after 3 face points and 7 edge points) stays at
+    // the origin.
+    let o = limitsurf(&[
+        "refine",
+        s(&nonmanifold),
+        "--levels",
+        "1",
+        "--limit",
+        "-o",
+        s(&refined),
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let text = std::fs::read_to_string(&refined).unwrap();
+    let corner = text
+        .lines()
+        .filter(|l| l.starts_with("v "))
+        .nth(10)
+        .unwrap();
+    let xyz: Vec<f64> = corner[2..]
+        .split_whitespace()
+        .map(|x| x.parse().unwrap())
+        .collect();
+    assert_eq!(xyz, [0.0, 0.0, 0.0], "{corner}");
+    assert_eq!(text.lines().filter(|l| l.starts_with("vn ")).count(), 15);
 
     let nan = dir.join("nan.off");
     std::fs::write(&nan, "OFF\n3 1 0\n0 0 0\n1 0 nan\n0 1 0\n3 0 1 2\n").unwrap();
@@ -1082,21 +1095,23 @@ fn shape_writes_parametric_poles_and_fans() {
 }
 
 /// Tagged OBJ cages: `info` counts the tags, `refine` applies them with the file's rules
-/// unless the command line names others, stages after refinement refuse them with one
-/// line, and a bad tag names its line.
+/// unless the command line names others, `refine --limit` puts an infinitely sharp
+/// corner at its cage position, and a bad tag names its line.
 #[test]
 fn tagged_cages_are_described_refined_and_refused_where_unsupported() {
     let dir = scratch("tags");
     let cube = dir.join("cube.obj");
     shape("cube", &cube);
     let mut text = std::fs::read_to_string(&cube).unwrap();
-    text.push_str("t crease 2/1/0 0 1 10\nt corner 1/1/0 7 2.5\nt creasemethod 0/0/1 chaikin\n");
+    text.push_str(
+        "t crease 2/1/0 0 1 10\nt corner 2/2/0 7 3 2.5 10\nt creasemethod 0/0/1 chaikin\n",
+    );
     let tagged = dir.join("tagged.obj");
     std::fs::write(&tagged, &text).unwrap();
     let v = info_json(&tagged);
     assert_eq!(v["sharp_edges"], 1);
     assert_eq!(v["infinitely_sharp_edges"], 1);
-    assert_eq!(v["sharp_vertices"], 1);
+    assert_eq!(v["sharp_vertices"], 2);
     assert_eq!(v["holes"], 0);
     let (plain_out, tagged_out) = (dir.join("plain2.obj"), dir.join("tagged2.obj"));
     for (input, output) in [(&cube, &plain_out), (&tagged, &tagged_out)] {
@@ -1125,18 +1140,65 @@ fn tagged_cages_are_described_refined_and_refused_where_unsupported() {
     };
     assert_eq!(faces(&[]), 2 * 4);
     assert_eq!(faces(&["--boundary", "edge-only"]), 12 * 4);
-    assert_bad_input(
-        &limitsurf(&[
+    let limit_out = dir.join("limit.obj");
+    let o = limitsurf(&[
+        "refine",
+        s(&tagged),
+        "--levels",
+        "1",
+        "--limit",
+        "-o",
+        s(&limit_out),
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    // Level 1 numbers 6 face points, 12 edge points, then the cage's vertices: the
+    // corner at cage vertex 3 is vertex 21, and its limit is where it started.
+    let vertex = |path: &std::path::Path, k: usize| -> String {
+        let text = std::fs::read_to_string(path).unwrap();
+        text.lines()
+            .filter(|l| l.starts_with("v "))
+            .nth(k)
+            .unwrap()
+            .to_string()
+    };
+    let cage: Vec<f64> = vertex(&cube, 3)[2..]
+        .split_whitespace()
+        .map(|x| x.parse().unwrap())
+        .collect();
+    let limit: Vec<f64> = vertex(&limit_out, 21)[2..]
+        .split_whitespace()
+        .map(|x| x.parse().unwrap())
+        .collect();
+    assert_eq!(
+        cage, limit,
+        "an infinitely sharp corner's limit is the corner"
+    );
+    // A tuned scheme's limit next to both a tuned EV and a crease is refused, until
+    // refinement has moved them apart.
+    let fan = dir.join("fan.obj");
+    shape("fan-5x4", &fan);
+    let mut text = std::fs::read_to_string(&fan).unwrap();
+    text.push_str("t crease 2/1/0 1 2 10\n");
+    std::fs::write(&fan, &text).unwrap();
+    let tuned = |levels: &str| {
+        limitsurf(&[
             "refine",
-            s(&tagged),
+            s(&fan),
             "--levels",
-            "1",
+            levels,
+            "--scheme",
+            "bounded-2ring:lambda=0.8",
             "--limit",
             "-o",
-            s(&out),
-        ]),
-        &["does not support creases, corners or holes yet"],
+            s(&limit_out),
+        ])
+    };
+    assert_bad_input(
+        &tuned("1"),
+        &["within 5 rings", "tuned extraordinary vertex"],
     );
+    let o = tuned("3");
+    assert!(o.status.success(), "{}", stderr(&o));
     let bad = dir.join("bad.obj");
     std::fs::write(
         &bad,

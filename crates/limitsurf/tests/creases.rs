@@ -213,3 +213,101 @@ fn bad_tags_are_refused_with_the_tag_named() {
         assert!(e.contains(expect), "{e}");
     }
 }
+
+/// A bumpy 4 × 4 grid with one infinitely sharp interior edge whose ends (vertices 12,
+/// the centre, and 13) are darts.
+fn dart_grid() -> PolyMesh {
+    let mut grid = shapes::grid(4, 4);
+    for p in grid.positions.chunks_exact_mut(3) {
+        p[2] = 0.2 * p[0] * p[0] - 0.1 * p[0] * p[1] + 0.05 * p[1] * p[1] * p[1];
+    }
+    tagged(
+        &grid,
+        SubdivisionTags {
+            creases: vec![Crease {
+                vertices: [12, 13],
+                sharpness: 10.0,
+            }],
+            ..Default::default()
+        },
+    )
+}
+
+fn distance(a: [f64; 3], b: [f64; 3]) -> f64 {
+    (0..3).map(|k| (a[k] - b[k]).powi(2)).sum::<f64>().sqrt()
+}
+
+/// The limit point of a dart is where its vertex converges under refinement: the
+/// distance shrinks every level, to 4e-4 of the first after six. (The smooth limit
+/// mask, which OpenSubdiv applies at darts, is not: refinement stalls 1.3e-2 away from
+/// it.) Computed at the cage and again at level 3, from a different geometry, the limit
+/// point and normal are the same: the stencil is invariant under the dart's own step.
+#[test]
+fn a_dart_limit_is_where_its_vertex_converges() {
+    use limitsurf::limit::LimitPlan;
+    use limitsurf::refine::ChildLayout;
+    let mesh = dart_grid();
+    let options = RefineOptions::default();
+    let topology = Topology::new(&mesh).unwrap();
+    const LEVELS: usize = 6;
+    let plan = RefinementPlan::new(&topology, &CatmullClark, LEVELS, &options).unwrap();
+    let levels = plan.refine_all(&mesh.positions).unwrap();
+    let frame = LimitPlan::new(&topology, &CatmullClark, &options)
+        .unwrap()
+        .apply(&mesh.positions)
+        .unwrap();
+    let limit = point(&frame.positions, 12);
+    // The smooth (valence-4) limit mask at the centre: 4/9, 1/9 per edge, 1/36 per face.
+    let smooth = {
+        let p = |v: usize| point(&mesh.positions, v);
+        let edges = [7, 11, 13, 17];
+        let faces = [6, 8, 16, 18];
+        std::array::from_fn(|k| {
+            4.0 / 9.0 * p(12)[k]
+                + edges.iter().map(|&e| p(e)[k] / 9.0).sum::<f64>()
+                + faces.iter().map(|&f| p(f)[k] / 36.0).sum::<f64>()
+        })
+    };
+    let mut v = 12usize;
+    let mut ours = Vec::new();
+    let mut theirs = Vec::new();
+    for (level, positions) in levels.iter().enumerate() {
+        ours.push(distance(point(positions, v), limit));
+        theirs.push(distance(point(positions, v), smooth));
+        if level < LEVELS {
+            v = ChildLayout::of(plan.topology(level)).vertex_point(v) as usize;
+        }
+    }
+    println!("distance to our dart limit by level: {ours:?}");
+    println!("distance to the smooth mask point: {theirs:?}");
+    for k in 1..=LEVELS {
+        assert!(
+            ours[k] < ours[k - 1],
+            "level {k}: the vertex moves away from the limit"
+        );
+    }
+    assert!(
+        ours[LEVELS] < 5e-4 * ours[0],
+        "the vertex does not converge: {ours:?}"
+    );
+    assert!(
+        theirs[LEVELS] > 100.0 * ours[LEVELS],
+        "the smooth mask is as good"
+    );
+    let deep = LimitPlan::for_level(&plan, 3, &CatmullClark, &options)
+        .unwrap()
+        .apply(&levels[3])
+        .unwrap();
+    let mut w = 12usize;
+    for level in 0..3 {
+        w = ChildLayout::of(plan.topology(level)).vertex_point(w) as usize;
+    }
+    let d = distance(point(&deep.positions, w), limit);
+    assert!(d < 1e-13, "limit at level 3 differs by {d:e}");
+    let (n0, n3) = (point(&frame.normals, 12), point(&deep.normals, w));
+    let dot: f64 = (0..3).map(|k| n0[k] * n3[k]).sum();
+    assert!(
+        dot > 1.0 - 1e-12,
+        "normals at the cage and level 3 differ: {n0:?} {n3:?}"
+    );
+}

@@ -5,8 +5,14 @@
 //! libraries number vertices differently) and the faces that have a surface are the
 //! same faces. Test meshes are our own (`limitsurf::shapes`).
 //!
-//! Not compared here, because limitsurf does not serve tagged meshes there yet: limit
-//! positions, exact evaluation and polygonizations (they refuse tags with an error).
+//! The limit positions of every level are compared with OpenSubdiv's `Limit` wherever
+//! that is exact (not at darts, interior valence-2 vertices or where semi-sharp
+//! sharpness is left; a vertex with sharpness left is compared through its descendant
+//! at the level where the sharpness has run out), to 1e-12 relative, and the normals
+//! to 1e-10 rad except at creases and wide boundaries, where OpenSubdiv's cross tangent
+//! is an approximation (reported). Not compared here, because limitsurf does not serve
+//! tagged meshes there yet: exact evaluation and polygonizations (they refuse tags with
+//! an error).
 
 mod common;
 
@@ -14,11 +20,12 @@ use common::oracle::{
     match_points, max_rel_diff, oracle_refine_tagged, require_oracle, same_faces, OracleLevel,
     OracleOptions, OracleTags,
 };
+use limitsurf::limit::LimitPlan;
 use limitsurf::mesh::{
     BoundaryInterpolation, Corner, Crease, CreaseMethod, PolyMesh, SubdivisionTags, Topology,
     TriangleSubdivision,
 };
-use limitsurf::refine::{RefineOptions, RefinementPlan};
+use limitsurf::refine::{ChildLayout, RefineOptions, RefinementPlan, SharpRule};
 use limitsurf::scheme::CatmullClark;
 use limitsurf::shapes;
 
@@ -77,20 +84,159 @@ fn oracle_levels(name: &str, mesh: &PolyMesh, options: &RefineOptions) -> Vec<Or
     .unwrap_or_else(|e| panic!("{name}: oracle failed: {e}"))
 }
 
-/// Refine `case` with both libraries and return the worst relative position difference.
-fn compare(case: &Case) -> f64 {
+/// What the limit comparison of one case found.
+#[derive(Debug, Default)]
+struct LimitReport {
+    /// Worst relative difference of limit positions where OpenSubdiv is exact.
+    worst: f64,
+    /// Worst normal angle (radians) where both are exact and agree by construction.
+    worst_normal: f64,
+    /// Worst normal angle at crease vertices (OpenSubdiv's cross tangent is Biermann
+    /// et al.'s, ours the exact one: reported, not required).
+    crease_normal: f64,
+    /// Vertices compared directly, through a descendant, skipped as darts, skipped with
+    /// sharpness still left at the last level.
+    direct: usize,
+    descendant: usize,
+    darts: usize,
+    undecided: usize,
+}
+
+/// Limit positions and normals of every level against OpenSubdiv's `Limit`, which is
+/// exact only where no semi-sharp sharpness is left at the vertex, away from darts and
+/// interior valence-2 vertices. A vertex with sharpness left is compared through its
+/// vertex child at the first level where its sharpness has run out (the same limit
+/// point), when that level is within the ones refined.
+fn compare_limits(
+    case: &Case,
+    plan: &RefinementPlan,
+    ours: &[Vec<f64>],
+    theirs: &[OracleLevel],
+    maps: &[Vec<usize>],
+) -> LimitReport {
+    let mut report = LimitReport::default();
+    for (level, positions) in ours.iter().enumerate().skip(1) {
+        let what = format!("{} level {level}", case.name);
+        let frame = LimitPlan::for_level(plan, level, &CatmullClark, &case.options)
+            .unwrap_or_else(|e| panic!("{what}: limit plan: {e}"))
+            .apply(positions)
+            .unwrap();
+        let limit = points(&frame.positions);
+        let normals = points(&frame.normals);
+        let rule =
+            |l: usize, v: usize| plan.vertex_rule(l, v).unwrap_or((SharpRule::Smooth, false));
+        // Points that share a position (the two sheets of faces back to back) match
+        // either of OpenSubdiv's copies: their normals cannot be paired.
+        let key = |p: [f64; 3]| p.map(|x| (x * 1e9).round() as i64);
+        let refined = points(positions);
+        let mut count: std::collections::HashMap<[i64; 3], usize> = Default::default();
+        for &p in &refined {
+            *count.entry(key(p)).or_default() += 1;
+        }
+        let shared = |v: usize| count[&key(refined[v])] > 1;
+        let (mut a, mut b) = (Vec::new(), Vec::new());
+        for v in 0..limit.len() {
+            let (mut l, mut w) = (level, v);
+            while rule(l, w).1 && l < LEVELS {
+                w = ChildLayout::of(plan.topology(l)).vertex_point(w) as usize;
+                l += 1;
+            }
+            let (r, semi) = rule(l, w);
+            let t = plan.topology(l);
+            if semi {
+                report.undecided += 1;
+                continue;
+            }
+            if r == SharpRule::Dart {
+                report.darts += 1;
+                continue;
+            }
+            if !t.is_boundary_vertex(w) && t.ring(w).valence() == 2 {
+                continue;
+            }
+            let osd = &theirs[l - 1];
+            let j = maps[l - 1][w];
+            a.push(limit[v]);
+            b.push(osd.limit[j]);
+            if l > level {
+                report.descendant += 1;
+                continue;
+            }
+            report.direct += 1;
+            if shared(v) {
+                continue;
+            }
+            let their_normal = cross(osd.tan1[j], osd.tan2[j]);
+            let scale = norm(osd.tan1[j]).max(norm(osd.tan2[j]));
+            if norm(their_normal) <= 1e-8 * scale * scale {
+                // OpenSubdiv's tangents are parallel or vanish (the folded sheets of
+                // faces back to back): it has no normal to compare.
+                continue;
+            }
+            let angle = angle(normals[v], their_normal);
+            let wide_boundary = t.is_boundary_vertex(w) && t.ring(w).face_count() > 2;
+            if r == SharpRule::Crease || wide_boundary {
+                report.crease_normal = report.crease_normal.max(angle);
+            } else {
+                assert!(
+                    angle < 1e-10,
+                    "{what}: vertex {v} normal differs by {angle:e} rad: ours {:?}, theirs {:?} {:?}",
+                    normals[v],
+                    osd.tan1[j],
+                    osd.tan2[j]
+                );
+                report.worst_normal = report.worst_normal.max(angle);
+            }
+        }
+        let identity: Vec<usize> = (0..a.len()).collect();
+        let d = max_rel_diff(&a, &b, &identity);
+        assert!(d <= TOL, "{what}: limit positions differ by {d:e}");
+        report.worst = report.worst.max(d);
+    }
+    report
+}
+
+fn norm(a: [f64; 3]) -> f64 {
+    (a[0] * a[0] + a[1] * a[1] + a[2] * a[2]).sqrt()
+}
+
+fn cross(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
+    [
+        a[1] * b[2] - a[2] * b[1],
+        a[2] * b[0] - a[0] * b[2],
+        a[0] * b[1] - a[1] * b[0],
+    ]
+}
+
+/// The angle between two directions (0 when either is zero, where neither library
+/// has a normal).
+fn angle(a: [f64; 3], b: [f64; 3]) -> f64 {
+    let dot = a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+    let c = cross(a, b);
+    let s = (c[0] * c[0] + c[1] * c[1] + c[2] * c[2]).sqrt();
+    if s == 0.0 && dot == 0.0 {
+        return 0.0;
+    }
+    s.atan2(dot)
+}
+
+/// Refine `case` with both libraries and return the worst relative position difference
+/// and the limit comparison.
+fn compare(case: &Case) -> (f64, LimitReport) {
     let mesh = &case.mesh;
     let topology = Topology::new(mesh).unwrap_or_else(|e| panic!("{}: {e}", case.name));
     let plan = RefinementPlan::new(&topology, &CatmullClark, LEVELS, &case.options).unwrap();
     let ours = plan.refine_all(&mesh.positions).unwrap();
     let theirs = oracle_levels(case.name, mesh, &case.options);
     let mut worst = 0.0f64;
+    let mut maps = Vec::new();
     for level in 1..=LEVELS {
         let what = format!("{} level {level}", case.name);
         let osd = &theirs[level - 1];
         let our_pos = points(&ours[level]);
         let map =
             match_points(&our_pos, &osd.positions, TOL).unwrap_or_else(|e| panic!("{what}: {e}"));
+        maps.push(map.clone());
         let d = max_rel_diff(&our_pos, &osd.positions, &map);
         assert!(d <= TOL, "{what}: positions differ by {d:e}");
         worst = worst.max(d);
@@ -114,7 +260,8 @@ fn compare(case: &Case) -> f64 {
             &map,
         );
     }
-    worst
+    let limits = compare_limits(case, &plan, &ours, &theirs, &maps);
+    (worst, limits)
 }
 
 /// A regular `n`-gon and its reverse: a closed cage of two faces back to back.
@@ -363,8 +510,20 @@ fn sharp_features_refine_as_in_opensubdiv() {
         return;
     }
     for case in cases() {
-        let worst = compare(&case);
-        println!("{:<60} worst relative difference {worst:.1e}", case.name);
+        let (worst, l) = compare(&case);
+        println!(
+            "{:<60} refined {worst:.1e}  limit {:.1e} ({} direct, {} through a descendant; \
+             skipped: {} darts, {} with sharpness left at level {LEVELS})  normals {:.1e} rad, \
+             at creases {:.1e} rad",
+            case.name,
+            l.worst,
+            l.direct,
+            l.descendant,
+            l.darts,
+            l.undecided,
+            l.worst_normal,
+            l.crease_normal
+        );
     }
 }
 
@@ -507,7 +666,7 @@ fn non_manifold_cages_refine_as_in_opensubdiv() {
             .unwrap_or_else(|| panic!("{name}: the cage is manifold"));
         let ours = plan.refine_all(&mesh.positions).unwrap();
         let theirs = oracle_levels(name, &mesh, &options);
-        let mut worst = 0.0f64;
+        let (mut worst, mut limit_worst) = (0.0f64, 0.0f64);
         for level in 1..=LEVELS {
             let what = format!("{name} level {level}");
             let osd = &theirs[level - 1];
@@ -523,7 +682,22 @@ fn non_manifold_cages_refine_as_in_opensubdiv() {
                 (&osd.faces, &osd.positions),
                 &map,
             );
+            if level == LEVELS {
+                // No sharpness is left at level 4 and no vertex is a dart: OpenSubdiv's
+                // Limit is exact there.
+                let limit = plan
+                    .limit(&mesh.positions, &CatmullClark, &options)
+                    .unwrap();
+                let theirs: Vec<[f64; 3]> = map.iter().map(|&j| osd.limit[j]).collect();
+                let identity: Vec<usize> = (0..map.len()).collect();
+                let d = max_rel_diff(&points(&limit.positions), &theirs, &identity);
+                assert!(d <= TOL, "{what}: limit positions differ by {d:e}");
+                limit_worst = d;
+            }
         }
-        println!("{name:<60} worst relative difference {worst:.1e}");
+        println!(
+            "{name:<60} worst relative difference {worst:.1e}, limit at level {LEVELS} \
+             {limit_worst:.1e}"
+        );
     }
 }

@@ -59,7 +59,9 @@ pub fn run(args: &RefineArgs) -> Result<()> {
         Ok(t) => t,
         // A non-manifold cage is refined through its manifold copy, as OpenSubdiv would.
         Err(e) => match GluedPlan::new(&mesh, scheme.as_ref(), args.levels, &options) {
-            Ok(Some(plan)) => return refine_non_manifold(args, &plan, &mesh, &scheme.name()),
+            Ok(Some(plan)) => {
+                return refine_non_manifold(args, &plan, &mesh, scheme.as_ref(), &options)
+            }
             Ok(None) => return Err(e.in_file(&name).into()),
             Err(copy) => return Err(copy.in_file(&name).into()),
         },
@@ -68,18 +70,9 @@ pub fn run(args: &RefineArgs) -> Result<()> {
     let plan = RefinementPlan::new(&topology, scheme.as_ref(), args.levels, &options)?;
     let mut out = plan.refine(&mesh.positions)?;
     if args.limit {
-        if plan.is_tagged() {
-            // The refined levels carry no tags of their own: limit masks there would
-            // silently smooth every crease.
-            return Err(limitsurf::Error::Unsupported(
-                "--limit does not support creases, corners or holes yet (or the boundary \
-                 rule none on an open mesh); refine without --limit"
-                    .into(),
-            )
-            .into());
-        }
-        let last = plan.topology(plan.levels());
-        let frame = LimitPlan::new(last, scheme.as_ref(), &options)?.apply(&out.positions)?;
+        let level = plan.levels();
+        let frame = LimitPlan::for_level(&plan, level, scheme.as_ref(), &options)?
+            .apply(&plan.refine_positions(&mesh.positions)?)?;
         out.positions = frame.positions;
         out.normals = Some(frame.normals);
     }
@@ -97,29 +90,30 @@ pub fn run(args: &RefineArgs) -> Result<()> {
     Ok(())
 }
 
-/// `refine` of a non-manifold cage (no `--limit` yet: limit masks need a manifold level).
+/// `refine` of a non-manifold cage, through its manifold copy.
 fn refine_non_manifold(
     args: &RefineArgs,
     plan: &GluedPlan,
     mesh: &limitsurf::mesh::PolyMesh,
-    scheme: &str,
+    scheme: &dyn limitsurf::scheme::Scheme,
+    options: &RefineOptions,
 ) -> Result<()> {
-    if args.limit {
-        return Err(limitsurf::Error::Unsupported(
-            "--limit does not support non-manifold cages yet; refine without --limit".into(),
-        )
-        .into());
-    }
-    let out = plan.refine(&mesh.positions)?;
+    let out = if args.limit {
+        plan.limit(&mesh.positions, scheme, options)?
+    } else {
+        plan.refine(&mesh.positions)?
+    };
     limitsurf::io::write_mesh(&args.output, &out)
         .with_context(|| format!("writing {}", args.output.display()))?;
     eprintln!(
-        "limitsurf: wrote {} ({} vertices, {} faces; level {}, {scheme}; a non-manifold \
+        "limitsurf: wrote {} ({} vertices, {} faces; level {}, {}{}; a non-manifold \
          cage, its non-manifold edges and vertices infinitely sharp)",
         args.output.display(),
         out.vertex_count(),
         out.face_count(),
         args.levels,
+        scheme.name(),
+        if args.limit { ", at the limit" } else { "" },
     );
     Ok(())
 }

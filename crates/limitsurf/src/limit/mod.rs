@@ -9,9 +9,19 @@
 //! [`MAX_PRE_STEPS`]) and applies the masks to each vertex's descendant vertex point,
 //! whose limit is the same point. A tuned EV whose rules carry their own limit stencils
 //! ([`crate::scheme::NeighbourhoodRules::limit`]) gets those.
+//!
+//! Sharp features (creases, corners, darts, semi-sharp sharpness not yet run out) are
+//! exact too: `sharp.rs` refines a copy of each such vertex's neighbourhood with the
+//! plan's own rules until its sharpness is decided, then applies the mask of the rule
+//! it ends with, and at darts the dominant eigenvectors of the dart's own step.
+//! [`LimitPlan::new`] reads a tagged base mesh's tags; a refined level of a tagged cage
+//! needs [`LimitPlan::for_level`], which knows the level's sharpness. At a crease
+//! vertex the tangents are those of the counter-clockwise side between its two sharp
+//! edges (OpenSubdiv's choice): the other side has its own tangent plane.
 
 mod frame_stencils;
 mod plan;
+mod sharp;
 
 pub(crate) use plan::unit_cross;
 pub use plan::{limit_points, LimitFrame, LimitPlan, MAX_PRE_STEPS};

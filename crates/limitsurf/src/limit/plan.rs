@@ -11,9 +11,9 @@
 use super::frame_stencils::{FrameStencils, WeightSet};
 use crate::mesh::{PolyMesh, Region, Topology};
 use crate::refine::internal::{
-    has_conflicts, level_stencils, mesh_of, tuned_evs, ConfigCache, LevelStencils,
+    has_conflicts, level_stencils, mesh_of, tuned_evs, ConfigCache, LevelSharpness, LevelStencils,
 };
-use crate::refine::{child_topology, ChildLayout, RefineOptions};
+use crate::refine::{child_topology, ChildLayout, RefineOptions, RefinementPlan};
 use crate::scheme::{LimitMasks, Scheme, VertexConfig};
 use crate::{Error, Result};
 use rayon::prelude::*;
@@ -46,19 +46,19 @@ pub struct LimitPlan {
 impl LimitPlan {
     /// Limit stencils of every vertex of `topology` under `scheme`.
     pub fn new(topology: &Topology, scheme: &dyn Scheme, options: &RefineOptions) -> Result<Self> {
-        crate::refine::require_untagged(topology, options.boundary, "limit evaluation")?;
+        let state = LevelSharpness::base(topology, options.boundary);
+        let smooth_triangles = options.triangles == crate::mesh::TriangleSubdivision::Smooth
+            && !topology.is_all_quads();
+        if !state.is_plain(topology) || smooth_triangles {
+            return Self::sharp(topology, state, scheme, options);
+        }
         let mut rows: Vec<usize> = (0..topology.vertex_count()).collect();
         let mut pre_steps = Vec::new();
         let mut child: Topology;
         let mut level = topology;
         while needs_step(level, scheme, options)? {
             if pre_steps.len() == MAX_PRE_STEPS {
-                return Err(Error::Unsupported(format!(
-                    "scheme {}: extraordinary vertices still share neighbourhoods after {} \
-                     steps; limit masks cannot be applied",
-                    scheme.name(),
-                    MAX_PRE_STEPS
-                )));
+                return Err(too_many_steps(scheme));
             }
             pre_steps.push(level_stencils(level, scheme, options)?);
             let layout = ChildLayout::of(level);
@@ -68,6 +68,75 @@ impl LimitPlan {
             level = &child;
         }
         let stencils = limit_tables(level, &rows, scheme, options)?;
+        Ok(LimitPlan {
+            vertex_count: topology.vertex_count(),
+            pre_steps,
+            stencils,
+        })
+    }
+
+    /// Limit stencils of every vertex of level `level` of `plan`, with the sharpness
+    /// that level has there (a refined level of a tagged cage carries no tags of its
+    /// own: [`LimitPlan::new`] on its topology would see it smooth).
+    pub fn for_level(
+        plan: &RefinementPlan,
+        level: usize,
+        scheme: &dyn Scheme,
+        options: &RefineOptions,
+    ) -> Result<Self> {
+        if level > plan.levels() {
+            return Err(Error::invalid(
+                "level",
+                format!("{level}: the plan has {} levels", plan.levels()),
+            ));
+        }
+        match plan.sharpness(level) {
+            Some(state) => Self::sharp(plan.topology(level), state.clone(), scheme, options),
+            None => Self::new(plan.topology(level), scheme, options),
+        }
+    }
+
+    /// Limit stencils of a level with sharp features or holes (`limit/sharp.rs`).
+    fn sharp(
+        topology: &Topology,
+        state: LevelSharpness,
+        scheme: &dyn Scheme,
+        options: &RefineOptions,
+    ) -> Result<Self> {
+        let mut rows: Vec<usize> = (0..topology.vertex_count()).collect();
+        let mut pre_steps = Vec::new();
+        let (mut level, mut state) = (topology.clone(), state);
+        while needs_step(&level, scheme, options)? {
+            if pre_steps.len() == MAX_PRE_STEPS {
+                return Err(too_many_steps(scheme));
+            }
+            let plan = RefinementPlan::from_state(&level, Some(state), scheme, 1, options)?;
+            pre_steps.push(plan.level_step(0).clone());
+            let layout = ChildLayout::of(&level);
+            rows.iter_mut()
+                .for_each(|r| *r = layout.vertex_point(*r) as usize);
+            state = plan
+                .sharpness(1)
+                .ok_or_else(|| Error::Internal("a sharp step lost its sharpness".into()))?
+                .clone();
+            level = plan.topology(1).clone();
+        }
+        let sharp: Vec<bool> = (0..level.vertex_count())
+            .into_par_iter()
+            .map(|v| state.is_sharp_at(&level, v, options.boundary))
+            .collect();
+        refuse_tuned_near_sharp(&level, &sharp, scheme, options)?;
+        let mut stencils = limit_tables(&level, &rows, scheme, options)?;
+        let replacements = rows
+            .par_iter()
+            .enumerate()
+            .filter(|&(_, &v)| sharp[v])
+            .map(|(r, &v)| {
+                let (points, set) = super::sharp::sharp_row(&level, &state, v, scheme, options)?;
+                Ok((r, points, set))
+            })
+            .collect::<Result<Vec<_>>>()?;
+        stencils.replace_rows(replacements);
         Ok(LimitPlan {
             vertex_count: topology.vertex_count(),
             pre_steps,
@@ -124,6 +193,56 @@ pub fn limit_points(
     let mut out = mesh_of(&topology, frame.positions);
     out.normals = Some(frame.normals);
     Ok(out)
+}
+
+fn too_many_steps(scheme: &dyn Scheme) -> Error {
+    Error::Unsupported(format!(
+        "scheme {}: extraordinary vertices still share neighbourhoods after \
+         {MAX_PRE_STEPS} steps; limit masks cannot be applied",
+        scheme.name()
+    ))
+}
+
+/// Rings around a tuned EV that must be clear of sharp features for its limit stencils
+/// (and those of the vertices its rules reach) to hold: the tuned rules reach two
+/// rings, and a sharp vertex's own stencil its 1-ring, with one ring to spare.
+const TUNED_CLEARANCE: u8 = 5;
+
+/// A tuned EV near a sharp feature gets the scheme's rules only once the sharpness
+/// around it has run out (never, next to an infinitely sharp one): its limit would be
+/// neither the tuned nor the standard stencil's. Refuse rather than approximate.
+fn refuse_tuned_near_sharp(
+    level: &Topology,
+    sharp: &[bool],
+    scheme: &dyn Scheme,
+    options: &RefineOptions,
+) -> Result<()> {
+    if !sharp.contains(&true) {
+        return Ok(());
+    }
+    for (hood, _) in tuned_evs(level, scheme, options)? {
+        let ev = hood.points[0];
+        let mut seen = std::collections::HashSet::from([ev]);
+        let mut frontier = vec![ev];
+        for _ in 0..TUNED_CLEARANCE {
+            let mut next = Vec::new();
+            for &w in &frontier {
+                if sharp[w as usize] {
+                    return Err(Error::Unsupported(format!(
+                        "scheme {}: limit positions within {TUNED_CLEARANCE} rings of both \
+                         a tuned extraordinary vertex and a sharp feature are not supported \
+                         yet (refine a few more levels first, or use catmull-clark)",
+                        scheme.name()
+                    )));
+                }
+                for &f in level.ring(w as usize).faces {
+                    next.extend(level.face(f as usize).iter().filter(|&&x| seen.insert(x)));
+                }
+            }
+            frontier = next;
+        }
+    }
+    Ok(())
 }
 
 /// Limit masks apply directly only to all-quad levels whose tuned EVs are isolated.

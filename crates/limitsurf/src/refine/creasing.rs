@@ -6,9 +6,10 @@
 
 use crate::mesh::{CreaseMethod, INFINITELY_SHARP};
 
-/// The rule a vertex follows (OpenSubdiv's `Crease::Rule`).
+/// The rule a vertex follows at a level (OpenSubdiv's `Crease::Rule`), as
+/// [`super::RefinementPlan::vertex_rule`] reports it.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
-pub(crate) enum Rule {
+pub enum Rule {
     /// No sharp edge: the smooth mask.
     Smooth,
     /// One sharp edge: the smooth mask (the crease ends here).

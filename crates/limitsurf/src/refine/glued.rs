@@ -57,18 +57,7 @@ impl GluedPlan {
 
     /// Positions of every level (xyz per glued vertex), from the cage's positions.
     pub fn refine_all(&self, base: &[f64]) -> Result<Vec<Vec<f64>>> {
-        let (origin, count) = (&self.glue[0].vertex, self.glue[0].vertices);
-        if base.len() != 3 * count {
-            return Err(Error::invalid(
-                "positions",
-                format!("{} values given, the cage has {count} vertices", base.len()),
-            ));
-        }
-        let copy: Vec<f64> = origin
-            .iter()
-            .flat_map(|&v| base[3 * v as usize..3 * v as usize + 3].iter().copied())
-            .collect();
-        let levels = self.plan.refine_all(&copy)?;
+        let levels = self.plan.refine_all(&self.copy_positions(base)?)?;
         Ok(levels
             .iter()
             .zip(&self.glue)
@@ -80,6 +69,21 @@ impl GluedPlan {
                 }
                 out
             })
+            .collect())
+    }
+
+    /// The manifold copy's base positions from the cage's.
+    fn copy_positions(&self, base: &[f64]) -> Result<Vec<f64>> {
+        let (origin, count) = (&self.glue[0].vertex, self.glue[0].vertices);
+        if base.len() != 3 * count {
+            return Err(Error::invalid(
+                "positions",
+                format!("{} values given, the cage has {count} vertices", base.len()),
+            ));
+        }
+        Ok(origin
+            .iter()
+            .flat_map(|&v| base[3 * v as usize..3 * v as usize + 3].iter().copied())
             .collect())
     }
 
@@ -114,6 +118,39 @@ impl GluedPlan {
             mesh.face_sizes.push(face.len() as u32);
             mesh.face_vertices.extend(face);
         }
+        Ok(mesh)
+    }
+}
+
+impl GluedPlan {
+    /// [`GluedPlan::refine`] with every vertex at its limit position and a limit normal:
+    /// the manifold copy's limit stencils, glued. The copies of a non-manifold vertex
+    /// share its limit point (it is a corner or lies on its infinitely sharp edges'
+    /// crease); their normals differ, one per sheet, and the first copy's is kept.
+    pub fn limit(
+        &self,
+        base: &[f64],
+        scheme: &dyn Scheme,
+        options: &RefineOptions,
+    ) -> Result<PolyMesh> {
+        let level = self.levels();
+        let positions = self.plan.refine_positions(&self.copy_positions(base)?)?;
+        let frame = crate::limit::LimitPlan::for_level(&self.plan, level, scheme, options)?
+            .apply(&positions)?;
+        let mut mesh = self.refine(base)?;
+        let glue = &self.glue[level];
+        let mut normals = vec![0.0; 3 * glue.vertices];
+        let mut done = vec![false; glue.vertices];
+        for (u, &g) in glue.vertex.iter().enumerate() {
+            let g = g as usize;
+            if !done[g] {
+                done[g] = true;
+                mesh.positions[3 * g..3 * g + 3]
+                    .copy_from_slice(&frame.positions[3 * u..3 * u + 3]);
+                normals[3 * g..3 * g + 3].copy_from_slice(&frame.normals[3 * u..3 * u + 3]);
+            }
+        }
+        mesh.normals = Some(normals);
         Ok(mesh)
     }
 }

@@ -37,6 +37,7 @@ mod sharpness;
 mod stencil;
 
 pub use config::vertex_config;
+pub use creasing::Rule as SharpRule;
 pub use glued::GluedPlan;
 pub use level::{child_topology, ChildLayout};
 pub use neighbourhood::{gather, Neighbourhood};
@@ -46,8 +47,10 @@ pub use stencil::{Source, StencilTable};
 /// What the limit layer needs of a refinement step (crate-internal).
 pub(crate) mod internal {
     pub(crate) use super::config::ConfigCache;
+    pub(crate) use super::creasing::{is_semi_sharp, is_sharp, Rule};
     pub(crate) use super::override_rules::{has_conflicts, tuned_evs};
     pub(crate) use super::plan::{level_stencils, mesh_of, LevelStencils};
+    pub(crate) use super::sharpness::LevelSharpness;
 }
 
 use crate::mesh::{CreaseMethod, PolyMesh, Topology, TriangleSubdivision};

@@ -119,12 +119,25 @@ impl RefinementPlan {
         if levels > 0 {
             check_valences(topology, scheme)?;
         }
-        let mut topologies = vec![topology.clone()];
-        let mut stencils = Vec::with_capacity(levels);
         let base = LevelSharpness::base(topology, options.boundary);
         let plain = base.is_plain(topology)
             && (options.triangles == TriangleSubdivision::CatmullClark || topology.is_all_quads());
-        let mut sharpness = (!plain).then(|| vec![base]);
+        Self::from_state(topology, (!plain).then_some(base), scheme, levels, options)
+    }
+
+    /// Plan `levels` steps from a level whose sharpness state is `state` (`None`: the
+    /// plain rules), as [`RefinementPlan::new`] would continue from it.
+    pub(crate) fn from_state(
+        topology: &Topology,
+        state: Option<LevelSharpness>,
+        scheme: &dyn Scheme,
+        levels: usize,
+        options: &RefineOptions,
+    ) -> Result<Self> {
+        check_output_size(topology, levels, options.max_faces)?;
+        let mut topologies = vec![topology.clone()];
+        let mut stencils = Vec::with_capacity(levels);
+        let mut sharpness = state.map(|s| vec![s]);
         for _ in 0..levels {
             let parent = topologies.last().expect("level 0 exists");
             let level = match sharpness.as_mut() {
@@ -154,6 +167,31 @@ impl RefinementPlan {
     /// limit-surface layers do not serve such plans yet.
     pub fn is_tagged(&self) -> bool {
         self.sharpness.is_some()
+    }
+
+    /// The sharpness state of `level`, or `None` when the plan applies the plain rules.
+    pub(crate) fn sharpness(&self, level: usize) -> Option<&LevelSharpness> {
+        self.sharpness.as_ref()?.get(level)
+    }
+
+    /// The rule of vertex `v` of `level` and whether semi-sharp sharpness (finite, not
+    /// yet run out) is left at it or its edges; `None` when the plan applies the plain
+    /// rules (every vertex smooth, or a crease along the boundary) or `v` is out of range.
+    pub fn vertex_rule(&self, level: usize, v: usize) -> Option<(super::SharpRule, bool)> {
+        let state = self.sharpness(level)?;
+        let t = self.topologies.get(level)?;
+        let rule = *state.rules.get(v)?;
+        let semi = super::creasing::is_semi_sharp(state.vertices[v])
+            || t.ring(v)
+                .edges
+                .iter()
+                .any(|&e| super::creasing::is_semi_sharp(state.edges[e as usize]));
+        Some((rule, semi))
+    }
+
+    /// The stencils of step `step` (0-based).
+    pub(crate) fn level_step(&self, step: usize) -> &LevelStencils {
+        &self.stencils[step]
     }
 
     /// The faces of `level` that are holes (produce no surface), or `None` when none is.
@@ -324,13 +362,10 @@ fn sharp_level_stencils(
     let edge_points = super::sharp_stencils::edge_stencils(parent, scheme, options, state, child)?;
     let vertex_points =
         super::sharp_stencils::vertex_stencils(parent, scheme, options, state, child)?;
+    // As in a plain plan wherever nothing but the boundary is sharp, so that a tag far
+    // away changes no EV's rules.
     let overrides = neighbourhood_overrides_where(parent, scheme, options, &|v| {
-        state.rules[v] == super::creasing::Rule::Smooth
-            && parent
-                .ring(v)
-                .edges
-                .iter()
-                .all(|&e| !super::creasing::is_sharp(state.edges[e as usize]))
+        !state.is_sharp_at(parent, v, options.boundary)
     })?;
     Ok(with_overrides(
         layout,

@@ -101,6 +101,37 @@ impl LevelSharpness {
                 .all(|(e, &s)| !is_sharp(s) || topology.is_boundary_edge(e))
     }
 
+    /// True when vertex `v` of `topology` (whose state this is) is touched by a sharp
+    /// feature the plain rules do not know: a sharp incident edge other than a boundary
+    /// edge, or sharpness of its own beyond the corner that the edge-and-corner rule
+    /// makes of a one-face boundary vertex.
+    pub(crate) fn is_sharp_at(
+        &self,
+        topology: &Topology,
+        v: usize,
+        boundary: BoundaryInterpolation,
+    ) -> bool {
+        let ring = topology.ring(v);
+        let automatic_corner = boundary == BoundaryInterpolation::EdgeAndCorner
+            && ring.boundary
+            && ring.face_count() == 1
+            && ring.valence() == 2;
+        let sharp_vertex = is_sharp(self.vertices[v]) && !automatic_corner;
+        sharp_vertex
+            || ring.edges.iter().any(|&e| {
+                !topology.is_boundary_edge(e as usize) && is_sharp(self.edges[e as usize])
+            })
+    }
+
+    /// Vertex `local` of this state takes over vertex `global` of `from`: its sharpness,
+    /// rule and history (a local copy of a level's neighbourhood keeps the level's own
+    /// classification of its centre, which may date from an earlier level).
+    pub(crate) fn adopt_vertex(&mut self, local: usize, from: &LevelSharpness, global: usize) {
+        self.vertices[local] = from.vertices[global];
+        self.rules[local] = from.rules[global];
+        self.semi_edges[local] = from.semi_edges[global];
+    }
+
     /// The sharpness of the edges of `parent`'s vertex `v`, in ring order.
     pub(crate) fn ring_edges(&self, parent: &Topology, v: usize) -> Vec<f32> {
         parent
