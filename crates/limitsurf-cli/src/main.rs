@@ -4,6 +4,7 @@
 //! Exit codes: 0 success, 2 bad input or unsupported request (one line on stderr),
 //! 1 internal error.
 
+mod cage_arg;
 mod commands;
 mod exit;
 mod pictures;

@@ -1173,6 +1173,38 @@ fn tagged_cages_are_described_refined_and_refused_where_unsupported() {
         cage, limit,
         "an infinitely sharp corner's limit is the corner"
     );
+    // Every surface command runs on the tagged cage: exact evaluation, the
+    // polygonizations and the renderer; a point on a hole has no surface.
+    let points = dir.join("points.txt");
+    std::fs::write(&points, "0 0.5 0\n1 0.25 0.75\n").unwrap();
+    let o = limitsurf(&["eval", s(&tagged), "--points", s(&points), "--normals"]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert_eq!(String::from_utf8_lossy(&o.stdout).lines().count(), 2);
+    let tri = dir.join("tri.obj");
+    let o = limitsurf(&["tessellate", s(&tagged), "--method", "exact", "-o", s(&tri)]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert!(stderr(&o).contains("watertight"), "{}", stderr(&o));
+    let png = dir.join("tagged.png");
+    let o = limitsurf(&[
+        "render",
+        s(&tagged),
+        "--method",
+        "exact",
+        "--width",
+        "64",
+        "--height",
+        "48",
+        "-o",
+        s(&png),
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let holed = dir.join("holed.obj");
+    let cage_text = std::fs::read_to_string(&tagged).unwrap();
+    std::fs::write(&holed, format!("{cage_text}t hole 1/0/0 0\n")).unwrap();
+    assert_bad_input(
+        &limitsurf(&["eval", s(&holed), "--points", s(&points)]),
+        &["face 0", "is a hole"],
+    );
     // A tuned scheme's limit next to both a tuned EV and a crease is refused, until
     // refinement has moved them apart.
     let fan = dir.join("fan.obj");

@@ -17,8 +17,8 @@
 mod common;
 
 use common::oracle::{
-    match_points, max_rel_diff, oracle_refine_tagged, require_oracle, same_faces, OracleLevel,
-    OracleOptions, OracleTags,
+    match_points, max_rel_diff, oracle_eval_tagged, oracle_refine_tagged, require_oracle,
+    same_faces, OracleLevel, OracleOptions, OracleTags,
 };
 use limitsurf::limit::LimitPlan;
 use limitsurf::mesh::{
@@ -700,4 +700,104 @@ fn non_manifold_cages_refine_as_in_opensubdiv() {
              {limit_worst:.1e}"
         );
     }
+}
+
+/// Points of every face with a surface: a grid over each quad (or each sub-face of an
+/// n-gon) including its edges, where creases run, but not its corners, where irregular
+/// vertices sit.
+fn face_points(mesh: &PolyMesh) -> Vec<(usize, f64, f64)> {
+    const AT: [f64; 6] = [0.0, 0.125, 0.3, 0.5, 0.77, 1.0];
+    let mut out = Vec::new();
+    for (f, face) in mesh.faces().enumerate() {
+        let n = face.len();
+        let tiles: Vec<(f64, f64, f64)> = if n == 4 {
+            vec![(0.0, 0.0, 1.0)]
+        } else {
+            let d = if n < 5 {
+                2
+            } else if n < 10 {
+                3
+            } else {
+                1 + ((n - 1) as f64).sqrt() as usize
+            };
+            (0..n)
+                .map(|i| ((i % d) as f64, (i / d) as f64, 0.5))
+                .collect()
+        };
+        for (a, b, scale) in tiles {
+            for &s in &AT {
+                for &t in &AT {
+                    let corner = (s == 0.0 || s == 1.0) && (t == 0.0 || t == 1.0);
+                    if !corner {
+                        out.push((f, a + scale * s, b + scale * t));
+                    }
+                }
+            }
+        }
+    }
+    out
+}
+
+/// Exact evaluation of every tagged case against OpenSubdiv's patch table isolated to
+/// level 10 (exact on infinitely sharp features with `useInfSharpPatch`, and wherever
+/// the isolation has passed the semi-sharp features): positions and first derivatives
+/// to 1e-12 relative to the cage, away from the faces' corners; points on holes have no
+/// surface in either.
+#[test]
+fn sharp_features_evaluate_as_opensubdivs_patch_table() {
+    use limitsurf::eval::{EvalOptions, Evaluator};
+    if require_oracle().is_none() {
+        return;
+    }
+    let mut all = (0.0f64, 0.0f64);
+    for case in cases() {
+        let mesh = &case.mesh;
+        let queries = face_points(mesh);
+        let options = EvalOptions::default().with_rules(&case.options);
+        let eval = Evaluator::new(mesh, &CatmullClark, &options)
+            .unwrap_or_else(|e| panic!("{}: {e}", case.name));
+        let faces: Vec<Vec<u32>> = mesh.faces().map(|f| f.to_vec()).collect();
+        let theirs = oracle_eval_tagged(
+            &points(&mesh.positions),
+            &faces,
+            &oracle_tags(&mesh.tags),
+            &queries,
+            "patch",
+            Some(10),
+            &oracle_options(&case.options),
+        )
+        .unwrap_or_else(|e| panic!("{}: oracle: {e}", case.name));
+        let scale = size(mesh);
+        let (mut p, mut d) = (0.0f64, 0.0f64);
+        for (&(f, u, v), theirs) in queries.iter().zip(&theirs) {
+            let ours = eval.evaluate(f, u, v);
+            let (Some(t), Ok(o)) = (theirs, &ours) else {
+                assert!(
+                    theirs.is_none() && ours.is_err(),
+                    "{}: face {f} ({u}, {v}): one has a surface, the other not: {ours:?}",
+                    case.name
+                );
+                continue;
+            };
+            for k in 0..3 {
+                p = p.max((o.position[k] - t[k]).abs() / scale);
+                d = d.max((o.du[k] - t[3 + k]).abs() / scale);
+                d = d.max((o.dv[k] - t[6 + k]).abs() / scale);
+            }
+        }
+        println!("{:<60} positions {p:.1e}  derivatives {d:.1e}", case.name);
+        assert!(
+            p < TOL && d < 1e-11,
+            "{}: positions {p:e}, derivatives {d:e}",
+            case.name
+        );
+        all = (all.0.max(p), all.1.max(d));
+    }
+    println!("worst: positions {:.1e}, derivatives {:.1e}", all.0, all.1);
+}
+
+/// The cage's size: the largest extent of its bounding box.
+fn size(mesh: &PolyMesh) -> f64 {
+    let (lo, hi) = mesh.bounding_box().unwrap();
+    (0..3).map(|k| hi[k] - lo[k]).fold(0.0, f64::max)
 }

@@ -319,3 +319,116 @@ fn folds_tessellate_without_back_to_back_triangles() {
         }
     }
 }
+
+/// A cube whose bottom face's loop is infinitely sharp and whose vertex 7 is an
+/// infinitely sharp corner.
+fn creased_cube() -> PolyMesh {
+    use limitsurf::mesh::{Corner, Crease, SubdivisionTags};
+    let mut cube = shapes::cube();
+    let face: Vec<u32> = cube.faces().next().unwrap().to_vec();
+    cube.tags = SubdivisionTags {
+        creases: (0..4)
+            .map(|i| Crease {
+                vertices: [face[i], face[(i + 1) % 4]],
+                sharpness: 10.0,
+            })
+            .collect(),
+        corners: vec![Corner {
+            vertex: 7,
+            sharpness: 10.0,
+        }],
+        ..Default::default()
+    };
+    cube
+}
+
+/// Every method on a tagged cage: one closed surface (copies of a point counted once,
+/// Euler characteristic 2), vertices on the sharp loop and at the corner split by face
+/// with each side's own exact normal (the copies of a crease point differ by the
+/// crease's angle), positions of copies bit for bit equal, every normal the exact one
+/// of its own face; a hole leaves a gap of the hole's outline.
+#[test]
+fn tagged_cages_tessellate_closed_with_sharp_normals() {
+    let cube = creased_cube();
+    let eval = Evaluator::new(&cube, &CatmullClark, &EvalOptions::default()).unwrap();
+    for method in available() {
+        let what = format!("creased cube, {}", method.name());
+        let options = TessellateOptions::default().with_levels(3);
+        let t = tessellate(&cube, &CatmullClark, method, &options).unwrap();
+        let edges = t.edge_counts();
+        assert_eq!((edges.bad, edges.boundary), (0, 0), "{what}: {edges:?}");
+        let mut points: Vec<u32> = t.same_point.clone();
+        points.sort_unstable();
+        points.dedup();
+        let euler = points.len() as i64 - edges.manifold as i64 + t.triangles.len() as i64;
+        assert_eq!(euler, 2, "{what}: Euler characteristic");
+        let mut widest = 0.0f64;
+        for (i, &p) in t.same_point.iter().enumerate() {
+            let p = p as usize;
+            if p != i {
+                assert_eq!(t.position(i), t.position(p), "{what}: copy {i} moved");
+                let (a, b) = (&t.normals[3 * i..3 * i + 3], &t.normals[3 * p..3 * p + 3]);
+                let dot: f64 = (0..3).map(|k| a[k] * b[k]).sum();
+                widest = widest.max(dot.clamp(-1.0, 1.0).acos().to_degrees());
+            }
+            let q = t.provenance[i];
+            let exact = eval.evaluate(q.face as usize, q.u, q.v).unwrap().normal;
+            let n = &t.normals[3 * i..3 * i + 3];
+            let d = (0..3).map(|k| (n[k] - exact[k]).abs()).fold(0.0, f64::max);
+            assert!(
+                d < 1e-12,
+                "{what}: vertex {i} normal is not its face's ({d:e})"
+            );
+        }
+        assert!(
+            widest > 45.0,
+            "{what}: the crease's two normals differ by only {widest}°"
+        );
+    }
+    let mut holed = cube.clone();
+    holed.tags.holes = vec![2];
+    let t = tessellate(
+        &holed,
+        &CatmullClark,
+        Method::Exact,
+        &TessellateOptions::default(),
+    )
+    .unwrap();
+    assert!(
+        t.triangle_face.iter().all(|&f| f != 2),
+        "a hole was tessellated"
+    );
+    let edges = t.edge_counts();
+    assert_eq!(
+        (edges.bad, edges.boundary),
+        (0, 4 * 8),
+        "the hole's outline: {edges:?}"
+    );
+}
+
+/// A non-manifold cage (three sheets on one edge) tessellates through its manifold
+/// copy: every face's surface, and the three sheets meet along the fin's edge.
+#[test]
+fn non_manifold_cages_tessellate() {
+    let fin = PolyMesh::from_faces(
+        &[
+            [0.0, 0.0, 0.0],
+            [1.0, 0.0, 0.0],
+            [0.0, 1.0, 0.0],
+            [0.0, -1.0, 0.2],
+            [0.0, 0.0, 1.0],
+        ],
+        &[vec![0, 1, 2], vec![1, 0, 3], vec![0, 1, 4]],
+    );
+    for method in [Method::Uniform, Method::Limit, Method::Exact] {
+        let t = tessellate(&fin, &CatmullClark, method, &TessellateOptions::default()).unwrap();
+        for f in 0..3 {
+            assert!(
+                t.triangle_face.contains(&f),
+                "{}: face {f} missing",
+                method.name()
+            );
+        }
+        assert_eq!(t.edge_counts().bad, 0, "{}", method.name());
+    }
+}

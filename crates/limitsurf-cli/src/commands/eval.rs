@@ -4,7 +4,7 @@
 //! lines are skipped). Output: one line per point, `x y z dux duy duz dvx dvy dvz`
 //! (`nx ny nz` appended with `--normals`), each number with 17 significant digits.
 
-use crate::scheme_arg::{parse_boundary, parse_scheme};
+use crate::scheme_arg::parse_scheme;
 use anyhow::{Context, Result};
 use clap::Args;
 use limitsurf::eval::{EvalOptions, Evaluator, LimitSample};
@@ -23,9 +23,8 @@ pub struct EvalArgs {
     /// Subdivision scheme: catmull-clark (cc), bounded, bounded:lambda=X, file:PATH.
     #[arg(long, default_value = "catmull-clark")]
     pub scheme: String,
-    /// Boundary rule: none, edge-only or edge-and-corner.
-    #[arg(long, default_value = "edge-only")]
-    pub boundary: String,
+    #[command(flatten)]
+    pub rules: crate::cage_arg::RuleArgs,
     /// Append the unit normal to each line.
     #[arg(long)]
     pub normals: bool,
@@ -37,13 +36,16 @@ pub struct EvalArgs {
 /// Run `eval`.
 pub fn run(args: &EvalArgs) -> Result<()> {
     let scheme = parse_scheme(&args.scheme)?;
-    let options = EvalOptions::default().with_boundary(parse_boundary(&args.boundary)?);
     let name = args.points.display().to_string();
     let text = read_points_text(&args.points)?;
     let (points, lines) = parse_points(&text, &name)?;
-    let mesh = limitsurf::io::read_mesh(&args.mesh)?;
     let mesh_name = args.mesh.display().to_string();
-    let topology = limitsurf::mesh::Topology::new(&mesh).map_err(|e| e.in_file(&mesh_name))?;
+    let crate::cage_arg::Cage {
+        mesh,
+        topology,
+        rules,
+    } = crate::cage_arg::read_cage(&args.mesh, &args.rules)?;
+    let options = EvalOptions::default().with_rules(&rules);
     crate::scheme_arg::warn_about_shape(scheme.as_ref(), &topology);
     let evaluator =
         Evaluator::new(&mesh, scheme.as_ref(), &options).map_err(|e| e.in_file(&mesh_name))?;

@@ -1,6 +1,7 @@
 //! `limitsurf refine MESH --levels N [--scheme S] [--boundary B] [--crease-method M]
 //! [--triangles T] [--limit] -o OUT`.
 
+use crate::cage_arg::RuleArgs;
 use crate::scheme_arg::parse_scheme;
 use anyhow::{Context, Result};
 use clap::Args;
@@ -20,18 +21,8 @@ pub struct RefineArgs {
     /// Subdivision scheme: catmull-clark (cc).
     #[arg(long, default_value = "catmull-clark")]
     pub scheme: String,
-    /// Boundary rule: none, edge-only or edge-and-corner. Default: the file's
-    /// `t interpolateboundary` tag, else edge-only.
-    #[arg(long)]
-    pub boundary: Option<String>,
-    /// How semi-sharp creases decay: uniform or chaikin. Default: the file's
-    /// `t creasemethod` tag, else uniform.
-    #[arg(long)]
-    pub crease_method: Option<String>,
-    /// Edge rule next to triangles: catmull-clark or smooth. Default: the file's
-    /// `t smoothtriangles` tag, else catmull-clark.
-    #[arg(long)]
-    pub triangles: Option<String>,
+    #[command(flatten)]
+    pub rules: RuleArgs,
     /// Push the output vertices to their limit positions and write limit normals.
     #[arg(long)]
     pub limit: bool,
@@ -43,11 +34,7 @@ pub struct RefineArgs {
 /// Run `refine`.
 pub fn run(args: &RefineArgs) -> Result<()> {
     let scheme = parse_scheme(&args.scheme)?;
-    let given = crate::scheme_arg::parse_rules(
-        args.boundary.as_deref(),
-        args.crease_method.as_deref(),
-        args.triangles.as_deref(),
-    )?;
+    let given = args.rules.given()?;
     limitsurf::io::MeshFormat::from_path(&args.output)?;
     let mesh = limitsurf::io::read_mesh(&args.mesh)?;
     // The command line's rules override the file's, which override the defaults.

@@ -3,11 +3,10 @@
 
 use crate::commands::tessellate::SurfaceArgs;
 use crate::pictures::{self, Colouring};
-use crate::scheme_arg::{parse_boundary, parse_scheme, warn_about_shape};
+use crate::scheme_arg::{parse_scheme, warn_about_shape};
 use anyhow::{Context, Result};
 use clap::Args;
 use limitsurf::eval::{EvalOptions, Evaluator};
-use limitsurf::mesh::Topology;
 use limitsurf::tessellate::{tessellate, TessellateOptions};
 use limitsurf_render::{render, RenderOptions, Shading, View};
 use std::path::PathBuf;
@@ -96,10 +95,12 @@ pub fn run(args: &RenderArgs) -> Result<()> {
         return Err(limitsurf::Error::invalid("--color", "a colour map needs --method").into());
     }
     let scheme = parse_scheme(&args.surface.scheme)?;
-    let boundary = parse_boundary(&args.surface.boundary)?;
     let name = args.mesh.display().to_string();
-    let mesh = limitsurf::io::read_mesh(&args.mesh)?;
-    let topology = Topology::new(&mesh).map_err(|e| e.in_file(&name))?;
+    let crate::cage_arg::Cage {
+        mesh,
+        topology,
+        rules,
+    } = args.surface.cage(&args.mesh)?;
     warn_about_shape(scheme.as_ref(), &topology);
     let needs_surface = method.is_some() || args.view == "close-up";
     let surface = needs_surface
@@ -107,7 +108,7 @@ pub fn run(args: &RenderArgs) -> Result<()> {
             Evaluator::new(
                 &mesh,
                 scheme.as_ref(),
-                &EvalOptions::default().with_boundary(boundary),
+                &EvalOptions::default().with_rules(&rules),
             )
         })
         .transpose()
@@ -144,7 +145,7 @@ pub fn run(args: &RenderArgs) -> Result<()> {
     };
     let tessellation = TessellateOptions::default()
         .with_levels(args.surface.levels)
-        .with_boundary(boundary)
+        .with_rules(&rules)
         .with_ring_density(args.surface.ring_density);
     let polygons = method
         .map(|m| tessellate(&mesh, scheme.as_ref(), m, &tessellation))

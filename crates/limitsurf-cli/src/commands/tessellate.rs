@@ -1,11 +1,12 @@
 //! `limitsurf tessellate MESH --method M [--scheme S] [--levels N] [--boundary B] -o OUT
 //! [--stats FILE.json]` and `limitsurf compare MESH [--scheme S] [--levels N] [--json]`.
 
-use crate::scheme_arg::{parse_boundary, parse_scheme};
+use crate::cage_arg::{read_cage, Cage};
+use crate::scheme_arg::parse_scheme;
 use anyhow::{Context, Result};
 use clap::Args;
 use limitsurf::eval::{EvalOptions, Evaluator};
-use limitsurf::mesh::{PolyMesh, Topology};
+use limitsurf::mesh::PolyMesh;
 use limitsurf::metrics::{measure, Fidelity};
 use limitsurf::scheme::Scheme;
 use limitsurf::tessellate::{tessellate, Method, TessellateOptions, TriMesh};
@@ -22,13 +23,19 @@ pub struct SurfaceArgs {
     /// Uniform levels n.
     #[arg(long, short = 'n', default_value_t = 3)]
     pub levels: u32,
-    /// Boundary rule: none, edge-only or edge-and-corner.
-    #[arg(long, default_value = "edge-only")]
-    pub boundary: String,
+    #[command(flatten)]
+    pub rules: crate::cage_arg::RuleArgs,
     /// Rings per step of γ = (1 − λ)/λ in exact, bezier-spokes and bezier-triangles
     /// (1 to 16; 1 is TR-689's).
     #[arg(long, default_value_t = 1)]
     pub ring_density: u32,
+}
+
+impl SurfaceArgs {
+    /// The cage at `path` with these arguments' rules.
+    pub fn cage(&self, path: &Path) -> Result<Cage> {
+        read_cage(path, &self.rules)
+    }
 }
 
 /// Arguments of `tessellate`.
@@ -81,21 +88,23 @@ struct Input {
 
 fn read_input(mesh: &Path, args: &SurfaceArgs) -> Result<Input> {
     let scheme = parse_scheme(&args.scheme)?;
-    let boundary = parse_boundary(&args.boundary)?;
-    let levels = args.levels;
     let name = mesh.display().to_string();
-    let mesh = limitsurf::io::read_mesh(mesh)?;
-    let topology = Topology::new(&mesh).map_err(|e| e.in_file(&name))?;
+    let Cage {
+        mesh,
+        topology,
+        rules,
+    } = args.cage(mesh)?;
     crate::scheme_arg::warn_about_shape(scheme.as_ref(), &topology);
     let options = TessellateOptions::default()
-        .with_levels(levels)
-        .with_boundary(boundary)
+        .with_levels(args.levels)
+        .with_rules(&rules)
         .with_ring_density(args.ring_density);
     let surface = Evaluator::new(
         &mesh,
         scheme.as_ref(),
-        &EvalOptions::default().with_boundary(boundary),
-    )?;
+        &EvalOptions::default().with_rules(&rules),
+    )
+    .map_err(|e| e.in_file(&name))?;
     Ok(Input {
         open: !topology.is_closed(),
         mesh,

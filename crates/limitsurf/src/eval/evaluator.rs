@@ -1,20 +1,21 @@
 //! The reusable evaluator: built once per surface, then queried at any (face, u, v).
 
 use super::bspline;
-use super::characteristic::{characteristic_net, widened};
 use super::edge_tangents::{edge_tangents, eigen_edge_tangents};
-use super::iteration::{combine, step, widen, DepthCache};
-use super::net::{control_net, Net};
+use super::isolation::{isolate, spline_nets, FaceKind, Instance};
+use super::iteration::{combine, step, widen};
+use super::net::Net;
 use super::param::{Jacobian, QuadMap, SubFaces};
 use super::template::{Row, Step, Template, RINGS};
+use super::{EvalOptions, LimitSample};
 use crate::limit::unit_cross;
-use crate::mesh::{PolyMesh, Region, Topology};
-use crate::refine::{RefineOptions, RefinementPlan};
+use crate::mesh::{PolyMesh, Topology};
+use crate::refine::internal::{is_semi_sharp, LevelSharpness};
+use crate::refine::RefinementPlan;
 use crate::scheme::{BoundaryInterpolation, Scheme};
 use crate::{Error, Result};
 use rayon::prelude::*;
-use std::collections::HashMap;
-use std::sync::{Arc, OnceLock};
+use std::sync::Arc;
 
 /// Most uniform steps the evaluator takes to separate irregular vertices.
 pub const MAX_ISOLATION_LEVELS: usize = 6;
@@ -27,169 +28,15 @@ pub const MAX_DEPTH: u32 = 1100;
 /// Fewest points per parallel task in [`Evaluator::evaluate_many`].
 const CHUNK: usize = 256;
 
-/// Options of an [`Evaluator`].
-#[derive(Debug, Clone, PartialEq)]
-#[non_exhaustive]
-pub struct EvalOptions {
-    /// Boundary rule. Default: [`BoundaryInterpolation::EdgeOnly`].
-    pub boundary: BoundaryInterpolation,
-    /// Most faces the isolating refinement may make. Default:
-    /// [`RefineOptions::DEFAULT_MAX_FACES`].
-    pub max_faces: u64,
-}
-
-impl Default for EvalOptions {
-    fn default() -> Self {
-        EvalOptions {
-            boundary: BoundaryInterpolation::default(),
-            max_faces: RefineOptions::DEFAULT_MAX_FACES,
-        }
-    }
-}
-
-impl EvalOptions {
-    /// These options with boundary rule `boundary`.
-    pub fn with_boundary(mut self, boundary: BoundaryInterpolation) -> Self {
-        self.boundary = boundary;
-        self
-    }
-
-    /// These options with at most `max_faces` faces in the isolating refinement.
-    pub fn with_max_faces(mut self, max_faces: u64) -> Self {
-        self.max_faces = max_faces;
-        self
-    }
-
-    fn refine_options(&self) -> RefineOptions {
-        RefineOptions::default()
-            .with_boundary(self.boundary)
-            .with_max_faces(self.max_faces)
-    }
-}
-
-/// The limit surface at one point: position, derivatives with respect to the base
-/// face's (u, v), and the unit normal.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct LimitSample {
-    /// Limit position.
-    pub position: [f64; 3],
-    /// ∂P/∂u.
-    pub du: [f64; 3],
-    /// ∂P/∂v.
-    pub dv: [f64; 3],
-    /// ∂²P/∂u².
-    pub duu: [f64; 3],
-    /// ∂²P/∂u∂v.
-    pub duv: [f64; 3],
-    /// ∂²P/∂v².
-    pub dvv: [f64; 3],
-    /// Unit normal, `du × dv` normalised (outward for counter-clockwise faces).
-    pub normal: [f64; 3],
-    /// Subdivision levels below the base mesh the point needed.
-    pub depth: u32,
-    /// True at an irregular vertex itself, where `du` and `dv` are the unit tangents of
-    /// the face's two edges (the derivatives do not exist there unless λ = ½) and the
-    /// second derivatives are zero.
-    pub at_irregular_vertex: bool,
-}
-
-impl LimitSample {
-    /// Gaussian curvature K and mean curvature H (positive where the surface bends
-    /// towards its normal), from the first and second fundamental forms of the
-    /// derivatives. NaN at an irregular vertex itself (no second derivatives there) and
-    /// where the parameterization is singular.
-    pub fn curvatures(&self) -> (f64, f64) {
-        if self.at_irregular_vertex {
-            return (f64::NAN, f64::NAN);
-        }
-        let dot = |a: [f64; 3], b: [f64; 3]| a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
-        let (e, f, g) = (
-            dot(self.du, self.du),
-            dot(self.du, self.dv),
-            dot(self.dv, self.dv),
-        );
-        let n = self.normal;
-        let (l, m, nn) = (dot(self.duu, n), dot(self.duv, n), dot(self.dvv, n));
-        let det = e * g - f * f;
-        if det.is_nan() || det <= 1e-300 * (e * g).max(1e-300) {
-            return (f64::NAN, f64::NAN);
-        }
-        let k = (l * nn - m * m) / det;
-        let h = (e * nn - 2.0 * f * m + g * l) / (2.0 * det);
-        (k, h)
-    }
-}
-
-/// How a face of the isolated level is evaluated.
-#[derive(Debug, Clone, Copy, PartialEq)]
-enum FaceKind {
-    /// Not yet classified (only while building).
-    Regular,
-    /// A bicubic B-spline patch of its own net, `nets[net]` (all points real).
-    Spline { net: u32 },
-    /// A B-spline patch whose net has phantom points beyond a boundary,
-    /// `phantom_nets[net]`.
-    Phantom { net: u32 },
-    /// Face `face` of the region of irregular vertex `instance`, its canonical first
-    /// corner being its own corner `rot`.
-    Region { instance: u32, face: u32, rot: u8 },
-}
-
-/// One irregular vertex: its template and its points.
-#[derive(Debug, Clone)]
-struct Instance {
-    template: Arc<Template>,
-    limit: [f64; 3],
-    normal: [f64; 3],
-    /// Points within two rings minus the limit point.
-    offsets: Vec<[f64; 3]>,
-    /// Points within three rings.
-    points: Vec<[f64; 3]>,
-    /// Unit tangents at the vertex of its edges, per 1-ring vertex (computed on first
-    /// use: [`super::edge_tangents`]).
-    tangents: OnceLock<Vec<[f64; 3]>>,
-    /// The instance of the characteristic net (computed on first use). It depends on
-    /// the template alone, so every instance of one template shares it (and its
-    /// iterated nets).
-    chart: Chart,
-    /// Its iterated nets by depth (kept for high valences only).
-    depths: DepthCache,
-}
-
-/// A characteristic-net instance shared by the instances of one template.
-type Chart = Arc<OnceLock<Option<Box<Instance>>>>;
-
-impl Instance {
-    /// The characteristic map's net as an instance of the same template: offsets are the
-    /// eigenvectors (the limit point is the origin), three-ring points the widened net.
-    fn characteristic(&self) -> Result<Option<&Instance>> {
-        if let Some(chart) = self.chart.get() {
-            return Ok(chart.as_deref());
-        }
-        let built = characteristic_net(&self.template)?.map(|net| {
-            Box::new(Instance {
-                template: self.template.clone(),
-                limit: [0.0; 3],
-                normal: [0.0, 0.0, 1.0],
-                points: widened(&self.template, &net),
-                offsets: net.rows,
-                tangents: OnceLock::new(),
-                chart: Chart::default(),
-                depths: DepthCache::default(),
-            })
-        });
-        Ok(self.chart.get_or_init(|| built).as_deref())
-    }
-}
-
-/// Exact limit evaluation of one surface (mesh, scheme, boundary rule).
+/// Exact limit evaluation of one surface (mesh, scheme, rules).
 ///
 /// Building refines the mesh uniformly until its irregular vertices are far enough
 /// apart that each sees only regular quads within five rings (one step for quad
-/// meshes with separated EVs, up to [`MAX_ISOLATION_LEVELS`]), and precomputes one
-/// template per distinct configuration (the module docs say what a template is). Queries never refine anything: regular
-/// faces are B-spline patches, and near an irregular vertex a point at depth k costs k
-/// products with a small sparse matrix.
+/// meshes with separated EVs, up to [`MAX_ISOLATION_LEVELS`]; on a cage with semi-sharp
+/// creases or corners, first until their sharpness has run out), and precomputes one
+/// template per distinct configuration (the module docs say what a template is).
+/// Queries never refine anything: regular faces are B-spline patches, and near an
+/// irregular vertex a point at depth k costs k products with a small sparse matrix.
 #[derive(Debug, Clone)]
 pub struct Evaluator {
     base_offsets: Vec<u32>,
@@ -199,20 +46,61 @@ pub struct Evaluator {
     nets: Vec<[u32; 16]>,
     phantom_nets: Vec<Net>,
     instances: Vec<Instance>,
+    /// Per face of the isolated level, a hole (empty when there is none).
+    holes: Vec<bool>,
 }
 
 impl Evaluator {
     /// The evaluator of `mesh` under `scheme`.
     pub fn new(mesh: &PolyMesh, scheme: &dyn Scheme, options: &EvalOptions) -> Result<Self> {
-        let base = Topology::new(mesh)?;
-        crate::refine::require_untagged(&base, options.boundary, "exact evaluation")?;
+        let base = match Topology::new(mesh) {
+            Ok(t) => t,
+            // A non-manifold cage: its manifold copy has the same faces and surface.
+            Err(e) => match crate::mesh::unglue(mesh) {
+                Some(copy) => return Evaluator::new(&copy.mesh, scheme, options),
+                None => return Err(e),
+            },
+        };
         let refine = options.refine_options();
-        for level in 1..=MAX_ISOLATION_LEVELS {
-            let plan = RefinementPlan::new(&base, scheme, level, &refine)?;
+        let state = LevelSharpness::base(&base, options.boundary);
+        let smooth_triangles =
+            options.triangles == crate::mesh::TriangleSubdivision::Smooth && !base.is_all_quads();
+        let tagged = !state.is_plain(&base) || smooth_triangles;
+        // Semi-sharp sharpness must run out before the surface is self-similar anywhere.
+        let first = if tagged {
+            decay_levels(&state).max(1)
+        } else {
+            1
+        };
+        // Templates and nets read `none` as edge-only: it only makes faces holes.
+        let local = match options.boundary {
+            BoundaryInterpolation::None => refine
+                .clone()
+                .with_boundary(BoundaryInterpolation::EdgeOnly),
+            _ => refine.clone(),
+        };
+        for level in first..first + MAX_ISOLATION_LEVELS {
+            let plan = RefinementPlan::new(&base, scheme, level, &refine).map_err(|e| {
+                if tagged && level == first && first > 1 {
+                    Error::Unsupported(format!(
+                        "exact evaluation refines uniformly until semi-sharp sharpness has \
+                         run out ({first} levels here): {e}"
+                    ))
+                } else {
+                    e
+                }
+            })?;
+            let sharp = plan.sharpness(level);
+            if sharp.is_some_and(has_semi_sharp) {
+                continue;
+            }
             let positions = plan.refine_positions(&mesh.positions)?;
             let topology = plan.topology(level);
-            if let Some((mut kinds, instances)) = isolate(topology, &positions, scheme, &refine)? {
-                let (nets, phantom_nets) = spline_nets(topology, &mut kinds, options.boundary)?;
+            if let Some((mut kinds, instances)) =
+                isolate(topology, &positions, scheme, &local, sharp)?
+            {
+                let (nets, phantom_nets) =
+                    spline_nets(topology, &mut kinds, local.boundary, sharp)?;
                 return Ok(Evaluator {
                     base_offsets: base.face_offsets().to_vec(),
                     level,
@@ -221,6 +109,7 @@ impl Evaluator {
                     nets,
                     phantom_nets,
                     instances,
+                    holes: plan.holes(level).map(<[bool]>::to_vec).unwrap_or_default(),
                 });
             }
         }
@@ -384,6 +273,13 @@ impl Evaluator {
     /// Locate the point on the isolated level and descend through its region.
     fn descend(&self, face: usize, u: f64, v: f64) -> Result<Descent> {
         let (f, s, t, jac) = self.locate(face, u, v)?;
+        if self.holes.get(f) == Some(&true) {
+            return Err(Error::invalid(
+                format!("face {face}"),
+                "is a hole (a tagged hole, or a boundary face under the boundary rule \
+                 none): it has no limit surface",
+            ));
+        }
         match self.kinds[f] {
             FaceKind::Spline { net } => {
                 let pts = self.nets[net as usize].map(|p| {
@@ -396,7 +292,7 @@ impl Evaluator {
                 });
                 Ok(Descent::Done(self.patch_sample(&pts, s, t, jac)))
             }
-            FaceKind::Regular => Err(Error::Internal(format!(
+            FaceKind::Regular | FaceKind::Hole => Err(Error::Internal(format!(
                 "face {f} of the isolated level was never classified"
             ))),
             FaceKind::Phantom { net } => {
@@ -528,6 +424,33 @@ impl Evaluator {
     }
 }
 
+/// Levels after which no semi-sharp sharpness of `state` is left: every step takes at
+/// least 1 from each (under both crease methods).
+fn decay_levels(state: &LevelSharpness) -> usize {
+    let finite = |s: f32| {
+        if is_semi_sharp(s) {
+            s.ceil() as usize
+        } else {
+            0
+        }
+    };
+    state
+        .edges
+        .iter()
+        .chain(&state.vertices)
+        .map(|&s| finite(s))
+        .max()
+        .unwrap_or(0)
+}
+
+fn has_semi_sharp(state: &LevelSharpness) -> bool {
+    state
+        .edges
+        .iter()
+        .chain(&state.vertices)
+        .any(|&s| is_semi_sharp(s))
+}
+
 /// Stands in for a sample until its iteration has run.
 const PLACEHOLDER: LimitSample = LimitSample {
     position: [0.0; 3],
@@ -557,187 +480,6 @@ struct Pending {
     t: f64,
     jac: Jacobian,
     depth: u32,
-}
-
-/// The irregular vertices of `t`, their templates and the faces they claim; `None`
-/// when they are not yet isolated.
-#[allow(clippy::type_complexity)]
-fn isolate(
-    t: &Topology,
-    positions: &[f64],
-    scheme: &dyn Scheme,
-    options: &RefineOptions,
-) -> Result<Option<(Vec<FaceKind>, Vec<Instance>)>> {
-    let marked: Vec<bool> = (0..t.vertex_count())
-        .into_par_iter()
-        .map(|v| is_irregular(t, v, options.boundary))
-        .collect();
-    let irregular: Vec<usize> = (0..t.vertex_count()).filter(|&v| marked[v]).collect();
-    // A region holding another irregular vertex within RINGS − 1 rings (where all its
-    // faces, hence its irregularity, lie inside) cannot reproduce itself one level down,
-    // so its template would be refused. Finding that out first, by a search that stops
-    // at the first such vertex, keeps an unisolated level cheap: otherwise a valence-360
-    // pole ringed by 720 valence-3 vertices builds 722 regions of O(n) faces per level.
-    if irregular
-        .par_iter()
-        .any(|&v| crowded(t, v, &marked, RINGS - 1))
-    {
-        return Ok(None);
-    }
-    let regions: Vec<Region> = irregular
-        .par_iter()
-        .map(|&v| {
-            Region::around(t, v, 0, RINGS).ok_or_else(|| {
-                Error::Internal(format!("vertex {v} of a refined level has non-quads"))
-            })
-        })
-        .collect::<Result<_>>()?;
-    let mut keys: HashMap<Vec<u32>, usize> = HashMap::new();
-    let mut unique: Vec<&Region> = Vec::new();
-    let key_of: Vec<usize> = regions
-        .iter()
-        .map(|r| {
-            *keys.entry(r.key()).or_insert_with(|| {
-                unique.push(r);
-                unique.len() - 1
-            })
-        })
-        .collect();
-    let templates: Vec<Option<Template>> = unique
-        .par_iter()
-        .map(|r| Template::build(r, scheme, options))
-        .collect::<Result<_>>()?;
-    if templates.iter().any(Option::is_none) {
-        return Ok(None);
-    }
-    let templates: Vec<Arc<Template>> = templates.into_iter().flatten().map(Arc::new).collect();
-    let charts: Vec<Chart> = templates.iter().map(|_| Chart::default()).collect();
-    let mut kinds = vec![FaceKind::Regular; t.face_count()];
-    let mut instances = Vec::with_capacity(regions.len());
-    for (k, region) in regions.iter().enumerate() {
-        let template = templates[key_of[k]].clone();
-        for phi in 0..template.steps.len() {
-            let f = region.faces[phi] as usize;
-            if kinds[f] != FaceKind::Regular {
-                return Ok(None);
-            }
-            kinds[f] = FaceKind::Region {
-                instance: k as u32,
-                face: phi as u32,
-                rot: region.face_rot[phi],
-            };
-        }
-        instances.push(instance_of(template, &charts[key_of[k]], region, positions));
-    }
-    Ok(Some((kinds, instances)))
-}
-
-/// The nets of every face not claimed by an irregular vertex, built once: plain indices
-/// where all 16 points are mesh vertices, combinations where some are phantoms.
-fn spline_nets(
-    t: &Topology,
-    kinds: &mut [FaceKind],
-    boundary: BoundaryInterpolation,
-) -> Result<(Vec<[u32; 16]>, Vec<Net>)> {
-    let built: Vec<Option<Net>> = kinds
-        .par_iter()
-        .enumerate()
-        .map(|(f, kind)| match kind {
-            FaceKind::Regular => control_net(t, f, 0, boundary).map(Some).ok_or_else(|| {
-                Error::Internal(format!("face {f} of the isolated level is not regular"))
-            }),
-            _ => Ok(None),
-        })
-        .collect::<Result<_>>()?;
-    let mut nets = Vec::new();
-    let mut phantom_nets = Vec::new();
-    for (kind, net) in kinds.iter_mut().zip(built) {
-        let Some(net) = net else { continue };
-        let plain = net
-            .iter()
-            .flatten()
-            .all(|c| c.len == 1 && c.weights[0] == 1.0);
-        if plain {
-            nets.push(std::array::from_fn(|k| net[k / 4][k % 4].points[0]));
-            *kind = FaceKind::Spline {
-                net: (nets.len() - 1) as u32,
-            };
-        } else {
-            phantom_nets.push(net);
-            *kind = FaceKind::Phantom {
-                net: (phantom_nets.len() - 1) as u32,
-            };
-        }
-    }
-    Ok((nets, phantom_nets))
-}
-
-/// A vertex that is not the regular corner of B-spline patches.
-/// True when a vertex marked in `marked` other than `v` lies within `rings` vertex rings
-/// of `v` (ring r: the corners of faces at ring r, ring 1 being `v`'s own faces).
-fn crowded(t: &Topology, v: usize, marked: &[bool], rings: u8) -> bool {
-    let mut seen: std::collections::HashSet<u32> = std::collections::HashSet::from([v as u32]);
-    let mut frontier = vec![v as u32];
-    for _ in 0..rings {
-        let mut next = Vec::new();
-        for &w in &frontier {
-            for &f in t.ring(w as usize).faces {
-                for &x in t.face(f as usize) {
-                    if seen.insert(x) {
-                        if marked[x as usize] {
-                            return true;
-                        }
-                        next.push(x);
-                    }
-                }
-            }
-        }
-        frontier = next;
-    }
-    false
-}
-
-fn is_irregular(t: &Topology, v: usize, boundary: BoundaryInterpolation) -> bool {
-    let ring = t.ring(v);
-    if ring.is_isolated() {
-        return false;
-    }
-    match (ring.boundary, ring.face_count()) {
-        (false, 4) => false,
-        (true, 2) => false,
-        (true, 1) => boundary != BoundaryInterpolation::EdgeAndCorner,
-        _ => true,
-    }
-}
-
-fn instance_of(
-    template: Arc<Template>,
-    chart: &Chart,
-    region: &Region,
-    positions: &[f64],
-) -> Instance {
-    let point = |i: usize| -> [f64; 3] {
-        let v = region.vertices[i] as usize;
-        [positions[3 * v], positions[3 * v + 1], positions[3 * v + 2]]
-    };
-    let points: Vec<[f64; 3]> = (0..template.n3).map(point).collect();
-    let apply = |row: &Row| combine(row, &points);
-    let limit = apply(&template.limit[0]);
-    let normal = unit_cross(&apply(&template.limit[1]), &apply(&template.limit[2]));
-    let offsets = points[..template.n2]
-        .iter()
-        .map(|p| [p[0] - limit[0], p[1] - limit[1], p[2] - limit[2]])
-        .collect();
-    Instance {
-        template,
-        limit,
-        normal,
-        offsets,
-        points,
-        tangents: OnceLock::new(),
-        chart: chart.clone(),
-        depths: DepthCache::default(),
-    }
 }
 
 /// A waiting point on its own: its exit net from the instance's iterated levels.
@@ -808,8 +550,11 @@ fn sample_from(
 /// The sample at the irregular vertex itself.
 fn vertex_sample(inst: &Instance, phi: usize, jac: Jacobian, depth: u32) -> LimitSample {
     let corners = inst.template.corners[phi];
+    let per_face = inst.template.per_face_normals;
     let tangents = inst.tangents.get_or_init(|| {
-        let (tpl, offsets, normal) = (&inst.template, &inst.offsets, inst.normal);
+        // With a tangent plane per side, no one plane to project the tangents onto.
+        let normal = if per_face { [0.0; 3] } else { inst.normal };
+        let (tpl, offsets) = (&inst.template, &inst.offsets);
         let chi = inst
             .characteristic()
             .ok()
@@ -820,6 +565,13 @@ fn vertex_sample(inst: &Instance, phi: usize, jac: Jacobian, depth: u32) -> Limi
     });
     let (ds, dt) = (tangents[corners[1] as usize], tangents[corners[3] as usize]);
     let [du, dv] = jac.first(ds, dt, 1.0);
+    // A crease or corner: this face's side of it has the plane of its two edges.
+    let own = unit_cross(&du, &dv);
+    let normal = if per_face && own != [0.0; 3] {
+        own
+    } else {
+        inst.normal
+    };
     LimitSample {
         position: inst.limit,
         du,
@@ -827,7 +579,7 @@ fn vertex_sample(inst: &Instance, phi: usize, jac: Jacobian, depth: u32) -> Limi
         duu: [0.0; 3],
         duv: [0.0; 3],
         dvv: [0.0; 3],
-        normal: inst.normal,
+        normal,
         depth,
         at_irregular_vertex: true,
     }

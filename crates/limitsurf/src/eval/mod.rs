@@ -54,12 +54,19 @@ mod bspline;
 mod characteristic;
 mod edge_tangents;
 mod evaluator;
+mod isolation;
 mod iteration;
 mod net;
+mod options;
 mod param;
+mod sample;
+mod sectors;
+mod tagged_region;
 mod template;
 
-pub use evaluator::{EvalOptions, Evaluator, LimitSample, MAX_DEPTH, MAX_ISOLATION_LEVELS};
+pub use evaluator::{Evaluator, MAX_DEPTH, MAX_ISOLATION_LEVELS};
+pub use options::EvalOptions;
+pub use sample::LimitSample;
 
 use crate::mesh::PolyMesh;
 use crate::scheme::Scheme;

@@ -8,7 +8,9 @@
 //! reproduce Catmull-Clark's boundary rules exactly (and what OpenSubdiv's boundary
 //! patches do).
 
+use super::sectors;
 use crate::mesh::Topology;
+use crate::refine::internal::LevelSharpness;
 use crate::scheme::BoundaryInterpolation;
 
 /// A net point: an affine combination of at most four mesh vertices.
@@ -56,17 +58,23 @@ impl Combo {
     }
 }
 
+/// (offset from the patch's face in its corner's ring, ring index).
+type Offset = (i32, usize);
+
 /// Net rows `net[j][i]` at (u, v) = (i − 1, j − 1) in units of the face.
 pub(crate) type Net = [[Combo; 4]; 4];
 
 /// The control net of quad `f` with its parameter origin at corner `first` (the face's
 /// corner `first` at (0, 0), corner `first + 1` at (1, 0)); `None` unless every corner is
-/// regular.
+/// regular. With `sharp`, the sharpness of a level whose sharpness is all infinite or
+/// zero, infinitely sharp edges bound the patch like boundary edges
+/// ([`super::sectors`]).
 pub(crate) fn control_net(
     t: &Topology,
     f: usize,
     first: usize,
     boundary: BoundaryInterpolation,
+    sharp: Option<&LevelSharpness>,
 ) -> Option<Net> {
     let face = t.face(f);
     if face.len() != 4 {
@@ -84,30 +92,44 @@ pub(crate) fn control_net(
         let corner = (first + c) % 4;
         let v = face[corner];
         let ring = t.ring(v as usize);
-        if !regular_corner(ring.boundary, ring.face_count(), ring.valence(), boundary) {
-            return None;
-        }
+        let j = ring.faces.iter().position(|&x| x as usize == f)?;
+        // (offset from face j, ring index) of the edges and faces the patch reads.
+        let (edges, faces): (Vec<Offset>, Vec<Offset>) = match sharp {
+            None => {
+                if !regular_corner(ring.boundary, ring.face_count(), ring.valence(), boundary) {
+                    return None;
+                }
+                let offset = |i: usize| (i as i32 - j as i32, i);
+                (
+                    (0..ring.valence()).map(offset).collect(),
+                    (0..ring.face_count()).map(offset).collect(),
+                )
+            }
+            Some(state) => {
+                if !sectors::regular_corner(t, state, v as usize, j) {
+                    return None;
+                }
+                let s = sectors::sector(t, state, v as usize, j);
+                (s.edges, s.faces)
+            }
+        };
         let [a, b] = AXES[c];
         let dirs = [a, b, (-a.0, -a.1), (-b.0, -b.1)];
-        let j = ring.faces.iter().position(|&x| x as usize == f)? as i32;
         let g = AT[c];
         place(&mut cells, g, v)?;
-        for (i, &e) in ring.edges.iter().enumerate() {
-            let d = dirs[(i as i32 - j).rem_euclid(4) as usize];
-            place(
-                &mut cells,
-                (g.0 + d.0, g.1 + d.1),
-                t.other_end(e as usize, v),
-            )?;
+        for (o, i) in edges {
+            let d = dirs[o.rem_euclid(4) as usize];
+            let far = t.other_end(ring.edges[i] as usize, v);
+            place(&mut cells, (g.0 + d.0, g.1 + d.1), far)?;
         }
-        for (i, (&q, &k)) in ring.faces.iter().zip(ring.corners).enumerate() {
-            let m = (i as i32 - j).rem_euclid(4) as usize;
+        for (o, i) in faces {
+            let m = o.rem_euclid(4) as usize;
             let (d1, d2) = (dirs[m], dirs[(m + 1) % 4]);
-            let quad = t.face(q as usize);
+            let quad = t.face(ring.faces[i] as usize);
             if quad.len() != 4 {
                 return None;
             }
-            let far = quad[(k as usize + 2) % 4];
+            let far = quad[(ring.corners[i] as usize + 2) % 4];
             place(&mut cells, (g.0 + d1.0 + d2.0, g.1 + d1.1 + d2.1), far)?;
         }
     }

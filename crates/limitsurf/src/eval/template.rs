@@ -16,10 +16,11 @@
 
 use super::net::{control_net, Net};
 use super::param::QuadMap;
+use super::tagged_region::{tag_key, tagged_local_mesh};
 use crate::limit::LimitPlan;
 use crate::mesh::{Region, Topology};
-use crate::refine::internal::level_stencils;
-use crate::refine::{child_topology, ChildLayout, RefineOptions};
+use crate::refine::internal::{level_stencils, LevelSharpness, Rule};
+use crate::refine::{child_topology, ChildLayout, RefineOptions, RefinementPlan};
 use crate::scheme::Scheme;
 use crate::{Error, Result};
 use std::collections::HashMap;
@@ -66,8 +67,13 @@ pub(crate) struct Template {
     pub face_ring: Vec<u8>,
     /// Corners (canonical vertices, from the face's first corner) of those faces.
     pub corners: Vec<[u32; 4]>,
-    /// True when the centre is an interior vertex.
+    /// True when the centre is an interior vertex without sharp features (the only
+    /// kind with a characteristic map).
     pub interior: bool,
+    /// True when the centre is a crease or corner with sides of its own (an infinitely
+    /// sharp crease through it, or a sharp vertex): the surface has a tangent plane per
+    /// side there, so a sample at the centre takes its normal from its face's edges.
+    pub per_face_normals: bool,
     /// The regular quads reachable in one step.
     pub exits: Vec<Exit>,
 }
@@ -76,15 +82,38 @@ impl Template {
     /// The template of `region` (numbered around its centre), or `None` when one step
     /// does not reproduce the region (the configuration is not yet self-similar: another
     /// irregular vertex or a boundary corner is too close).
+    /// With `sharp`, the region lies on level `sharp.0` whose sharpness (all infinite or
+    /// zero) is `sharp.1`, and the step applies the sharp rules.
     pub fn build(
         region: &Region,
         scheme: &dyn Scheme,
         options: &RefineOptions,
+        sharp: Option<(&Topology, &LevelSharpness)>,
     ) -> Result<Option<Template>> {
-        let (mesh, canonical) = region.local_mesh();
+        let (mesh, canonical) = match sharp {
+            Some((t, state)) => tagged_local_mesh(region, t, state),
+            None => region.local_mesh(),
+        };
         let local = Topology::new(&mesh)?;
-        let step = level_stencils(&local, scheme, options)?;
-        let child = child_topology(&local)?;
+        let (step, child, child_state) = match sharp {
+            None => (
+                level_stencils(&local, scheme, options)?,
+                child_topology(&local)?,
+                None,
+            ),
+            Some(_) => {
+                let plan = RefinementPlan::new(&local, scheme, 1, options)?;
+                let state = plan
+                    .sharpness(1)
+                    .cloned()
+                    .unwrap_or_else(|| LevelSharpness::base(plan.topology(1), options.boundary));
+                (
+                    plan.level_step(0).clone(),
+                    plan.topology(1).clone(),
+                    Some(state),
+                )
+            }
+        };
         let layout = ChildLayout::of(&local);
         let centre = layout.vertex_point(0) as usize;
         // Child face 4φ + c is the quad at corner c of region face φ (all quads).
@@ -100,6 +129,11 @@ impl Template {
         if next.key() != region.key() {
             return Ok(None);
         }
+        if let (Some((t, state)), Some(child_state)) = (sharp, &child_state) {
+            if tag_key(&next, &child, child_state) != tag_key(region, t, state) {
+                return Ok(None);
+            }
+        }
         let (n2, n3) = (region.within(2), region.within(3));
         let rows: Vec<Row> = next
             .vertices
@@ -109,6 +143,8 @@ impl Template {
         check_reach(&rows, region, scheme)?;
         let a32: Vec<Row> = rows[..n3].to_vec();
         let limit = centre_limit(&local, &canonical, region, &a32[..n2], scheme, options)?;
+        let centre_state = LevelSharpness::base(&local, options.boundary);
+        let sharp_centre = centre_state.is_sharp_at(&local, 0, options.boundary);
         let index_of_face = next.face_index_of();
         let index_of_vertex = next.index_of();
         let mut steps = Vec::new();
@@ -132,8 +168,14 @@ impl Template {
                 *slot = if next.face_ring[psi as usize] <= 2 {
                     Step::Next { face: psi, map }
                 } else {
-                    let net = control_net(&child, child_face, rot as usize, options.boundary)
-                        .ok_or_else(|| internal("a quad beyond two rings is not regular"))?;
+                    let net = control_net(
+                        &child,
+                        child_face,
+                        rot as usize,
+                        options.boundary,
+                        child_state.as_ref(),
+                    )
+                    .ok_or_else(|| internal("a quad beyond two rings is not regular"))?;
                     exits.push(exit_of(&net, &index_of_vertex, &rows, n3)?);
                     Step::Exit {
                         exit: (exits.len() - 1) as u32,
@@ -152,7 +194,9 @@ impl Template {
             steps,
             face_ring: region.face_ring[..inner].to_vec(),
             corners: region.face_verts[..inner].to_vec(),
-            interior: !local.is_boundary_vertex(0),
+            interior: !local.is_boundary_vertex(0) && !sharp_centre,
+            per_face_normals: sharp_centre
+                && matches!(centre_state.rules[0], Rule::Crease | Rule::Corner),
             exits,
         }))
     }

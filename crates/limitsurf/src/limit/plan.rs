@@ -125,7 +125,7 @@ impl LimitPlan {
             .into_par_iter()
             .map(|v| state.is_sharp_at(&level, v, options.boundary))
             .collect();
-        refuse_tuned_near_sharp(&level, &sharp, scheme, options)?;
+        refuse_tuned_near_sharp(&level, &state, &sharp, scheme, options)?;
         let mut stencils = limit_tables(&level, &rows, scheme, options)?;
         let replacements = rows
             .par_iter()
@@ -209,10 +209,13 @@ fn too_many_steps(scheme: &dyn Scheme) -> Error {
 const TUNED_CLEARANCE: u8 = 5;
 
 /// A tuned EV near a sharp feature gets the scheme's rules only once the sharpness
-/// around it has run out (never, next to an infinitely sharp one): its limit would be
-/// neither the tuned nor the standard stencil's. Refuse rather than approximate.
+/// around it has run out, or once refinement has moved it away from an infinitely
+/// sharp one: its limit would be neither the tuned nor the standard stencil's. Refuse
+/// rather than approximate. (An EV that is itself on an infinitely sharp crease or
+/// corner keeps Catmull-Clark's rules for good and is served.)
 fn refuse_tuned_near_sharp(
     level: &Topology,
+    state: &LevelSharpness,
     sharp: &[bool],
     scheme: &dyn Scheme,
     options: &RefineOptions,
@@ -222,6 +225,17 @@ fn refuse_tuned_near_sharp(
     }
     for (hood, _) in tuned_evs(level, scheme, options)? {
         let ev = hood.points[0];
+        let semi = crate::refine::internal::is_semi_sharp;
+        let decided = !semi(state.vertices[ev as usize])
+            && level
+                .ring(ev as usize)
+                .edges
+                .iter()
+                .all(|&e| !semi(state.edges[e as usize]));
+        if sharp[ev as usize] && decided {
+            // On a crease or at a corner for good: its rules are Catmull-Clark's forever.
+            continue;
+        }
         let mut seen = std::collections::HashSet::from([ev]);
         let mut frontier = vec![ev];
         for _ in 0..TUNED_CLEARANCE {

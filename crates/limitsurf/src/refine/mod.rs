@@ -47,7 +47,7 @@ pub use stencil::{Source, StencilTable};
 /// What the limit layer needs of a refinement step (crate-internal).
 pub(crate) mod internal {
     pub(crate) use super::config::ConfigCache;
-    pub(crate) use super::creasing::{is_semi_sharp, is_sharp, Rule};
+    pub(crate) use super::creasing::{is_infinite, is_semi_sharp, is_sharp, Rule};
     pub(crate) use super::override_rules::{has_conflicts, tuned_evs};
     pub(crate) use super::plan::{level_stencils, mesh_of, LevelStencils};
     pub(crate) use super::sharpness::LevelSharpness;

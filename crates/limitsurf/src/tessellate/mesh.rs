@@ -40,6 +40,10 @@ pub struct TriMesh {
     /// The polygon of each triangle (a level-n or adaptive cell, or one triangle of a
     /// characteristic-map sector): see [`TriMesh::polygon_edges`].
     pub triangle_polygon: Vec<u32>,
+    /// The vertex each vertex is a copy of: itself, except for the copies made along an
+    /// infinitely sharp crease or at a corner, one per face, so that each side has its
+    /// own normal (same position; [`TriMesh::edge_counts`] counts them as one vertex).
+    pub same_point: Vec<u32>,
 }
 
 /// Counts of a triangle mesh's edges by the number of triangles using them.
@@ -114,6 +118,7 @@ impl TriMesh {
             provenance,
             near_ev,
             triangle_polygon: param.triangle_polygon.clone(),
+            same_point: (0..param.vertices.len() as u32).collect(),
         }
     }
 
@@ -209,7 +214,8 @@ impl TriMesh {
         let mut uses: HashMap<(u32, u32), (u32, u32)> = HashMap::new();
         for t in &self.triangles {
             for k in 0..3 {
-                let (a, b) = (t[k], t[(k + 1) % 3]);
+                let point = |i: u32| self.same_point.get(i as usize).copied().unwrap_or(i);
+                let (a, b) = (point(t[k]), point(t[(k + 1) % 3]));
                 let entry = uses.entry((a.min(b), a.max(b))).or_insert((0, 0));
                 if a < b {
                     entry.0 += 1;

@@ -45,17 +45,20 @@ pub mod builder;
 pub mod domain;
 mod exact;
 mod mesh;
+mod sharp_normals;
 
 pub use mesh::{EdgeCounts, Provenance, TriMesh};
 
 use crate::eval::{EvalOptions, Evaluator};
-use crate::mesh::{PolyMesh, Topology};
+use crate::mesh::{CreaseMethod, PolyMesh, Topology, TriangleSubdivision};
+use crate::refine::internal::LevelSharpness;
 use crate::refine::{RefineOptions, RefinementPlan};
 use crate::scheme::{BoundaryInterpolation, Scheme};
 use crate::{Error, Result};
 use builder::{triangulate, Cell, ParamMesh};
 use domain::{Domains, FULL};
 use rayon::prelude::*;
+use sharp_normals::SharpFeatures;
 
 /// Most local levels [`Method::Adaptive`] adds below level n.
 pub const MAX_EXTRA_LEVELS: u32 = 40;
@@ -108,6 +111,10 @@ pub struct TessellateOptions {
     pub levels: u32,
     /// Boundary rule. Default: [`BoundaryInterpolation::EdgeOnly`].
     pub boundary: BoundaryInterpolation,
+    /// How semi-sharp creases decay. Default: [`CreaseMethod::Uniform`].
+    pub crease_method: CreaseMethod,
+    /// Rule for triangles. Default: [`TriangleSubdivision::CatmullClark`].
+    pub triangles: TriangleSubdivision,
     /// Rings per step of γ = (1 − λ)/λ of the spoke in the characteristic-map methods
     /// (`exact`, `bezier-spokes`, `bezier-triangles`), 1 to [`MAX_RING_DENSITY`].
     /// Default: 1 (TR-689's steps of γ); more follows surfaces that turn within one
@@ -123,6 +130,8 @@ impl Default for TessellateOptions {
         TessellateOptions {
             levels: 3,
             boundary: BoundaryInterpolation::default(),
+            crease_method: CreaseMethod::default(),
+            triangles: TriangleSubdivision::default(),
             ring_density: 1,
         }
     }
@@ -146,6 +155,22 @@ impl TessellateOptions {
         self.boundary = boundary;
         self
     }
+
+    /// These options with the boundary, crease and triangle rules of `refine`.
+    pub fn with_rules(mut self, refine: &RefineOptions) -> Self {
+        self.boundary = refine.boundary;
+        self.crease_method = refine.crease_method;
+        self.triangles = refine.triangles;
+        self
+    }
+
+    /// The refinement rules these options name.
+    pub fn refine_options(&self) -> RefineOptions {
+        RefineOptions::default()
+            .with_boundary(self.boundary)
+            .with_crease_method(self.crease_method)
+            .with_triangles(self.triangles)
+    }
 }
 
 /// The polygonization of `mesh` under `scheme` by `method`.
@@ -155,8 +180,15 @@ pub fn tessellate(
     method: Method,
     options: &TessellateOptions,
 ) -> Result<TriMesh> {
-    let topology = Topology::new(mesh)?;
-    crate::refine::require_untagged(&topology, options.boundary, "tessellation")?;
+    let topology = match Topology::new(mesh) {
+        Ok(t) => t,
+        // A non-manifold cage: its manifold copy has the same faces and surface.
+        Err(e) => match crate::mesh::unglue(mesh) {
+            Some(copy) => return tessellate(&copy.mesh, scheme, method, options),
+            None => return Err(e),
+        },
+    };
+    let state = LevelSharpness::base(&topology, options.boundary);
     let domains = Domains::new(&topology);
     let n = options.levels;
     if !(1..=MAX_RING_DENSITY).contains(&options.ring_density) {
@@ -180,9 +212,13 @@ pub fn tessellate(
             format!("{n} levels: at most 12 uniform levels (each multiplies the triangles by 4)"),
         ));
     }
-    let eval_options = EvalOptions::default().with_boundary(options.boundary);
+    let eval_options = EvalOptions::default().with_rules(&options.refine_options());
     let evaluator = Evaluator::new(mesh, scheme, &eval_options)?;
-    let cells = grid_cells(&domains, n);
+    let mut cells = grid_cells(&domains, n);
+    // Holes (and boundary faces under `none`) have no surface.
+    if state.holes.contains(&true) {
+        cells.retain(|c| !state.holes[domains.list[c.domain as usize].face as usize]);
+    }
     let mut moved = Vec::new();
     let (cells, patches) = match method {
         Method::Adaptive => (refine_near_ev(&domains, &evaluator, cells, n)?, Vec::new()),
@@ -212,6 +248,9 @@ pub fn tessellate(
     move_onto_bezier(&domains, &param, &samples, &moved, &mut out);
     if method == Method::Uniform {
         out.positions = refined_positions(mesh, &topology, scheme, options, &domains, &param)?;
+    }
+    if let Some(features) = SharpFeatures::of(&topology, &state) {
+        sharp_normals::split(&mut out, &domains, &param, &features, &evaluator)?;
     }
     Ok(out)
 }
@@ -411,8 +450,7 @@ fn refined_positions(
     param: &ParamMesh,
 ) -> Result<Vec<f64>> {
     let n = options.levels as usize;
-    let refine = RefineOptions::default().with_boundary(options.boundary);
-    let plan = RefinementPlan::new(topology, scheme, n, &refine)?;
+    let plan = RefinementPlan::new(topology, scheme, n, &options.refine_options())?;
     let refined = plan.refine_positions(&mesh.positions)?;
     let mut out = Vec::with_capacity(3 * param.vertices.len());
     for v in &param.vertices {

@@ -1,0 +1,82 @@
+//! Options of an [`super::Evaluator`].
+
+use crate::mesh::{CreaseMethod, FileRules, TriangleSubdivision};
+use crate::refine::RefineOptions;
+use crate::scheme::BoundaryInterpolation;
+
+/// Options of an [`super::Evaluator`]: the refinement rules it evaluates the limit of,
+/// and a bound on its isolating refinement.
+#[derive(Debug, Clone, PartialEq)]
+#[non_exhaustive]
+pub struct EvalOptions {
+    /// Boundary rule. Default: [`BoundaryInterpolation::EdgeOnly`].
+    pub boundary: BoundaryInterpolation,
+    /// How semi-sharp creases decay. Default: [`CreaseMethod::Uniform`].
+    pub crease_method: CreaseMethod,
+    /// Rule for triangles. Default: [`TriangleSubdivision::CatmullClark`].
+    pub triangles: TriangleSubdivision,
+    /// Most faces the isolating refinement may make. Default:
+    /// [`RefineOptions::DEFAULT_MAX_FACES`].
+    pub max_faces: u64,
+}
+
+impl Default for EvalOptions {
+    fn default() -> Self {
+        let refine = RefineOptions::default();
+        EvalOptions {
+            boundary: refine.boundary,
+            crease_method: refine.crease_method,
+            triangles: refine.triangles,
+            max_faces: RefineOptions::DEFAULT_MAX_FACES,
+        }
+    }
+}
+
+impl EvalOptions {
+    /// These options with boundary rule `boundary`.
+    pub fn with_boundary(mut self, boundary: BoundaryInterpolation) -> Self {
+        self.boundary = boundary;
+        self
+    }
+
+    /// These options with crease method `method`.
+    pub fn with_crease_method(mut self, method: CreaseMethod) -> Self {
+        self.crease_method = method;
+        self
+    }
+
+    /// These options with triangle rule `triangles`.
+    pub fn with_triangles(mut self, triangles: TriangleSubdivision) -> Self {
+        self.triangles = triangles;
+        self
+    }
+
+    /// These options with the rules a file names (those it does not name unchanged).
+    pub fn with_file_rules(self, rules: &FileRules) -> Self {
+        let refine = self.refine_options().with_file_rules(rules);
+        self.with_rules(&refine)
+    }
+
+    /// These options with the boundary, crease and triangle rules of `refine`.
+    pub fn with_rules(mut self, refine: &RefineOptions) -> Self {
+        self.boundary = refine.boundary;
+        self.crease_method = refine.crease_method;
+        self.triangles = refine.triangles;
+        self
+    }
+
+    /// These options with at most `max_faces` faces in the isolating refinement.
+    pub fn with_max_faces(mut self, max_faces: u64) -> Self {
+        self.max_faces = max_faces;
+        self
+    }
+
+    /// The refinement the evaluator isolates with.
+    pub(crate) fn refine_options(&self) -> RefineOptions {
+        RefineOptions::default()
+            .with_boundary(self.boundary)
+            .with_crease_method(self.crease_method)
+            .with_triangles(self.triangles)
+            .with_max_faces(self.max_faces)
+    }
+}
