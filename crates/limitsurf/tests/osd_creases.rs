@@ -695,9 +695,10 @@ fn non_manifold_cages_refine_as_in_opensubdiv() {
                 limit_worst = d;
             }
         }
+        let eval_worst = evaluation_difference(name, &mesh, &RefineOptions::default());
         println!(
             "{name:<60} worst relative difference {worst:.1e}, limit at level {LEVELS} \
-             {limit_worst:.1e}"
+             {limit_worst:.1e}, evaluation {eval_worst:.1e}"
         );
     }
 }
@@ -745,59 +746,118 @@ fn face_points(mesh: &PolyMesh) -> Vec<(usize, f64, f64)> {
 /// surface in either.
 #[test]
 fn sharp_features_evaluate_as_opensubdivs_patch_table() {
-    use limitsurf::eval::{EvalOptions, Evaluator};
     if require_oracle().is_none() {
         return;
     }
-    let mut all = (0.0f64, 0.0f64);
+    let mut all = 0.0f64;
     for case in cases() {
-        let mesh = &case.mesh;
-        let queries = face_points(mesh);
-        let options = EvalOptions::default().with_rules(&case.options);
-        let eval = Evaluator::new(mesh, &CatmullClark, &options)
-            .unwrap_or_else(|e| panic!("{}: {e}", case.name));
-        let faces: Vec<Vec<u32>> = mesh.faces().map(|f| f.to_vec()).collect();
-        let theirs = oracle_eval_tagged(
-            &points(&mesh.positions),
-            &faces,
-            &oracle_tags(&mesh.tags),
-            &queries,
-            "patch",
-            Some(10),
-            &oracle_options(&case.options),
-        )
-        .unwrap_or_else(|e| panic!("{}: oracle: {e}", case.name));
-        let scale = size(mesh);
-        let (mut p, mut d) = (0.0f64, 0.0f64);
-        for (&(f, u, v), theirs) in queries.iter().zip(&theirs) {
-            let ours = eval.evaluate(f, u, v);
-            let (Some(t), Ok(o)) = (theirs, &ours) else {
-                assert!(
-                    theirs.is_none() && ours.is_err(),
-                    "{}: face {f} ({u}, {v}): one has a surface, the other not: {ours:?}",
-                    case.name
-                );
-                continue;
-            };
-            for k in 0..3 {
-                p = p.max((o.position[k] - t[k]).abs() / scale);
-                d = d.max((o.du[k] - t[3 + k]).abs() / scale);
-                d = d.max((o.dv[k] - t[6 + k]).abs() / scale);
-            }
-        }
-        println!("{:<60} positions {p:.1e}  derivatives {d:.1e}", case.name);
-        assert!(
-            p < TOL && d < 1e-11,
-            "{}: positions {p:e}, derivatives {d:e}",
-            case.name
-        );
-        all = (all.0.max(p), all.1.max(d));
+        let worst = evaluation_difference(case.name, &case.mesh, &case.options);
+        println!("{:<60} positions and derivatives {worst:.1e}", case.name);
+        all = all.max(worst);
     }
-    println!("worst: positions {:.1e}, derivatives {:.1e}", all.0, all.1);
+    println!("worst: {all:.1e}");
+}
+
+/// The worst difference, relative to the cage's size, of positions and first
+/// derivatives between our evaluator and OpenSubdiv's patch table at level 10, over
+/// [`face_points`]; asserts 1e-12 for positions and 1e-11 for derivatives, and that
+/// both libraries agree on which points have no surface.
+fn evaluation_difference(name: &str, mesh: &PolyMesh, rules: &RefineOptions) -> f64 {
+    use limitsurf::eval::{EvalOptions, Evaluator};
+    let queries = face_points(mesh);
+    let options = EvalOptions::default().with_rules(rules);
+    let eval =
+        Evaluator::new(mesh, &CatmullClark, &options).unwrap_or_else(|e| panic!("{name}: {e}"));
+    let faces: Vec<Vec<u32>> = mesh.faces().map(|f| f.to_vec()).collect();
+    let theirs = oracle_eval_tagged(
+        &points(&mesh.positions),
+        &faces,
+        &oracle_tags(&mesh.tags),
+        &queries,
+        "patch",
+        Some(10),
+        &oracle_options(rules),
+    )
+    .unwrap_or_else(|e| panic!("{name}: oracle: {e}"));
+    let scale = size(mesh);
+    let (mut p, mut d) = (0.0f64, 0.0f64);
+    for (&(f, u, v), theirs) in queries.iter().zip(&theirs) {
+        let ours = eval.evaluate(f, u, v);
+        let (Some(t), Ok(o)) = (theirs, &ours) else {
+            assert!(
+                theirs.is_none() && ours.is_err(),
+                "{name}: face {f} ({u}, {v}): one has a surface, the other not: {ours:?}"
+            );
+            continue;
+        };
+        for k in 0..3 {
+            p = p.max((o.position[k] - t[k]).abs() / scale);
+            d = d.max((o.du[k] - t[3 + k]).abs() / scale);
+            d = d.max((o.dv[k] - t[6 + k]).abs() / scale);
+        }
+    }
+    assert!(
+        p < TOL && d < 1e-11,
+        "{name}: positions {p:e}, derivatives {d:e}"
+    );
+    p.max(d)
 }
 
 /// The cage's size: the largest extent of its bounding box.
 fn size(mesh: &PolyMesh) -> f64 {
     let (lo, hi) = mesh.bounding_box().unwrap();
     (0..3).map(|k| hi[k] - lo[k]).fold(0.0, f64::max)
+}
+
+/// At every corner of every face the evaluator's point is the vertex's limit point, as
+/// the limit stencils compute it independently (`LimitPlan` on the tagged cage: crease,
+/// corner and dart stencils from the vertex's own 1-ring); OpenSubdiv's patch table
+/// agrees there too except at darts and where it ends in approximating end caps.
+#[test]
+fn sharp_features_evaluate_at_vertices_as_the_limit_stencils() {
+    use limitsurf::eval::{EvalOptions, Evaluator};
+    let mut worst = 0.0f64;
+    for case in cases() {
+        let mesh = &case.mesh;
+        let options = EvalOptions::default().with_rules(&case.options);
+        let eval = Evaluator::new(mesh, &CatmullClark, &options)
+            .unwrap_or_else(|e| panic!("{}: {e}", case.name));
+        let topology = Topology::new(mesh).unwrap();
+        let frame = LimitPlan::new(&topology, &CatmullClark, &case.options)
+            .unwrap()
+            .apply(&mesh.positions)
+            .unwrap();
+        let limit = points(&frame.positions);
+        let scale = size(mesh);
+        for (f, face) in mesh.faces().enumerate() {
+            let n = face.len();
+            for (i, &v) in face.iter().enumerate() {
+                let (u, w) = if n == 4 {
+                    [(0.0, 0.0), (1.0, 0.0), (1.0, 1.0), (0.0, 1.0)][i]
+                } else {
+                    let d = if n < 5 {
+                        2
+                    } else if n < 10 {
+                        3
+                    } else {
+                        1 + ((n - 1) as f64).sqrt() as usize
+                    };
+                    ((i % d) as f64, (i / d) as f64)
+                };
+                let Ok(s) = eval.evaluate(f, u, w) else {
+                    continue; // a hole
+                };
+                let d = (0..3)
+                    .map(|k| (s.position[k] - limit[v as usize][k]).abs() / scale)
+                    .fold(0.0, f64::max);
+                assert!(
+                    d < TOL,
+                    "{}: face {f} corner {i} (vertex {v}): {d:e}",
+                    case.name
+                );
+                worst = worst.max(d);
+            }
+        }
+    }
+    println!("evaluator at face corners against the limit stencils: worst {worst:.1e}");
 }
