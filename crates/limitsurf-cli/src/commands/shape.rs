@@ -22,7 +22,8 @@ pub struct ShapeArgs {
 
 /// Run `shape`.
 pub fn run(args: &ShapeArgs) -> Result<()> {
-    let suite = limitsurf::shapes::asset_suite();
+    let mut suite = limitsurf::shapes::asset_suite();
+    suite.extend(limitsurf::shapes::tagged_suite());
     if args.list {
         for (name, mesh) in &suite {
             println!(
