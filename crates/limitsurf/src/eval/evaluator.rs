@@ -1,14 +1,15 @@
 //! The reusable evaluator: built once per surface, then queried at any (face, u, v).
 
 use super::bspline;
-use super::edge_tangents::{edge_tangents, eigen_edge_tangents};
 use super::isolation::{isolate, spline_nets, FaceKind, Instance};
-use super::iteration::{combine, step, widen};
+use super::iteration::{step, widen};
 use super::net::Net;
 use super::param::{Jacobian, QuadMap, SubFaces};
-use super::template::{Row, Step, Template, RINGS};
+use super::sampling::{
+    deep_net, finish_deep, finish_pending, finish_shallow, sample_from, vertex_sample, Pending,
+};
+use super::template::{Step, Template, RINGS};
 use super::{EvalOptions, LimitSample};
-use crate::limit::unit_cross;
 use crate::mesh::{PolyMesh, Topology};
 use crate::refine::internal::{is_semi_sharp, LevelSharpness};
 use crate::refine::RefinementPlan;
@@ -470,121 +471,6 @@ enum Descent {
     Pending(Pending),
 }
 
-/// A point whose exit quad is known, waiting for the net `steps − 2` levels down.
-#[derive(Debug, Clone, Copy)]
-struct Pending {
-    instance: u32,
-    exit: u32,
-    steps: u32,
-    s: f64,
-    t: f64,
-    jac: Jacobian,
-    depth: u32,
-}
-
-/// A waiting point on its own: its exit net from the instance's iterated levels.
-fn finish_pending(inst: &Instance, p: &Pending) -> LimitSample {
-    let steps = p.steps.saturating_sub(2) as usize;
-    let (wide, exponent) = inst.depths.widened(&inst.template, &inst.offsets, steps);
-    let net = deep_net(inst, p, &wide);
-    finish_deep(inst, p, &net, exponent)
-}
-
-/// A point whose exit quad lies one level below the isolated level: its net straight
-/// from the level's points.
-fn finish_shallow(inst: &Instance, p: &Pending) -> LimitSample {
-    let exit = &inst.template.exits[p.exit as usize];
-    let net = gather(&exit.from3, &inst.points);
-    let values = bspline::evaluate(&net, p.s, p.t);
-    sample_from([0.0; 3], &values, p.jac, 0, p.depth)
-}
-
-/// The net offsets of a deeper point's exit quad from the widened offsets one level up.
-fn deep_net(inst: &Instance, p: &Pending, d3: &[[f64; 3]]) -> [[f64; 3]; 16] {
-    gather(&inst.template.exits[p.exit as usize].from3, d3)
-}
-
-/// A deeper point from its net of offsets, plus the limit point.
-fn finish_deep(inst: &Instance, p: &Pending, net: &[[f64; 3]; 16], exponent: i32) -> LimitSample {
-    let values = bspline::evaluate(net, p.s, p.t);
-    sample_from(inst.limit, &values, p.jac, exponent, p.depth)
-}
-
-fn gather(rows: &[Row; 16], points: &[[f64; 3]]) -> [[f64; 3]; 16] {
-    std::array::from_fn(|k| combine(&rows[k], points))
-}
-
-/// Sample from patch values of offsets scaled by 2^exponent, added to `origin`.
-fn sample_from(
-    origin: [f64; 3],
-    values: &[[f64; 3]; 6],
-    jac: Jacobian,
-    exponent: i32,
-    depth: u32,
-) -> LimitSample {
-    let down = 2f64.powi(-exponent);
-    let position = std::array::from_fn(|k| origin[k] + values[0][k] * down);
-    // Derivative scale 2^(levels − exponent), computed in one power so that it
-    // overflows only when the derivative itself exceeds f64.
-    let first = jac.exponent - exponent;
-    let [du, dv] = jac.first(values[1], values[2], 2f64.powi(first));
-    let second = jac.second(
-        [values[3], values[4], values[5]],
-        2f64.powi(2 * jac.exponent - exponent),
-    );
-    // The normal from unscaled derivatives: finite however deep the point.
-    let [nu, nv] = jac.first(values[1], values[2], 1.0);
-    LimitSample {
-        position,
-        du,
-        dv,
-        duu: second[0],
-        duv: second[1],
-        dvv: second[2],
-        normal: unit_cross(&nu, &nv),
-        depth,
-        at_irregular_vertex: false,
-    }
-}
-
-/// The sample at the irregular vertex itself.
-fn vertex_sample(inst: &Instance, phi: usize, jac: Jacobian, depth: u32) -> LimitSample {
-    let corners = inst.template.corners[phi];
-    let per_face = inst.template.per_face_normals;
-    let tangents = inst.tangents.get_or_init(|| {
-        // With a tangent plane per side, no one plane to project the tangents onto.
-        let normal = if per_face { [0.0; 3] } else { inst.normal };
-        let (tpl, offsets) = (&inst.template, &inst.offsets);
-        let chi = inst
-            .characteristic()
-            .ok()
-            .flatten()
-            .map(|c| c.offsets.as_slice());
-        chi.and_then(|chi| eigen_edge_tangents(tpl, offsets, normal, chi))
-            .unwrap_or_else(|| edge_tangents(tpl, offsets, normal))
-    });
-    let (ds, dt) = (tangents[corners[1] as usize], tangents[corners[3] as usize]);
-    let [du, dv] = jac.first(ds, dt, 1.0);
-    // A crease or corner: this face's side of it has the plane of its two edges.
-    let own = unit_cross(&du, &dv);
-    let normal = if per_face && own != [0.0; 3] {
-        own
-    } else {
-        inst.normal
-    };
-    LimitSample {
-        position: inst.limit,
-        du,
-        dv,
-        duu: [0.0; 3],
-        duv: [0.0; 3],
-        dvv: [0.0; 3],
-        normal,
-        depth,
-        at_irregular_vertex: true,
-    }
-}
-
 /// Canonical parameters of a region face whose canonical first corner is its own
 /// corner `rot`, and the Jacobian composed with that rotation.
 fn rotate(rot: u8, s: f64, t: f64, jac: Jacobian) -> (f64, f64, Jacobian) {
@@ -601,6 +487,7 @@ fn rotate(rot: u8, s: f64, t: f64, jac: Jacobian) -> (f64, f64, Jacobian) {
 
 #[cfg(test)]
 mod tests {
+    use super::super::edge_tangents::{edge_tangents, eigen_edge_tangents};
     use super::*;
 
     /// Edge tangents from the λ eigenspace equal the converged iteration wherever the

@@ -60,6 +60,7 @@ mod net;
 mod options;
 mod param;
 mod sample;
+mod sampling;
 mod sectors;
 mod tagged_region;
 mod template;
