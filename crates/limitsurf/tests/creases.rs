@@ -311,3 +311,30 @@ fn a_dart_limit_is_where_its_vertex_converges() {
         "normals at the cage and level 3 differ: {n0:?} {n3:?}"
     );
 }
+
+/// Exact evaluation refines uniformly until semi-sharp sharpness has run out; where
+/// that passes the face bound, the error says so instead of exhausting memory.
+#[test]
+fn evaluation_refuses_sharpness_that_would_need_too_many_levels() {
+    use limitsurf::eval::{EvalOptions, Evaluator};
+    let mut grid = tagged(
+        &shapes::grid(4, 4),
+        SubdivisionTags {
+            creases: vec![Crease {
+                vertices: [6, 7],
+                sharpness: 9.5,
+            }],
+            ..Default::default()
+        },
+    );
+    let e = Evaluator::new(&grid, &CatmullClark, &EvalOptions::default()).unwrap_err();
+    let text = e.to_string();
+    assert!(
+        text.contains("semi-sharp sharpness runs out after 10"),
+        "{text}"
+    );
+    assert!(text.contains("EvalOptions::max_faces"), "{text}");
+    grid.tags.creases[0].sharpness = 2.0;
+    let eval = Evaluator::new(&grid, &CatmullClark, &EvalOptions::default()).unwrap();
+    assert!(eval.isolation_level() >= 2);
+}

@@ -81,16 +81,8 @@ impl Evaluator {
             _ => refine.clone(),
         };
         for level in first..first + MAX_ISOLATION_LEVELS {
-            let plan = RefinementPlan::new(&base, scheme, level, &refine).map_err(|e| {
-                if tagged && level == first && first > 1 {
-                    Error::Unsupported(format!(
-                        "exact evaluation refines uniformly until semi-sharp sharpness has \
-                         run out ({first} levels here): {e}"
-                    ))
-                } else {
-                    e
-                }
-            })?;
+            check_isolation_size(&base, level, first, options.max_faces)?;
+            let plan = RefinementPlan::new(&base, scheme, level, &refine)?;
             let sharp = plan.sharpness(level);
             if sharp.is_some_and(has_semi_sharp) {
                 continue;
@@ -423,6 +415,29 @@ impl Evaluator {
         }
         Ok((f, s, t, jac))
     }
+}
+
+/// Refuse an isolating refinement of `level` levels beyond `max_faces`, saying why the
+/// evaluator needs that many (`first`: the levels semi-sharp sharpness needs).
+fn check_isolation_size(base: &Topology, level: usize, first: usize, max_faces: u64) -> Result<()> {
+    let faces = base.corner_count() as f64 * 4f64.powi(level as i32 - 1);
+    if faces <= max_faces as f64 {
+        return Ok(());
+    }
+    let why = if first > 1 {
+        format!(
+            "semi-sharp sharpness runs out after {first} uniform levels, and exact \
+             evaluation isolates after that"
+        )
+    } else {
+        "exact evaluation isolates its irregular vertices by uniform refinement".to_string()
+    };
+    Err(Error::Unsupported(format!(
+        "{why}: {level} levels of this {}-face cage would make {faces:.3e} faces, over the \
+         limit of {max_faces} (EvalOptions::max_faces); evaluate a coarser cage or lower the \
+         sharpness",
+        base.face_count()
+    )))
 }
 
 /// Levels after which no semi-sharp sharpness of `state` is left: every step takes at

@@ -15,8 +15,8 @@ pub struct EvalOptions {
     pub crease_method: CreaseMethod,
     /// Rule for triangles. Default: [`TriangleSubdivision::CatmullClark`].
     pub triangles: TriangleSubdivision,
-    /// Most faces the isolating refinement may make. Default:
-    /// [`RefineOptions::DEFAULT_MAX_FACES`].
+    /// Most faces the isolating refinement may make at its last level. Default:
+    /// [`EvalOptions::DEFAULT_MAX_FACES`].
     pub max_faces: u64,
 }
 
@@ -27,12 +27,18 @@ impl Default for EvalOptions {
             boundary: refine.boundary,
             crease_method: refine.crease_method,
             triangles: refine.triangles,
-            max_faces: RefineOptions::DEFAULT_MAX_FACES,
+            max_faces: Self::DEFAULT_MAX_FACES,
         }
     }
 }
 
 impl EvalOptions {
+    /// The default bound on the isolating refinement: 2²² faces, a quarter of
+    /// refinement's own, because the evaluator keeps every level's topology and
+    /// stencils while it isolates (and a cage with semi-sharp creases is refined
+    /// uniformly until their sharpness has run out).
+    pub const DEFAULT_MAX_FACES: u64 = 1 << 22;
+
     /// These options with boundary rule `boundary`.
     pub fn with_boundary(mut self, boundary: BoundaryInterpolation) -> Self {
         self.boundary = boundary;
