@@ -1076,7 +1076,7 @@ fn compare_reports_a_refusing_method_and_goes_on() {
 /// `shape pole-NxM` and `fan-NxM` write the parametric cages (the large-valence
 /// benchmark's `pole-360x1`); out-of-range sizes are refused with exit 2 and no file.
 #[test]
-fn shape_writes_parametric_poles_and_fans() {
+fn shape_writes_parametric_poles_fans_and_tori() {
     let dir = scratch("parametric-shapes");
     let pole = dir.join("pole-360x1.obj");
     shape("pole-360x1", &pole);
@@ -1092,6 +1092,17 @@ fn shape_writes_parametric_poles_and_fans() {
         assert!(stderr(&o).contains("valence must be"), "{}", stderr(&o));
         assert!(!bad.exists());
     }
+    // The tagged torus for timings: a crease loop every 20 rings of faces.
+    let torus = dir.join("creased-torus.obj");
+    shape("creased-torus-40x6", &torus);
+    let info = info_json(&torus);
+    assert_eq!(
+        (info["faces"].as_u64(), info["sharp_edges"].as_u64()),
+        (Some(240), Some(12))
+    );
+    let o = limitsurf(&["shape", "creased-torus-2x6", "-o", s(&bad)]);
+    assert_eq!(o.status.code(), Some(2), "{}", stderr(&o));
+    assert!(stderr(&o).contains("from 3 to"), "{}", stderr(&o));
 }
 
 /// Tagged OBJ cages: `info` counts the tags, `refine` applies them with the file's rules

@@ -46,7 +46,7 @@ pub fn run(args: &ShapeArgs) -> Result<()> {
                 return Err(limitsurf::Error::invalid(
                     "shape",
                     format!(
-                        "unknown shape '{name}'; available: {}, pole-NxM, fan-NxM",
+                        "unknown shape '{name}'; available: {}, pole-NxM, fan-NxM, creased-torus-NxM",
                         names.join(", ")
                     ),
                 )
@@ -66,6 +66,9 @@ const MAX_SHAPE_RINGS: usize = 16;
 /// `pole-NxM` or `fan-NxM`; `None` for any other name, an error when N or M is out of
 /// range.
 fn parametric(name: &str) -> Result<Option<limitsurf::mesh::PolyMesh>> {
+    if let Some(size) = name.strip_prefix("creased-torus-") {
+        return creased_torus(name, size);
+    }
     let Some((kind, size)) = name.split_once('-') else {
         return Ok(None);
     };
@@ -93,4 +96,24 @@ fn parametric(name: &str) -> Result<Option<limitsurf::mesh::PolyMesh>> {
     } else {
         limitsurf::shapes::fan(n, m)
     }))
+}
+
+/// Most quads around either circle of a creased torus.
+const MAX_TORUS_SIDE: usize = 4096;
+
+/// `creased-torus-NxM`: N quads around the axis, M around the tube.
+fn creased_torus(name: &str, size: &str) -> Result<Option<limitsurf::mesh::PolyMesh>> {
+    let parsed = size
+        .split_once('x')
+        .and_then(|(n, m)| Some((n.parse::<usize>().ok()?, m.parse::<usize>().ok()?)));
+    match parsed {
+        Some((n, m)) if (3..=MAX_TORUS_SIDE).contains(&n) && (3..=MAX_TORUS_SIDE).contains(&m) => {
+            Ok(Some(limitsurf::shapes::creased_torus(n, m)))
+        }
+        _ => Err(limitsurf::Error::invalid(
+            "shape",
+            format!("'{name}': give creased-torus-NxM with N and M from 3 to {MAX_TORUS_SIDE}"),
+        )
+        .into()),
+    }
 }

@@ -1,6 +1,6 @@
 //! Cages with sharp features, for the pictures and the command line's `shape`.
 
-use super::cube;
+use super::{cube, torus};
 use crate::mesh::{Corner, Crease, PolyMesh, SubdivisionTags};
 
 /// The cube of [`cube`] with its top face's loop infinitely sharp, the vertical edge
@@ -28,6 +28,25 @@ pub fn creased_cube() -> PolyMesh {
         }],
         ..Default::default()
     };
+    mesh
+}
+
+/// The torus of [`torus`] (`major` × `minor` quads) with a crease loop around the tube
+/// at every 20th ring of faces, infinitely sharp and of sharpness 2.5 by turns: a
+/// production-sized tagged cage for timings.
+pub fn creased_torus(major: usize, minor: usize) -> PolyMesh {
+    let (major, minor) = (major.max(3), minor.max(3));
+    let mut mesh = torus(major, minor);
+    let idx = |i: usize, j: usize| ((i % major) * minor + j % minor) as u32;
+    for (k, i) in (0..major).step_by(20).enumerate() {
+        let sharpness = if k % 2 == 0 { 10.0 } else { 2.5 };
+        for j in 0..minor {
+            mesh.tags.creases.push(Crease {
+                vertices: [idx(i, j), idx(i, j + 1)],
+                sharpness,
+            });
+        }
+    }
     mesh
 }
 
