@@ -50,6 +50,7 @@ pub struct Cage {
 pub fn read_cage(path: &Path, rules: &RuleArgs) -> Result<Cage> {
     let given = rules.given()?;
     let name = path.display().to_string();
+    crate::outputs::input(path);
     let mesh = limitsurf::io::read_mesh(path)?;
     let rules = RefineOptions::default()
         .with_file_rules(&mesh.tags.rules)

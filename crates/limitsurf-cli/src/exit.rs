@@ -6,11 +6,18 @@ use std::process::ExitCode;
 pub const BAD_INPUT: u8 = 2;
 /// Exit code for internal errors.
 pub const INTERNAL: u8 = 1;
+/// Exit code when standard output was closed by its reader (128 + SIGPIPE, what a
+/// shell reports for a tool that SIGPIPE stopped).
+pub const STDOUT_CLOSED: u8 = 141;
 
 /// Print the error (one line) and choose the exit code.
 pub fn report(result: anyhow::Result<()>) -> ExitCode {
     match result {
         Ok(()) => ExitCode::SUCCESS,
+        // A reader that stopped reading (`| head`): quiet, as SIGPIPE would be.
+        Err(e) if e.downcast_ref::<crate::outputs::StdoutClosed>().is_some() => {
+            ExitCode::from(STDOUT_CLOSED)
+        }
         Err(e) => {
             let internal = e
                 .downcast_ref::<limitsurf::Error>()

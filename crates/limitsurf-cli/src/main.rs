@@ -2,11 +2,13 @@
 //! no math of its own.
 //!
 //! Exit codes: 0 success, 2 bad input or unsupported request (one line on stderr),
-//! 1 internal error.
+//! 1 internal error, 141 when standard output was closed by its reader. Outputs are
+//! written atomically (`outputs.rs`).
 
 mod cage_arg;
 mod commands;
 mod exit;
+mod outputs;
 mod pictures;
 mod scheme_arg;
 
@@ -18,6 +20,9 @@ use std::process::ExitCode;
 #[derive(Debug, Parser)]
 #[command(name = "limitsurf", version, about, long_about = None)]
 struct Cli {
+    /// Allow an output file to replace one of the command's inputs.
+    #[arg(long, global = true)]
+    force: bool,
     #[command(subcommand)]
     command: Command,
 }
@@ -50,6 +55,7 @@ fn main() -> ExitCode {
         Ok(cli) => cli,
         Err(e) => return exit::usage_error(e),
     };
+    outputs::set_force(cli.force);
     let result = match cli.command {
         Command::Info(args) => commands::info::run(&args),
         Command::Refine(args) => commands::refine::run(&args),
@@ -60,6 +66,14 @@ fn main() -> ExitCode {
         Command::Tessellate(args) => commands::tessellate::run_tessellate(&args),
         Command::Compare(args) => commands::tessellate::run_compare(&args),
         Command::Scheme(args) => commands::scheme::run(&args),
+    };
+    // Every file appears together, and only when the command succeeded.
+    let result = match result {
+        Ok(()) => outputs::commit(),
+        Err(e) => {
+            outputs::abandon();
+            Err(e)
+        }
     };
     exit::report(result)
 }

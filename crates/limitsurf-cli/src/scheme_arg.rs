@@ -17,6 +17,7 @@ pub fn parse_scheme(text: &str) -> Result<Box<dyn Scheme>> {
         )?)?)),
         t if t.starts_with("file:") => {
             let path = std::path::Path::new(&t["file:".len()..]);
+            crate::outputs::input(path);
             let (scheme, reports) = limitsurf::analysis::load_scheme(path)?;
             for r in &reports {
                 eprintln!(

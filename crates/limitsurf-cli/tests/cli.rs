@@ -1,40 +1,11 @@
 //! The command-line contract of DESIGN.md §7: `info`, `refine`, `shape`, exit codes and
 //! one-line errors.
 
+mod common;
+
+use common::{assert_bad_input, limitsurf, s, scratch, stderr};
 use std::path::{Path, PathBuf};
 use std::process::{Command, Output};
-
-fn limitsurf(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_limitsurf"))
-        .args(args)
-        .output()
-        .expect("run limitsurf")
-}
-
-fn scratch(name: &str) -> PathBuf {
-    let dir = std::env::temp_dir().join(format!("limitsurf-cli-{}-{name}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
-    dir
-}
-
-fn s(p: &Path) -> &str {
-    p.to_str().unwrap()
-}
-
-fn stderr(o: &Output) -> String {
-    String::from_utf8_lossy(&o.stderr).into_owned()
-}
-
-/// Exit code 2, exactly one line on stderr that contains every part, no panic text.
-fn assert_bad_input(o: &Output, parts: &[&str]) {
-    let err = stderr(o);
-    assert_eq!(o.status.code(), Some(2), "stderr: {err}");
-    assert_eq!(err.trim_end().lines().count(), 1, "stderr: {err}");
-    assert!(!err.contains("panicked"), "{err}");
-    for p in parts {
-        assert!(err.contains(p), "stderr {err:?} lacks {p:?}");
-    }
-}
 
 /// Write a built-in shape with `limitsurf shape`.
 fn shape(name: &str, path: &Path) {

@@ -82,7 +82,9 @@ pub fn run(args: &DemoArgs) -> Result<()> {
     progress.say("building the Figure-1 shape");
     let mesh = limitsurf::shapes::figure_one(VALENCE, RINGS);
     let shape_path = dir.join("figure-1.obj");
-    limitsurf::io::write_mesh(&shape_path, &mesh)?;
+    crate::outputs::file(&shape_path, |temp| {
+        Ok(limitsurf::io::write_mesh(temp, &mesh)?)
+    })?;
     written.push(shape_path);
     let topology = Topology::new(&mesh)?;
     let ev = pictures::focus_vertex(&topology);
@@ -143,7 +145,7 @@ pub fn run(args: &DemoArgs) -> Result<()> {
         dir.display()
     );
     for p in &written {
-        println!("{}", p.display());
+        crate::say!("{}", p.display())?;
     }
     Ok(())
 }
@@ -314,7 +316,7 @@ fn figure_label(method: Method) -> String {
 
 fn save(image: &Image, dir: &Path, name: &str) -> Result<PathBuf> {
     let path = dir.join(name);
-    image.save(&path)?;
+    crate::outputs::file(&path, |temp| Ok(image.save(temp)?))?;
     Ok(path)
 }
 
@@ -334,8 +336,10 @@ fn write_tables(dir: &Path, runs: &[Run]) -> Result<Vec<PathBuf>> {
             "methods": run.fidelity,
         });
         let path = dir.join(format!("fidelity-{}.json", run.slug));
-        std::fs::write(&path, serde_json::to_string_pretty(&json)? + "\n")
-            .with_context(|| format!("writing {}", path.display()))?;
+        crate::outputs::bytes(
+            &path,
+            (serde_json::to_string_pretty(&json)? + "\n").as_bytes(),
+        )?;
         out.push(path);
         md += &format!(
             "\n## {} (`{}`)\n\n{}",
@@ -345,7 +349,7 @@ fn write_tables(dir: &Path, runs: &[Run]) -> Result<Vec<PathBuf>> {
         );
     }
     let path = dir.join("fidelity.md");
-    std::fs::write(&path, md).with_context(|| format!("writing {}", path.display()))?;
+    crate::outputs::bytes(&path, md.as_bytes())?;
     out.push(path);
     Ok(out)
 }

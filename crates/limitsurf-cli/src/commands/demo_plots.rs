@@ -2,7 +2,7 @@
 //! metrics), the drawing from limitsurf-plot. Also used by `scheme analyze --plot`
 //! and `compare --plot`.
 
-use anyhow::{Context, Result};
+use anyhow::Result;
 use limitsurf::analysis::analyze;
 use limitsurf::eval::Evaluator;
 use limitsurf::mesh::{PolyMesh, Topology};
@@ -68,7 +68,7 @@ pub fn write_plots(
 
 fn write(dir: &Path, name: &str, png: &[u8]) -> Result<PathBuf> {
     let path = dir.join(name);
-    std::fs::write(&path, png).with_context(|| format!("writing {}", path.display()))?;
+    crate::outputs::bytes(&path, png)?;
     Ok(path)
 }
 

@@ -9,7 +9,7 @@ use anyhow::{Context, Result};
 use clap::Args;
 use limitsurf::eval::{EvalOptions, Evaluator, LimitSample};
 use limitsurf::Error;
-use std::io::{BufWriter, Read, Write};
+use std::io::Read;
 use std::path::{Path, PathBuf};
 
 /// Arguments of `eval`.
@@ -37,6 +37,7 @@ pub struct EvalArgs {
 pub fn run(args: &EvalArgs) -> Result<()> {
     let scheme = parse_scheme(&args.scheme)?;
     let name = args.points.display().to_string();
+    crate::outputs::input(&args.points);
     let text = read_points_text(&args.points)?;
     let (points, lines) = parse_points(&text, &name)?;
     let mesh_name = args.mesh.display().to_string();
@@ -49,20 +50,19 @@ pub fn run(args: &EvalArgs) -> Result<()> {
     crate::scheme_arg::warn_about_shape(scheme.as_ref(), &topology);
     let evaluator =
         Evaluator::new(&mesh, scheme.as_ref(), &options).map_err(|e| e.in_file(&mesh_name))?;
-    let samples = evaluator.evaluate_many(&points);
-    let mut out: Box<dyn Write> = if args.output == Path::new("-") {
-        Box::new(BufWriter::new(std::io::stdout().lock()))
-    } else {
-        let file = std::fs::File::create(&args.output)
-            .with_context(|| format!("creating {}", args.output.display()))?;
-        Box::new(BufWriter::new(file))
-    };
-    for (sample, line) in samples.into_iter().zip(&lines) {
+    // Every point is checked before anything is written: a bad point leaves no partial
+    // output behind.
+    let mut text = String::with_capacity(200 * points.len());
+    for (sample, line) in evaluator.evaluate_many(&points).into_iter().zip(&lines) {
         let s = sample.map_err(|e| e.in_file(&format!("{name}: line {line}")))?;
-        writeln!(out, "{}", format_sample(&s, args.normals))?;
+        text.push_str(&format_sample(&s, args.normals));
+        text.push('\n');
     }
-    out.flush()?;
-    Ok(())
+    if args.output == Path::new("-") {
+        crate::outputs::print(&text)
+    } else {
+        crate::outputs::bytes(&args.output, text.as_bytes())
+    }
 }
 
 fn read_points_text(path: &Path) -> Result<String> {

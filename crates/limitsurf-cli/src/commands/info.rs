@@ -33,9 +33,9 @@ pub fn run(args: &InfoArgs) -> Result<()> {
     };
     let info = MeshInfo::of(&topology);
     if args.json {
-        println!("{}", serde_json::to_string(&info)?);
+        crate::say!("{}", serde_json::to_string(&info)?)?;
     } else {
-        print!("{}", text(&name, &info));
+        crate::outputs::print(&text(&name, &info))?;
     }
     Ok(())
 }
@@ -51,9 +51,9 @@ fn describe_non_manifold(
         let mut v = serde_json::to_value(r)?;
         v["manifold"] = serde_json::json!(false);
         v["refusal"] = serde_json::json!(reason);
-        println!("{}", serde_json::to_string(&v)?);
+        crate::say!("{}", serde_json::to_string(&v)?)?;
     } else {
-        print!(
+        crate::outputs::print(&format!(
             "{name}\n  vertices {}  faces {}  edges {}\n  not manifold: {} edges with more \
              than two faces, {} non-manifold vertices, {} degenerate faces, {} duplicate \
              faces, {} edges of inconsistent orientation\n  the manifold topology refuses it: {reason}; refine cuts it apart as OpenSubdiv does\n",
@@ -65,7 +65,7 @@ fn describe_non_manifold(
             r.degenerate_faces,
             r.duplicate_faces,
             r.inconsistent_edges,
-        );
+        ))?;
     }
     Ok(())
 }

@@ -3,7 +3,7 @@
 
 use crate::cage_arg::RuleArgs;
 use crate::scheme_arg::parse_scheme;
-use anyhow::{Context, Result};
+use anyhow::Result;
 use clap::Args;
 use limitsurf::limit::LimitPlan;
 use limitsurf::mesh::Topology;
@@ -36,6 +36,7 @@ pub fn run(args: &RefineArgs) -> Result<()> {
     let scheme = parse_scheme(&args.scheme)?;
     let given = args.rules.given()?;
     limitsurf::io::MeshFormat::from_path(&args.output)?;
+    crate::outputs::input(&args.mesh);
     let mesh = limitsurf::io::read_mesh(&args.mesh)?;
     // The command line's rules override the file's, which override the defaults.
     let options = RefineOptions::default()
@@ -63,8 +64,9 @@ pub fn run(args: &RefineArgs) -> Result<()> {
         out.positions = frame.positions;
         out.normals = Some(frame.normals);
     }
-    limitsurf::io::write_mesh(&args.output, &out)
-        .with_context(|| format!("writing {}", args.output.display()))?;
+    crate::outputs::file(&args.output, |temp| {
+        Ok(limitsurf::io::write_mesh(temp, &out)?)
+    })?;
     eprintln!(
         "limitsurf: wrote {} ({} vertices, {} faces; level {}, {}{})",
         args.output.display(),
@@ -90,8 +92,9 @@ fn refine_non_manifold(
     } else {
         plan.refine(&mesh.positions)?
     };
-    limitsurf::io::write_mesh(&args.output, &out)
-        .with_context(|| format!("writing {}", args.output.display()))?;
+    crate::outputs::file(&args.output, |temp| {
+        Ok(limitsurf::io::write_mesh(temp, &out)?)
+    })?;
     eprintln!(
         "limitsurf: wrote {} ({} vertices, {} faces; level {}, {}{}; a non-manifold \
          cage, its non-manifold edges and vertices infinitely sharp)",

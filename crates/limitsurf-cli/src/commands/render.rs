@@ -4,7 +4,7 @@
 use crate::commands::tessellate::SurfaceArgs;
 use crate::pictures::{self, Colouring};
 use crate::scheme_arg::{parse_scheme, warn_about_shape};
-use anyhow::{Context, Result};
+use anyhow::Result;
 use clap::Args;
 use limitsurf::eval::{EvalOptions, Evaluator};
 use limitsurf::tessellate::{tessellate, TessellateOptions};
@@ -166,9 +166,7 @@ pub fn run(args: &RenderArgs) -> Result<()> {
         options = options.with_scale(scale);
     }
     let image = render(&scene, &options)?;
-    image
-        .save(&args.output)
-        .with_context(|| format!("writing {}", args.output.display()))?;
+    crate::outputs::file(&args.output, |temp| Ok(image.save(temp)?))?;
     eprintln!(
         "limitsurf: wrote {} ({}×{}, {} triangles{})",
         args.output.display(),

@@ -1,7 +1,7 @@
 //! `limitsurf scheme analyze --valence N [--scheme S] [--reach one-ring|two-ring] [--json]`.
 
 use crate::scheme_arg::parse_scheme;
-use anyhow::{Context, Result};
+use anyhow::Result;
 use clap::{Args, Subcommand};
 use limitsurf::analysis::{analyze, characteristic, tune, Analysis, Characteristic, Curvature};
 use limitsurf::metrics::{data_curvature_table, FanLayout, Quadratic, RingCurvature};
@@ -161,11 +161,15 @@ fn analyze_command(args: &AnalyzeArgs) -> Result<()> {
                 "sign": data_sign(rings),
             }))
             .collect::<Vec<_>>());
-        println!("{}", serde_json::to_string(&v)?);
+        crate::say!("{}", serde_json::to_string(&v)?)?;
     } else {
-        print!("{}{}", text(&a, &scheme.name()), characteristic_text(&c));
+        crate::outputs::print(&format!(
+            "{}{}",
+            text(&a, &scheme.name()),
+            characteristic_text(&c)
+        ))?;
         for (layout, q, rings) in &data {
-            println!("  {}", data_text(*layout, q, rings));
+            crate::say!("  {}", data_text(*layout, q, rings))?;
         }
     }
     if let Some(path) = &args.plot {
@@ -174,7 +178,7 @@ fn analyze_command(args: &AnalyzeArgs) -> Result<()> {
             args.valence,
             &scheme.name(),
         )?;
-        std::fs::write(path, png).with_context(|| format!("writing {}", path.display()))?;
+        crate::outputs::bytes(path, &png)?;
         eprintln!("limitsurf: wrote {}", path.display());
     }
     Ok(())
@@ -372,12 +376,12 @@ fn tune_command(args: &TuneArgs) -> Result<()> {
                 })
             })
             .collect();
-        println!(
+        crate::say!(
             "{}",
             serde_json::to_string(
                 &json!({ "scheme": "bounded", "objective": "cup max|K|/min|K| over the characteristic ring", "valences": rows })
             )?
-        );
+        )?;
         return Ok(());
     }
     let ratio = |x: f64| {
@@ -387,10 +391,10 @@ fn tune_command(args: &TuneArgs) -> Result<()> {
             "changes sign".into()
         }
     };
-    println!("| valence | tuned λ | cup max/min K | saddle max/min K | characteristic map | largest λ with convex cup |");
-    println!("|---:|---:|---:|---:|---|---:|");
+    crate::say!("| valence | tuned λ | cup max/min K | saddle max/min K | characteristic map | largest λ with convex cup |")?;
+    crate::say!("|---:|---:|---:|---:|---|---:|")?;
     for t in &results {
-        println!(
+        crate::say!(
             "| {} | {:.4} | {} | {} | {} | {} |",
             t.valence,
             t.lambda,
@@ -403,7 +407,7 @@ fn tune_command(args: &TuneArgs) -> Result<()> {
             },
             t.largest_convex_lambda
                 .map_or("none".into(), |l| format!("{l:.2}")),
-        );
+        )?;
     }
     Ok(())
 }
@@ -435,13 +439,13 @@ fn tune_two_ring_command(valences: &[usize], as_json: bool) -> Result<()> {
             "objective": "cup max|K|/min|K| over the characteristic ring",
             "valences": rows,
         });
-        println!("{}", serde_json::to_string(&v)?);
+        crate::say!("{}", serde_json::to_string(&v)?)?;
         return Ok(());
     }
-    println!("| valence | tuned λ | cup max/min K | largest λ with convex cup |");
-    println!("|---:|---:|---:|---:|");
+    crate::say!("| valence | tuned λ | cup max/min K | largest λ with convex cup |")?;
+    crate::say!("|---:|---:|---:|---:|")?;
     for t in &results {
-        println!(
+        crate::say!(
             "| {} | {:.3} | {} | {} |",
             t.valence,
             t.lambda,
@@ -452,7 +456,7 @@ fn tune_two_ring_command(valences: &[usize], as_json: bool) -> Result<()> {
             },
             t.largest_convex_lambda
                 .map_or("none".into(), |l| format!("{l:.3}")),
-        );
+        )?;
     }
     Ok(())
 }
@@ -484,7 +488,9 @@ fn export_command(args: &ExportArgs) -> Result<()> {
     let valences = parse_valences(&args.valences)?;
     let name = args.name.clone().unwrap_or_else(|| scheme.name());
     let file = limitsurf::analysis::export_scheme(scheme.as_ref(), &name, &valences, reach)?;
-    limitsurf::analysis::write_scheme_file(&file, &args.output)?;
+    crate::outputs::file(&args.output, |temp| {
+        Ok(limitsurf::analysis::write_scheme_file(&file, temp)?)
+    })?;
     eprintln!(
         "limitsurf: wrote {} ({}, valences {:?})",
         args.output.display(),
@@ -511,11 +517,11 @@ fn tune_ring_command(valences: &[usize], lambda: f64, budget: usize, as_json: bo
                 })
             })
             .collect();
-        println!("{}", serde_json::to_string(&json!({ "valences": rows }))?);
+        crate::say!("{}", serde_json::to_string(&json!({ "valences": rows }))?)?;
         return Ok(());
     }
-    println!("| valence | λ | 2-ring parameters | cup max/min K | −K_min/K_max, tuned | −K_min/K_max, 1-ring family | largest other eigenvalue |");
-    println!("|---:|---:|---|---:|---:|---:|---:|");
+    crate::say!("| valence | λ | 2-ring parameters | cup max/min K | −K_min/K_max, tuned | −K_min/K_max, 1-ring family | largest other eigenvalue |")?;
+    crate::say!("|---:|---:|---|---:|---:|---:|---:|")?;
     for t in &results {
         let cup = if t.cup_ratio.is_finite() {
             format!("{:.4}", t.cup_ratio)
@@ -530,7 +536,7 @@ fn tune_ring_command(valences: &[usize], lambda: f64, budget: usize, as_json: bo
             }
         };
         let p: Vec<String> = t.params.iter().map(|x| format!("{x:.4}")).collect();
-        println!(
+        crate::say!(
             "| {} | {} | {} | {} | {} | {} | {:.4} |",
             t.valence,
             t.lambda,
@@ -539,7 +545,7 @@ fn tune_ring_command(valences: &[usize], lambda: f64, budget: usize, as_json: bo
             negative(t.objective),
             negative(t.objective_one_ring),
             t.largest_other
-        );
+        )?;
     }
     Ok(())
 }

@@ -26,11 +26,11 @@ pub fn run(args: &ShapeArgs) -> Result<()> {
     suite.extend(limitsurf::shapes::tagged_suite());
     if args.list {
         for (name, mesh) in &suite {
-            println!(
+            crate::say!(
                 "{name}\t{} vertices, {} faces",
                 mesh.vertex_count(),
                 mesh.face_count()
-            );
+            )?;
         }
         return Ok(());
     }
@@ -54,7 +54,7 @@ pub fn run(args: &ShapeArgs) -> Result<()> {
             }
         },
     };
-    limitsurf::io::write_mesh(output, &mesh)?;
+    crate::outputs::file(output, |temp| Ok(limitsurf::io::write_mesh(temp, &mesh)?))?;
     Ok(())
 }
 

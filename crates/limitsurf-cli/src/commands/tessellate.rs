@@ -3,7 +3,7 @@
 
 use crate::cage_arg::{read_cage, Cage};
 use crate::scheme_arg::parse_scheme;
-use anyhow::{Context, Result};
+use anyhow::Result;
 use clap::Args;
 use limitsurf::eval::{EvalOptions, Evaluator};
 use limitsurf::mesh::PolyMesh;
@@ -139,18 +139,17 @@ pub fn run_tessellate(args: &TessellateArgs) -> Result<()> {
     limitsurf::io::MeshFormat::from_path(&args.output)?;
     let input = read_input(&args.mesh, &args.surface)?;
     let (t, f) = run_method(&input, method)?;
-    t.write(&args.output)
-        .with_context(|| format!("writing {}", args.output.display()))?;
+    crate::outputs::file(&args.output, |temp| Ok(t.write(temp)?))?;
     if let Some(path) = &args.provenance {
         let mut text = String::from("# face u v of each vertex of the tessellation\n");
         for p in &t.provenance {
             text.push_str(&format!("{} {:e} {:e}\n", p.face, p.u, p.v));
         }
-        std::fs::write(path, text).with_context(|| format!("writing {}", path.display()))?;
+        crate::outputs::bytes(path, text.as_bytes())?;
     }
     if let Some(path) = &args.stats {
         let text = serde_json::to_string_pretty(&f)?;
-        std::fs::write(path, text + "\n").with_context(|| format!("writing {}", path.display()))?;
+        crate::outputs::bytes(path, (text + "\n").as_bytes())?;
     }
     eprintln!(
         "limitsurf: wrote {} ({} triangles, {} vertices; {}, level {}, {}; max normal deviation {:.3}°, {})",
@@ -199,7 +198,7 @@ pub fn run_compare(args: &CompareArgs) -> Result<()> {
             args.surface.levels
         );
         let png = crate::commands::demo_plots::fidelity_rows_plot(&rows, &title)?;
-        std::fs::write(path, png).with_context(|| format!("writing {}", path.display()))?;
+        crate::outputs::bytes(path, &png)?;
         eprintln!("limitsurf: wrote {}", path.display());
     }
     if args.json {
@@ -213,18 +212,18 @@ pub fn run_compare(args: &CompareArgs) -> Result<()> {
                 .map(|(m, e)| serde_json::json!({ "method": m.name(), "error": e }))
                 .collect::<Vec<_>>(),
         });
-        println!("{out}");
+        crate::say!("{out}")?;
         return Ok(());
     }
-    println!(
+    crate::say!(
         "{} under {}, level {} (normal deviation: triangle normal vs exact limit normal at its centroid)",
         args.mesh.display(),
         input.scheme.name(),
         args.surface.levels
-    );
-    print!("{}", fidelity_markdown(&rows));
+    )?;
+    crate::outputs::print(&fidelity_markdown(&rows))?;
     for (m, e) in &refused {
-        println!("{} refused: {e}", m.name());
+        crate::say!("{} refused: {e}", m.name())?;
     }
     Ok(())
 }

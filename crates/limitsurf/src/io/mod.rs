@@ -99,8 +99,11 @@ pub fn read_mesh(path: &Path) -> Result<PolyMesh> {
 /// Parse a mesh held in memory.
 ///
 /// OBJ and OFF are text: bytes that are not UTF-8 are replaced (they can only matter
-/// inside comments, since they are never part of a valid number).
+/// inside comments, since they are never part of a valid number). A UTF-8 byte-order
+/// mark at the start, which some editors write, is skipped in every format.
 pub fn read_mesh_bytes(bytes: &[u8], format: MeshFormat) -> Result<PolyMesh> {
+    const BOM: &[u8] = b"\xEF\xBB\xBF";
+    let bytes = bytes.strip_prefix(BOM).unwrap_or(bytes);
     match format {
         MeshFormat::Obj => read_obj(&String::from_utf8_lossy(bytes)),
         MeshFormat::Ply => read_ply(bytes),
@@ -109,17 +112,56 @@ pub fn read_mesh_bytes(bytes: &[u8], format: MeshFormat) -> Result<PolyMesh> {
 }
 
 /// Write a mesh file, choosing the format by extension (PLY is written as
-/// `binary_little_endian`). Failures are [`Error::Io`] naming the path.
+/// `binary_little_endian`). Failures are [`Error::Io`] naming the path. Atomic: see
+/// [`write_atomically`].
 pub fn write_mesh(path: &Path, mesh: &PolyMesh) -> Result<()> {
     let format = MeshFormat::from_path(path)?;
+    write_atomically(path, |w| write_mesh_to(w, mesh, format))
+}
+
+/// Write `path` through `write`, atomically: into a temporary file beside it, renamed
+/// over `path` only once everything is written and flushed, so that a failure (a full
+/// disk, a bad value found midway) leaves whatever `path` held before. (Atomic against
+/// failures of the program; there is no `fsync`, so not a guarantee against power
+/// loss.) A `path` that exists and is not a regular file (a device, a pipe) is written
+/// in place. Failures are [`Error::Io`] naming `path`.
+pub fn write_atomically(
+    path: &Path,
+    write: impl FnOnce(&mut std::io::BufWriter<std::fs::File>) -> std::io::Result<()>,
+) -> Result<()> {
     let io_error = |source| Error::Io {
         path: path.display().to_string(),
         source,
     };
-    let file = std::fs::File::create(path).map_err(io_error)?;
-    let mut w = std::io::BufWriter::new(file);
-    write_mesh_to(&mut w, mesh, format).map_err(io_error)?;
-    w.flush().map_err(io_error)
+    let write_to = |target: &Path| {
+        std::fs::File::create(target).and_then(|file| {
+            let mut w = std::io::BufWriter::new(file);
+            write(&mut w)?;
+            w.flush()
+        })
+    };
+    if is_special(path) {
+        // A device or a pipe (`/dev/stdout`): written in place, never renamed over.
+        return write_to(path).map_err(io_error);
+    }
+    let name = path
+        .file_name()
+        .map(|n| n.to_string_lossy().into_owned())
+        .unwrap_or_default();
+    let temp = path.with_file_name(format!(".{name}.partial-{}", std::process::id()));
+    let result = write_to(&temp);
+    match result.and_then(|()| std::fs::rename(&temp, path)) {
+        Ok(()) => Ok(()),
+        Err(e) => {
+            let _ = std::fs::remove_file(&temp);
+            Err(io_error(e))
+        }
+    }
+}
+
+/// True when `path` exists and is not a regular file.
+pub fn is_special(path: &Path) -> bool {
+    std::fs::metadata(path).is_ok_and(|m| !m.file_type().is_file())
 }
 
 /// Write a mesh to any writer in the given format (PLY as `binary_little_endian`).

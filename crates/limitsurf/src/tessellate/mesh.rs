@@ -6,7 +6,7 @@ use super::domain::{Domains, FULL};
 use crate::eval::LimitSample;
 use crate::io::{write_ply_with, PlyEncoding, PropertyValues, VertexProperty};
 use crate::mesh::PolyMesh;
-use crate::{Error, Result};
+use crate::Result;
 use std::collections::HashMap;
 use std::path::Path;
 
@@ -172,12 +172,9 @@ impl TriMesh {
                 values: PropertyValues::Double(&v),
             },
         ];
-        let io_error = |source| Error::Io {
-            path: path.display().to_string(),
-            source,
-        };
-        let mut file = std::fs::File::create(path).map_err(io_error)?;
-        write_ply_with(&mesh, &props, &mut file, PlyEncoding::BinaryLittleEndian).map_err(io_error)
+        crate::io::write_atomically(path, |w| {
+            write_ply_with(&mesh, &props, w, PlyEncoding::BinaryLittleEndian)
+        })
     }
 
     /// The edges of the polygonization's own polygons, each once as (lower, higher)

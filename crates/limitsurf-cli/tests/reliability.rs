@@ -1,0 +1,191 @@
+//! Nothing lost: a failing command leaves every existing file as it was, an output
+//! never replaces an input without `--force`, and writing to standard output fails
+//! with a message (a full device) or quietly (a closed pipe), never with a panic.
+
+mod common;
+
+use common::{assert_bad_input, limitsurf, s, scratch, stderr};
+use std::io::Read;
+use std::path::{Path, PathBuf};
+use std::process::{Command, Output, Stdio};
+
+/// Run with standard output sent to `/dev/full`.
+fn to_full_device(args: &[&str]) -> Output {
+    let full = std::fs::OpenOptions::new()
+        .write(true)
+        .open("/dev/full")
+        .expect("/dev/full");
+    Command::new(env!("CARGO_BIN_EXE_limitsurf"))
+        .args(args)
+        .stdout(full)
+        .output()
+        .expect("run limitsurf")
+}
+
+/// The names in `dir`, sorted (temporary files would show up here).
+fn listing(dir: &Path) -> Vec<String> {
+    let mut names: Vec<String> = std::fs::read_dir(dir)
+        .unwrap()
+        .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
+        .collect();
+    names.sort();
+    names
+}
+
+fn cube(dir: &Path) -> PathBuf {
+    let path = dir.join("cube.obj");
+    let o = limitsurf(&["shape", "cube", "-o", s(&path)]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    path
+}
+
+/// `eval -o existing.txt` with a bad point on the last line keeps the old file, bit for
+/// bit, and leaves no temporary file; to standard output it prints nothing.
+#[test]
+fn a_failing_eval_keeps_its_output_file() {
+    let dir = scratch("eval");
+    let mesh = cube(&dir);
+    let points = dir.join("points.txt");
+    let mut text = String::new();
+    for i in 0..999 {
+        text.push_str(&format!("{} 0.5 0.5\n", i % 6));
+    }
+    text.push_str("3 0.5 7\n");
+    std::fs::write(&points, text).unwrap();
+    let out = dir.join("existing.txt");
+    std::fs::write(&out, "what was there\n").unwrap();
+    let before = listing(&dir);
+    let o = limitsurf(&["eval", s(&mesh), "--points", s(&points), "-o", s(&out)]);
+    assert_bad_input(&o, &["line 1000"]);
+    assert_eq!(std::fs::read_to_string(&out).unwrap(), "what was there\n");
+    assert_eq!(listing(&dir), before, "a temporary file was left");
+    let o = limitsurf(&["eval", s(&mesh), "--points", s(&points)]);
+    assert_bad_input(&o, &["line 1000"]);
+    assert!(o.stdout.is_empty(), "partial output on standard output");
+}
+
+/// A command with several outputs writes all or none: `tessellate` whose `--stats`
+/// cannot be written leaves its mesh output as it was (here: absent, then present).
+#[test]
+fn a_failing_output_takes_the_others_with_it() {
+    let dir = scratch("stats");
+    let mesh = cube(&dir);
+    let out = dir.join("tri.obj");
+    let bad = dir.join("no-such-dir").join("stats.json");
+    let args = |stats: &Path| {
+        vec![
+            "tessellate".to_string(),
+            s(&mesh).to_string(),
+            "--method".into(),
+            "exact".into(),
+            "-o".into(),
+            s(&out).to_string(),
+            "--stats".into(),
+            s(stats).to_string(),
+        ]
+    };
+    let run = |a: Vec<String>| limitsurf(&a.iter().map(String::as_str).collect::<Vec<_>>());
+    let o = run(args(&bad));
+    assert_bad_input(&o, &["stats.json"]);
+    assert!(
+        !out.exists(),
+        "the mesh was written although the command failed"
+    );
+    let good = dir.join("stats.json");
+    let o = run(args(&good));
+    assert!(o.status.success(), "{}", stderr(&o));
+    let written = std::fs::read(&out).unwrap();
+    let o = run(args(&bad));
+    assert_bad_input(&o, &["stats.json"]);
+    assert_eq!(
+        std::fs::read(&out).unwrap(),
+        written,
+        "the old mesh was replaced"
+    );
+    assert_eq!(listing(&dir), ["cube.obj", "stats.json", "tri.obj"]);
+}
+
+/// An output that is one of the command's inputs is refused (the input is kept) unless
+/// `--force` is given.
+#[test]
+fn outputs_do_not_replace_inputs_without_force() {
+    let dir = scratch("force");
+    let mesh = cube(&dir);
+    let before = std::fs::read(&mesh).unwrap();
+    let o = limitsurf(&["refine", s(&mesh), "-n", "1", "-o", s(&mesh)]);
+    assert_bad_input(&o, &["cube.obj", "--force"]);
+    assert_eq!(std::fs::read(&mesh).unwrap(), before);
+    let o = limitsurf(&["tessellate", s(&mesh), "--method", "limit", "-o", s(&mesh)]);
+    assert_bad_input(&o, &["--force"]);
+    let o = limitsurf(&["refine", s(&mesh), "-n", "1", "-o", s(&mesh), "--force"]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert_ne!(std::fs::read(&mesh).unwrap(), before);
+}
+
+/// Standard output on a full device: one line naming the problem, exit 2, no panic.
+#[test]
+fn a_full_standard_output_is_an_error_not_a_panic() {
+    let dir = scratch("full");
+    let mesh = cube(&dir);
+    let cases: Vec<Vec<&str>> = vec![
+        vec!["info", s(&mesh)],
+        vec!["info", s(&mesh), "--json"],
+        vec!["compare", s(&mesh), "-n", "1", "--json"],
+        vec!["scheme", "analyze", "--valence", "5"],
+        vec!["shape", "--list"],
+    ];
+    for args in cases {
+        let o = to_full_device(&args);
+        assert_bad_input(&o, &["writing standard output"]);
+    }
+}
+
+/// A reader that stops reading (`| head -1`) ends the command quietly: nothing on
+/// standard error, exit status 141 as for a tool that SIGPIPE stopped.
+#[test]
+fn a_closed_pipe_ends_quietly() {
+    let dir = scratch("pipe");
+    let mesh = cube(&dir);
+    let points = dir.join("points.txt");
+    let text: String = (0..200_000)
+        .map(|i| format!("{} 0.25 0.5\n", i % 6))
+        .collect();
+    std::fs::write(&points, text).unwrap();
+    let mut child = Command::new(env!("CARGO_BIN_EXE_limitsurf"))
+        .args(["eval", s(&mesh), "--points", s(&points)])
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .unwrap();
+    let mut first = [0u8; 16];
+    child
+        .stdout
+        .as_mut()
+        .unwrap()
+        .read_exact(&mut first)
+        .unwrap();
+    drop(child.stdout.take());
+    let o = child.wait_with_output().unwrap();
+    assert_eq!(o.status.code(), Some(141), "stderr: {}", stderr(&o));
+    assert!(o.stderr.is_empty(), "stderr: {}", stderr(&o));
+}
+
+/// A file that starts with a UTF-8 byte-order mark reads as without it.
+#[test]
+fn a_byte_order_mark_is_skipped() {
+    let dir = scratch("bom");
+    let mesh = cube(&dir);
+    let mut bytes = b"\xEF\xBB\xBF".to_vec();
+    bytes.extend(std::fs::read(&mesh).unwrap());
+    let bom = dir.join("bom.obj");
+    std::fs::write(&bom, bytes).unwrap();
+    let plain = limitsurf(&["info", s(&mesh), "--json"]);
+    let marked = limitsurf(&["info", s(&bom), "--json"]);
+    assert!(marked.status.success(), "{}", stderr(&marked));
+    let key = |o: &Output| -> serde_json::Value {
+        let mut v: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+        v.as_object_mut().unwrap().remove("file");
+        v
+    };
+    assert_eq!(key(&plain), key(&marked));
+}
