@@ -5,6 +5,7 @@
 //! 1 internal error, 141 when standard output was closed by its reader. Outputs are
 //! written atomically (`outputs.rs`).
 
+mod budget;
 mod cage_arg;
 mod commands;
 mod exit;
@@ -23,6 +24,10 @@ struct Cli {
     /// Allow an output file to replace one of the command's inputs.
     #[arg(long, global = true)]
     force: bool,
+    /// Memory budget (bytes, or with K, M or G): a request whose estimated peak is
+    /// larger is refused. Default: half the available memory.
+    #[arg(long, global = true, value_name = "SIZE")]
+    max_memory: Option<String>,
     #[command(subcommand)]
     command: Command,
 }
@@ -56,6 +61,9 @@ fn main() -> ExitCode {
         Err(e) => return exit::usage_error(e),
     };
     outputs::set_force(cli.force);
+    if let Err(e) = budget::set(cli.max_memory.as_deref()) {
+        return exit::report(Err(e));
+    }
     let result = match cli.command {
         Command::Info(args) => commands::info::run(&args),
         Command::Refine(args) => commands::refine::run(&args),

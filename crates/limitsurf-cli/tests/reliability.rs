@@ -189,3 +189,83 @@ fn a_byte_order_mark_is_skipped() {
     };
     assert_eq!(key(&plain), key(&marked));
 }
+
+/// Requests whose estimated peak memory exceeds the budget are refused before any work,
+/// with the estimate, the budget and the largest request that fits.
+#[test]
+fn requests_over_the_memory_budget_are_refused_with_what_fits() {
+    let dir = scratch("budget");
+    let mesh = cube(&dir);
+    let out = dir.join("out.obj");
+    let o = limitsurf(&[
+        "tessellate",
+        s(&mesh),
+        "--method",
+        "exact",
+        "-n",
+        "12",
+        "-o",
+        s(&out),
+        "--max-memory",
+        "1G",
+    ]);
+    assert_bad_input(
+        &o,
+        &[
+            "level 12",
+            "memory budget of 1.0 GiB",
+            "--levels",
+            "would fit",
+        ],
+    );
+    assert!(!out.exists());
+    let o = limitsurf(&[
+        "refine",
+        s(&mesh),
+        "-n",
+        "10",
+        "-o",
+        s(&out),
+        "--max-memory",
+        "1G",
+    ]);
+    assert_bad_input(&o, &["refining to level 10", "--levels 9 would fit"]);
+    let png = dir.join("big.png");
+    let o = limitsurf(&[
+        "render",
+        s(&mesh),
+        "--width",
+        "8000",
+        "--height",
+        "8000",
+        "--supersample",
+        "8",
+        "-o",
+        s(&png),
+        "--max-memory",
+        "4G",
+    ]);
+    assert_bad_input(&o, &["8000×8000", "memory budget"]);
+    let o = limitsurf(&[
+        "refine",
+        s(&mesh),
+        "-n",
+        "1",
+        "-o",
+        s(&out),
+        "--max-memory",
+        "lots",
+    ]);
+    assert_bad_input(&o, &["--max-memory", "not a size"]);
+    let o = limitsurf(&[
+        "refine",
+        s(&mesh),
+        "-n",
+        "1",
+        "-o",
+        s(&out),
+        "--max-memory",
+        "64M",
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+}

@@ -46,6 +46,7 @@ pub fn run(args: &EvalArgs) -> Result<()> {
         topology,
         rules,
     } = crate::cage_arg::read_cage(&args.mesh, &args.rules)?;
+    crate::budget::check_evaluator(&mesh)?;
     let options = EvalOptions::default().with_rules(&rules);
     crate::scheme_arg::warn_about_shape(scheme.as_ref(), &topology);
     let evaluator =

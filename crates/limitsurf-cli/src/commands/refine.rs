@@ -38,6 +38,7 @@ pub fn run(args: &RefineArgs) -> Result<()> {
     limitsurf::io::MeshFormat::from_path(&args.output)?;
     crate::outputs::input(&args.mesh);
     let mesh = limitsurf::io::read_mesh(&args.mesh)?;
+    crate::budget::check_refine(&mesh, args.levels)?;
     // The command line's rules override the file's, which override the defaults.
     let options = RefineOptions::default()
         .with_file_rules(&mesh.tags.rules)

@@ -103,6 +103,12 @@ pub fn run(args: &RenderArgs) -> Result<()> {
     } = args.surface.cage(&args.mesh)?;
     warn_about_shape(scheme.as_ref(), &topology);
     let needs_surface = method.is_some() || args.view == "close-up";
+    crate::budget::check_frame(args.width, args.height, args.supersample)?;
+    if method.is_some() {
+        crate::budget::check_polygonization(&mesh, args.surface.levels)?;
+    } else if needs_surface {
+        crate::budget::check_evaluator(&mesh)?;
+    }
     let surface = needs_surface
         .then(|| {
             Evaluator::new(

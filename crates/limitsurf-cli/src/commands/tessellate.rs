@@ -95,6 +95,7 @@ fn read_input(mesh: &Path, args: &SurfaceArgs) -> Result<Input> {
         rules,
     } = args.cage(mesh)?;
     crate::scheme_arg::warn_about_shape(scheme.as_ref(), &topology);
+    crate::budget::check_polygonization(&mesh, args.levels)?;
     let options = TessellateOptions::default()
         .with_levels(args.levels)
         .with_rules(&rules)
