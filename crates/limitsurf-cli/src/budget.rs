@@ -70,7 +70,7 @@ pub fn check(what: &str, bytes: f64, fits: Option<String>) -> Result<()> {
 /// `refine` to `levels` levels.
 pub fn check_refine(mesh: &PolyMesh, levels: usize) -> Result<()> {
     let bytes = |l: usize| refined_faces(mesh, l) * PER_REFINED_FACE;
-    let fits = largest_fitting(levels, &bytes).map(|l| format!("--levels {l}"));
+    let fits = largest_fitting(levels, bytes).map(|l| format!("--levels {l}"));
     check(&format!("refining to level {levels}"), bytes(levels), fits)
 }
 
@@ -83,7 +83,7 @@ pub fn check_evaluator(mesh: &PolyMesh) -> Result<()> {
 pub fn check_polygonization(mesh: &PolyMesh, levels: u32) -> Result<()> {
     let bytes =
         |n: usize| evaluator_bytes(mesh) + 2.0 * refined_faces(mesh, n.max(1)) * PER_TRIANGLE;
-    let fits = largest_fitting(levels as usize, &bytes).map(|n| format!("--levels {n}"));
+    let fits = largest_fitting(levels as usize, bytes).map(|n| format!("--levels {n}"));
     check(
         &format!("a polygonization at level {levels}"),
         bytes(levels as usize),
