@@ -22,6 +22,8 @@ const PER_TRIANGLE: f64 = 1536.0;
 const PER_ISOLATED_FACE: f64 = 1536.0;
 /// Bytes per sample of the renderer's supersampled frame (depth, colour, normal).
 const PER_SAMPLE: f64 = 32.0;
+/// Levels beyond which the polygonizations refuse by themselves.
+const MAX_POLYGONIZATION_LEVELS: u32 = 12;
 /// The budget when the available memory cannot be read.
 const FALLBACK: u64 = 4 << 30;
 
@@ -69,6 +71,11 @@ pub fn check(what: &str, bytes: f64, fits: Option<String>) -> Result<()> {
 
 /// `refine` to `levels` levels.
 pub fn check_refine(mesh: &PolyMesh, levels: usize) -> Result<()> {
+    use limitsurf::refine::RefineOptions;
+    let over_limit = refined_faces(mesh, levels) > RefineOptions::DEFAULT_MAX_FACES as f64;
+    if levels > RefineOptions::MAX_LEVELS || over_limit {
+        return Ok(()); // refused by the refinement itself, with its own reason
+    }
     let bytes = |l: usize| refined_faces(mesh, l) * PER_REFINED_FACE;
     let fits = largest_fitting(levels, bytes).map(|l| format!("--levels {l}"));
     check(&format!("refining to level {levels}"), bytes(levels), fits)
@@ -81,6 +88,9 @@ pub fn check_evaluator(mesh: &PolyMesh) -> Result<()> {
 
 /// A polygonization at `levels` levels (and its evaluator).
 pub fn check_polygonization(mesh: &PolyMesh, levels: u32) -> Result<()> {
+    if levels > MAX_POLYGONIZATION_LEVELS {
+        return Ok(()); // refused by the polygonization itself, with its own reason
+    }
     let bytes =
         |n: usize| evaluator_bytes(mesh) + 2.0 * refined_faces(mesh, n.max(1)) * PER_TRIANGLE;
     let fits = largest_fitting(levels as usize, bytes).map(|n| format!("--levels {n}"));
