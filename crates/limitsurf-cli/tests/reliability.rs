@@ -269,3 +269,65 @@ fn requests_over_the_memory_budget_are_refused_with_what_fits() {
     ]);
     assert!(o.status.success(), "{}", stderr(&o));
 }
+
+/// At λ near 1 the characteristic-map rings would fall below the parameter grid: the
+/// three methods that use them refuse with the reason and what to change (they used to
+/// fail with an internal error); `compare` reports them refused and runs the others.
+#[test]
+fn characteristic_map_methods_refuse_rings_the_grid_cannot_hold() {
+    let dir = scratch("lambda");
+    let fan = dir.join("fan.obj");
+    let o = limitsurf(&["shape", "fan-8", "-o", s(&fan)]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let out = dir.join("x.obj");
+    for method in ["exact", "bezier-spokes", "bezier-triangles"] {
+        let o = limitsurf(&[
+            "tessellate",
+            s(&fan),
+            "--method",
+            method,
+            "--scheme",
+            "bounded:lambda=0.97",
+            "-o",
+            s(&out),
+        ]);
+        // A warning about the scheme's shape may come first; the error is one line.
+        let err = stderr(&o);
+        assert_eq!(o.status.code(), Some(2), "{err}");
+        let last = err.trim_end().lines().last().unwrap_or_default();
+        for part in ["characteristic-map rings", "λ = 0.9700", "parameter grid"] {
+            assert!(last.contains(part), "{err}");
+        }
+    }
+    let o = limitsurf(&[
+        "tessellate",
+        s(&fan),
+        "--method",
+        "exact",
+        "--scheme",
+        "bounded:lambda=0.92",
+        "--ring-density",
+        "16",
+        "-n",
+        "3",
+        "-o",
+        s(&out),
+    ]);
+    assert!(
+        stderr(&o).contains("ring density of at most 7"),
+        "{}",
+        stderr(&o)
+    );
+    assert_eq!(o.status.code(), Some(2));
+    let o = limitsurf(&[
+        "compare",
+        s(&fan),
+        "--scheme",
+        "bounded:lambda=0.97",
+        "--json",
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let v: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+    assert_eq!(v["refused"].as_array().unwrap().len(), 3, "{v}");
+    assert_eq!(v["methods"].as_array().unwrap().len(), 3, "{v}");
+}

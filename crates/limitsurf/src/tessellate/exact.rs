@@ -105,7 +105,7 @@ pub(super) fn exact_patches(
         .par_iter()
         .map(|s| {
             let frame = Frame::of(domains, evaluator, s);
-            let Some((_, radii)) = sector_radii(&frame, density)? else {
+            let Some((_, _, radii)) = sector_radii(&frame, density)? else {
                 return Ok(None);
             };
             let keys = spoke_points(&frame, (1.0, 0.0), &radii, |t| (t, 0.0))?;
@@ -237,12 +237,11 @@ fn sector_patch(
 ) -> Result<Option<(Patch, Vec<BezierPoint>)>> {
     let frame = Frame::of(domains, evaluator, s);
     let mut moved = Vec::new();
-    let Some((lambda, radii)) = sector_radii(&frame, density)? else {
+    let Some((lambda, step, radii)) = sector_radii(&frame, density)? else {
         return Ok(None);
     };
     // The radial step (γ = (1 − λ)/λ, or a little less so that the steps are equal):
     // transverse pieces are no longer than it.
-    let step = radii.first().copied().unwrap_or(1.0);
     let end_a = frame.chi_at(1.0, 0.0)?;
     let end_b = frame.chi_at(0.0, 1.0)?;
     let spoke_len = 0.5 * (norm(end_a) + norm(end_b));
@@ -382,10 +381,20 @@ fn sub(a: [f64; 2], b: [f64; 2]) -> [f64; 2] {
     [a[0] - b[0], a[1] - b[1]]
 }
 
-/// λ of a sector's EV (from the map's own self-similarity along the spoke) and the
-/// ring radii h, 2h, … below 1 (equal steps h ≤ γ / `density`); `None` where the EV
-/// has no characteristic map.
-fn sector_radii(frame: &Frame, density: u32) -> Result<Option<(f64, Vec<f64>)>> {
+/// Bits of the domain grid a ring must keep below the sector's cell, so that its points
+/// stay distinct grid points (the bisection along a spoke needs a few).
+const RING_MARGIN_BITS: f64 = 4.0;
+
+/// λ of a sector's EV (from the map's own self-similarity along the spoke), the radial
+/// step h ≤ γ / `density` (γ = (1 − λ)/λ, equal steps below 1), and the ring radii h,
+/// 2h, … below 1 that the domain grid can hold; `None` where the EV has no
+/// characteristic map.
+///
+/// A ring at radius ρ lies log(1/ρ)/log(1/λ) levels below the sector's cell, since the
+/// map scales by λ per level: with λ near 1, or many rings per step, the innermost ring
+/// would fall below the domain grid's 2⁻⁶⁰ of a face. That is refused with the largest
+/// ring density that fits (an unsupported request, not a broken polygonization).
+fn sector_radii(frame: &Frame, density: u32) -> Result<Option<(f64, f64, Vec<f64>)>> {
     let Some((end, _)) = frame.chi(1.0, 0.0)? else {
         return Ok(None);
     };
@@ -399,8 +408,25 @@ fn sector_radii(frame: &Frame, density: u32) -> Result<Option<(f64, Vec<f64>)>> 
     // (at λ = 0.7, 0.43, 0.86 and then 0.14 to the boundary).
     let gamma = (1.0 - lambda) / lambda;
     let rings = (density as f64 / gamma - 1e-9).ceil().max(1.0) as usize;
+    let bits = frame.size.log2() - RING_MARGIN_BITS;
+    let depth = (rings as f64).ln() / (1.0 / lambda).ln();
+    if rings > 1 && depth > bits {
+        // Rings the grid holds: depth ≤ bits, i.e. rings ≤ (1/λ)^bits.
+        let fits = ((1.0 / lambda).powf(bits) * gamma).floor() as u64;
+        let advice = if fits >= 1 {
+            format!("a ring density of at most {fits}")
+        } else {
+            "a smaller λ, fewer levels, or another method".to_string()
+        };
+        return Err(Error::Unsupported(format!(
+            "the characteristic-map rings at λ = {lambda:.4} and ring density {density} reach \
+             {depth:.0} levels below a level-n face, beyond the {bits:.0} its parameter grid \
+             holds: use {advice}"
+        )));
+    }
     Ok(Some((
         lambda,
+        1.0 / rings as f64,
         (1..rings).map(|j| j as f64 / rings as f64).collect(),
     )))
 }
