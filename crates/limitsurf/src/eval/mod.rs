@@ -45,6 +45,14 @@
 //!   grows like (2λ)^k and becomes infinite only where it exceeds f64's range.
 //! * **Boundaries**: both boundary rules; boundary irregular vertices and corners get
 //!   templates like interior ones, so they are exact too.
+//! * **Sharp features**: infinitely sharp creases and corners are exact (a face whose
+//!   corners are regular on its side of a crease is a B-spline patch with phantom points
+//!   across it, `sectors.rs`; every other configuration, darts included, gets a
+//!   template of its own, sharp edges in its key, `tagged_region.rs`); semi-sharp ones
+//!   are refined uniformly until their sharpness has run out, then the same. At a
+//!   crease or corner vertex the normal is the face's own side's. Holes, and boundary
+//!   faces under `none`, have no surface (an error naming the face). For Catmull-Clark
+//!   they agree with OpenSubdiv's patch table (`tests/osd_creases.rs`).
 //! * **Cost**: building is one uniform refinement (×4 faces per isolation level) and
 //!   one template per distinct configuration; a query is O(1) on regular faces and
 //!   O(depth) near an irregular vertex, shared between points of the same vertex in

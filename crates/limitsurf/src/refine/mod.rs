@@ -133,30 +133,6 @@ impl RefineOptions {
     }
 }
 
-/// Refuse, for `what`, a base mesh with creases, corners or holes, or the boundary rule
-/// `none`: refinement applies their rules exactly, but limit points, exact evaluation
-/// and the polygonizations do not yet. The error says so rather than ignoring a tag.
-pub fn require_untagged(
-    topology: &Topology,
-    boundary: BoundaryInterpolation,
-    what: &str,
-) -> Result<()> {
-    let tagged = topology.tags().is_some();
-    let none = boundary == BoundaryInterpolation::None && !topology.is_closed();
-    if tagged || none {
-        let why = if tagged {
-            "creases, corners or holes"
-        } else {
-            "the boundary rule none"
-        };
-        return Err(crate::Error::Unsupported(format!(
-            "{what} does not support {why} yet (refine applies them exactly); remove the \
-             tags or use refine"
-        )));
-    }
-    Ok(())
-}
-
 /// Validate `mesh`, refine it `levels` times with `scheme`, and return the last level.
 pub fn refine(
     mesh: &PolyMesh,

@@ -163,8 +163,9 @@ impl RefinementPlan {
     }
 
     /// True when the base mesh has sharp features or holes, or options that change the
-    /// plain rules (boundary faces made holes under `none`, smooth triangles): the
-    /// limit-surface layers do not serve such plans yet.
+    /// plain rules (boundary faces made holes under `none`, smooth triangles): the plan
+    /// then tracks sharpness level by level ([`RefinementPlan::vertex_rule`]), and a
+    /// level's limit stencils need [`crate::limit::LimitPlan::for_level`].
     pub fn is_tagged(&self) -> bool {
         self.sharpness.is_some()
     }

@@ -40,6 +40,13 @@
 //!
 //! Normals are the exact limit normals at each vertex's (face, u, v) for every method
 //! (for `uniform` too: its vertices are not on the surface, but their parameters are).
+//!
+//! Tagged and non-manifold cages: holes (and boundary faces under `none`) produce no
+//! triangles; a vertex on an infinitely sharp crease or at a sharp corner is written
+//! once per base face with that side's exact normal (`sharp_normals.rs`; the copies
+//! share their position bit for bit and [`TriMesh::same_point`] ties them together),
+//! so creases stay sharp and the surface stays watertight; a non-manifold cage is
+//! polygonized through its manifold copy ([`crate::mesh::unglue`]).
 
 pub mod builder;
 pub mod domain;
