@@ -691,3 +691,48 @@ fn curvatures_of_a_parabolic_cylinder() {
     let (k, h) = surface.evaluate(0, 0.0, 0.0).unwrap().curvatures();
     assert!(k.is_nan() && h.is_nan());
 }
+
+/// A cage scaled by 1e200 or 1e-200 has the unit cage's normals (unit, to rounding) in
+/// evaluation and at the limit points, and positions and derivatives scaled by the
+/// factor: no overflow to infinity, no underflow to zero-length normals.
+#[test]
+fn huge_and_tiny_cages_keep_unit_normals() {
+    use limitsurf::limit::LimitPlan;
+    let unit = shapes::cube();
+    let points = [(0usize, 0.3, 0.2), (0, 0.0, 0.0), (3, 1e-9, 0.5)];
+    let options = EvalOptions::default();
+    let reference = Evaluator::new(&unit, &CatmullClark, &options).unwrap();
+    for factor in [1e200, 1e-200] {
+        let mut mesh = unit.clone();
+        mesh.positions.iter_mut().for_each(|x| *x *= factor);
+        let eval = Evaluator::new(&mesh, &CatmullClark, &options).unwrap();
+        for &(f, u, v) in &points {
+            let (a, b) = (
+                eval.evaluate(f, u, v).unwrap(),
+                reference.evaluate(f, u, v).unwrap(),
+            );
+            for k in 0..3 {
+                assert!(
+                    (a.normal[k] - b.normal[k]).abs() < 1e-12,
+                    "{factor:e}: {a:?}"
+                );
+                assert!(
+                    (a.position[k] / factor - b.position[k]).abs() < 1e-12,
+                    "{factor:e} ({f}, {u}, {v}): {a:?} {b:?}"
+                );
+                // At an irregular vertex du is a unit tangent, not a derivative.
+                let scale = if a.at_irregular_vertex { 1.0 } else { factor };
+                assert!((a.du[k] / scale - b.du[k]).abs() < 1e-12, "{factor:e}");
+            }
+        }
+        let topology = Topology::new(&mesh).unwrap();
+        let frame = LimitPlan::new(&topology, &CatmullClark, &RefineOptions::default())
+            .unwrap()
+            .apply(&mesh.positions)
+            .unwrap();
+        for n in frame.normals.chunks_exact(3) {
+            let len = (n[0] * n[0] + n[1] * n[1] + n[2] * n[2]).sqrt();
+            assert!((len - 1.0).abs() < 1e-12, "{factor:e}: limit normal {n:?}");
+        }
+    }
+}

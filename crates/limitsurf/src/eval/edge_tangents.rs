@@ -88,6 +88,8 @@ pub(super) fn eigen_edge_tangents(
 
 /// `p` projected onto the plane with unit normal `n`, normalised (zero stays zero).
 fn in_plane(p: [f64; 3], n: [f64; 3]) -> [f64; 3] {
+    // Exact power-of-two scaling first, so that huge or tiny offsets normalise too.
+    let p = crate::limit::power_scaled(&p);
     let dot = p[0] * n[0] + p[1] * n[1] + p[2] * n[2];
     let p = [p[0] - dot * n[0], p[1] - dot * n[1], p[2] - dot * n[2]];
     let len = (p[0] * p[0] + p[1] * p[1] + p[2] * p[2]).sqrt();

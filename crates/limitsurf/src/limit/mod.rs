@@ -23,5 +23,5 @@ mod frame_stencils;
 mod plan;
 mod sharp;
 
-pub(crate) use plan::unit_cross;
 pub use plan::{limit_points, LimitFrame, LimitPlan, MAX_PRE_STEPS};
+pub(crate) use plan::{power_scaled, unit_cross};
