@@ -6,7 +6,7 @@
 //! here a row costs its neighbour indices and one configuration index, and applying
 //! the table reads each neighbourhood once for all three results.
 
-use super::plan::unit_cross;
+use super::unit_normal::unit_cross;
 use rayon::prelude::*;
 
 /// Rows per parallel task when applying.

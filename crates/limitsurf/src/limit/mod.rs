@@ -22,6 +22,7 @@
 mod frame_stencils;
 mod plan;
 mod sharp;
+mod unit_normal;
 
 pub use plan::{limit_points, LimitFrame, LimitPlan, MAX_PRE_STEPS};
-pub(crate) use plan::{power_scaled, unit_cross};
+pub(crate) use unit_normal::{power_scaled, unit_cross};

@@ -6,46 +6,9 @@
 //! (vertex point, point of the corner's outgoing edge, face point, point of its incoming
 //! edge), which keeps the parent's orientation; its corner 0 is the parent corner.
 
+use super::layout::ChildLayout;
 use crate::mesh::Topology;
 use crate::Result;
-
-/// Index ranges of the three kinds of child vertices.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub struct ChildLayout {
-    /// Number of face points (first in the numbering).
-    pub faces: usize,
-    /// Number of edge points (after the face points).
-    pub edges: usize,
-    /// Number of vertex points (last).
-    pub vertices: usize,
-}
-
-impl ChildLayout {
-    /// The layout of the child of `parent`.
-    pub fn of(parent: &Topology) -> Self {
-        ChildLayout {
-            faces: parent.face_count(),
-            edges: parent.edge_count(),
-            vertices: parent.vertex_count(),
-        }
-    }
-    /// Child index of the point of parent face `f`.
-    pub fn face_point(&self, f: usize) -> u32 {
-        f as u32
-    }
-    /// Child index of the point of parent edge `e`.
-    pub fn edge_point(&self, e: usize) -> u32 {
-        (self.faces + e) as u32
-    }
-    /// Child index of the point of parent vertex `v`.
-    pub fn vertex_point(&self, v: usize) -> u32 {
-        (self.faces + self.edges + v) as u32
-    }
-    /// Total number of child vertices.
-    pub fn total(&self) -> usize {
-        self.faces + self.edges + self.vertices
-    }
-}
 
 /// Build the child topology of `parent` (valid by construction: no validation pass).
 pub fn child_topology(parent: &Topology) -> Result<Topology> {
@@ -122,4 +85,48 @@ fn child_edges(parent: &Topology, layout: &ChildLayout) -> Vec<[u32; 2]> {
         }
     }
     edges
+}
+
+#[cfg(test)]
+mod ring_tests {
+    use super::super::layout::ChildLayout;
+    use super::super::level_rings::child_rings;
+    use super::child_topology_walked;
+    use crate::mesh::Topology;
+
+    /// The derived rings equal the walked ones, up to the start of each interior ring.
+    #[test]
+    fn derived_rings_match_walked_rings_on_the_asset_suite() {
+        for (name, mesh) in crate::shapes::asset_suite() {
+            let mut parent = Topology::new(&mesh).unwrap();
+            for level in 0..3 {
+                let walked = child_topology_walked(&parent).unwrap();
+                let derived = child_rings(&parent, &ChildLayout::of(&parent)).unwrap();
+                let expected = walked.ring_arrays();
+                assert_eq!(derived.offsets, expected.offsets, "{name} level {level}");
+                assert_eq!(derived.boundary, expected.boundary, "{name} level {level}");
+                for v in 0..walked.vertex_count() {
+                    let (a, b) = (derived.offsets[v] as usize, derived.offsets[v + 1] as usize);
+                    let rot = rotation(&derived.faces[a..b], &expected.faces[a..b])
+                        .unwrap_or_else(|| panic!("{name} level {level} vertex {v}"));
+                    for arr in [
+                        (&derived.edges, &expected.edges),
+                        (&derived.faces, &expected.faces),
+                        (&derived.corners, &expected.corners),
+                    ] {
+                        let n = b - a;
+                        for i in 0..n {
+                            assert_eq!(arr.0[a + (i + rot) % n], arr.1[a + i], "{name} v{v}");
+                        }
+                    }
+                }
+                parent = walked;
+            }
+        }
+    }
+
+    fn rotation(a: &[u32], b: &[u32]) -> Option<usize> {
+        let n = a.len();
+        (0..n.max(1)).find(|&r| (0..n).all(|i| a[(i + r) % n] == b[i]))
+    }
 }

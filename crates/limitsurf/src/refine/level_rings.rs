@@ -11,7 +11,7 @@
 //!
 //! `tests` compare these rings with the generic walk of `mesh/rings.rs`.
 
-use super::level::ChildLayout;
+use super::layout::ChildLayout;
 use crate::mesh::{RingArrays, Topology, INVALID};
 use crate::{Error, Result};
 
@@ -120,46 +120,4 @@ fn edge_corners(parent: &Topology) -> Result<Vec<[u32; 2]>> {
         }
     }
     Ok(out)
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-    use crate::refine::level::child_topology_walked;
-
-    /// The derived rings equal the walked ones, up to the start of each interior ring.
-    #[test]
-    fn derived_rings_match_walked_rings_on_the_asset_suite() {
-        for (name, mesh) in crate::shapes::asset_suite() {
-            let mut parent = Topology::new(&mesh).unwrap();
-            for level in 0..3 {
-                let walked = child_topology_walked(&parent).unwrap();
-                let derived = child_rings(&parent, &ChildLayout::of(&parent)).unwrap();
-                let expected = walked.ring_arrays();
-                assert_eq!(derived.offsets, expected.offsets, "{name} level {level}");
-                assert_eq!(derived.boundary, expected.boundary, "{name} level {level}");
-                for v in 0..walked.vertex_count() {
-                    let (a, b) = (derived.offsets[v] as usize, derived.offsets[v + 1] as usize);
-                    let rot = rotation(&derived.faces[a..b], &expected.faces[a..b])
-                        .unwrap_or_else(|| panic!("{name} level {level} vertex {v}"));
-                    for arr in [
-                        (&derived.edges, &expected.edges),
-                        (&derived.faces, &expected.faces),
-                        (&derived.corners, &expected.corners),
-                    ] {
-                        let n = b - a;
-                        for i in 0..n {
-                            assert_eq!(arr.0[a + (i + rot) % n], arr.1[a + i], "{name} v{v}");
-                        }
-                    }
-                }
-                parent = walked;
-            }
-        }
-    }
-
-    fn rotation(a: &[u32], b: &[u32]) -> Option<usize> {
-        let n = a.len();
-        (0..n.max(1)).find(|&r| (0..n).all(|i| a[(i + r) % n] == b[i]))
-    }
 }

@@ -27,6 +27,7 @@
 mod config;
 mod creasing;
 mod glued;
+mod layout;
 mod level;
 mod level_rings;
 mod neighbourhood;
@@ -39,7 +40,8 @@ mod stencil;
 pub use config::vertex_config;
 pub use creasing::Rule as SharpRule;
 pub use glued::GluedPlan;
-pub use level::{child_topology, ChildLayout};
+pub use layout::ChildLayout;
+pub use level::child_topology;
 pub use neighbourhood::{gather, Neighbourhood};
 pub use plan::{RefineBuffers, RefinementPlan};
 pub use stencil::{Source, StencilTable};

@@ -2,7 +2,8 @@
 //! applied to any number of position sets (animation).
 
 use super::config::ConfigCache;
-use super::level::{child_topology, ChildLayout};
+use super::layout::ChildLayout;
+use super::level::child_topology;
 use super::override_rules::{neighbourhood_overrides, neighbourhood_overrides_where};
 use super::sharpness::LevelSharpness;
 use super::stencil::{Source, StencilTable};
