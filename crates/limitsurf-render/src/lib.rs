@@ -17,6 +17,7 @@
 
 pub mod camera;
 pub mod colormap;
+mod figure;
 pub mod font;
 pub mod image;
 pub mod png_out;
@@ -24,6 +25,7 @@ mod raster;
 pub mod scene;
 mod shade;
 pub mod text;
+mod triangle;
 mod vec3;
 
 pub use camera::{Camera, View};
@@ -32,7 +34,8 @@ pub use font::FONT;
 pub use image::Image;
 pub use scene::{Scene, Values};
 
-use raster::{CamVertex, Projector, ScreenEdge, ScreenTriangle, Target};
+use raster::{Projector, ScreenEdge, Target};
+use triangle::{CamVertex, ScreenTriangle};
 
 /// What went wrong, and whose move it is: [`RenderError::Scene`] and
 /// [`RenderError::Options`] are the caller's input; the others are the system's.

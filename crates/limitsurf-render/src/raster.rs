@@ -8,29 +8,12 @@
 
 use crate::camera::Camera;
 use crate::shade::{shade, Light};
+use crate::triangle::{CamVertex, ScreenTriangle};
 use crate::vec3::{cross, scale, sub, unit};
 use rayon::prelude::*;
 
 /// Output rows per band.
 const BAND_ROWS: usize = 8;
-
-/// A vertex after the camera transform: camera-space position, normal and value.
-#[derive(Debug, Clone, Copy)]
-pub(crate) struct CamVertex {
-    pub p: [f64; 3],
-    pub n: [f64; 3],
-    pub value: f64,
-}
-
-/// A triangle clipped to the near plane and projected: screen x, y (in samples) and
-/// camera depth per corner, the corners' attributes, and its flat normal.
-#[derive(Debug, Clone, Copy)]
-pub(crate) struct ScreenTriangle {
-    pub s: [[f64; 3]; 3],
-    pub v: [CamVertex; 3],
-    pub flat: [f64; 3],
-    pub face_value: f64,
-}
 
 /// A projected edge segment: screen x, y and depth at both ends.
 #[derive(Debug, Clone, Copy)]

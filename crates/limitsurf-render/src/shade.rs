@@ -3,7 +3,7 @@
 //! Highlights are kept because they are what makes a faceted fan visible.
 
 use crate::colormap;
-use crate::raster::ScreenTriangle;
+use crate::triangle::ScreenTriangle;
 use crate::vec3::{add, dot, scale, unit};
 
 /// The lights and the surface colour.
