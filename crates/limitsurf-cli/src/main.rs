@@ -2,7 +2,8 @@
 //! no math of its own.
 //!
 //! Exit codes: 0 success, 2 bad input or unsupported request (one line on stderr),
-//! 1 internal error, 141 when standard output was closed by its reader. Outputs are
+//! 1 internal error, 130 interrupted (Ctrl-C), 141 when standard output was closed by
+//! its reader. Outputs are
 //! written atomically (`outputs.rs`).
 
 mod budget;
@@ -56,6 +57,7 @@ enum Command {
 
 fn main() -> ExitCode {
     exit::install_panic_hook();
+    outputs::install_interrupt_handler();
     let cli = match Cli::try_parse() {
         Ok(cli) => cli,
         Err(e) => return exit::usage_error(e),

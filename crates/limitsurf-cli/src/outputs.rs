@@ -6,6 +6,8 @@
 //!   is removed ([`abandon`]) and each destination keeps what it had. A destination
 //!   that is one of the command's inputs is refused unless `--force` is given. A
 //!   destination that is a device or a pipe (`/dev/stdout`) is written in place.
+//! * **Ctrl-C** removes every temporary file and exits with 130
+//!   ([`install_interrupt_handler`]): an interrupted command loses nothing either.
 //! * **Standard output** goes through [`print`]: a closed pipe ends the command quietly
 //!   ([`StdoutClosed`], exit status 141 as for a tool that SIGPIPE stopped), any other
 //!   write error is an error (exit 2), never a panic.
@@ -18,6 +20,8 @@ use std::sync::Mutex;
 
 /// Staged files: (temporary, destination).
 static STAGED: Mutex<Vec<(PathBuf, PathBuf)>> = Mutex::new(Vec::new());
+/// Temporary files being written right now (removed on an interrupt too).
+static IN_PROGRESS: Mutex<Vec<PathBuf>> = Mutex::new(Vec::new());
 /// The command's input files, canonical.
 static INPUTS: Mutex<Vec<PathBuf>> = Mutex::new(Vec::new());
 static FORCE: AtomicBool = AtomicBool::new(false);
@@ -56,12 +60,38 @@ pub fn file(path: &Path, write: impl FnOnce(&Path) -> Result<()>) -> Result<()> 
         return write(path).with_context(|| format!("writing {}", path.display()));
     }
     let temp = temporary(path);
-    if let Err(e) = write(&temp) {
-        let _ = std::fs::remove_file(&temp);
+    lock(&IN_PROGRESS).push(temp.clone());
+    let result = write(&temp);
+    lock(&IN_PROGRESS).retain(|p| p != &temp);
+    if let Err(e) = result {
+        remove_temporary(&temp);
         return Err(e.context(format!("writing {}", path.display())));
     }
     lock(&STAGED).push((temp, path.to_path_buf()));
     Ok(())
+}
+
+/// On Ctrl-C (SIGINT): remove every temporary file, say so, and exit with 130, as a
+/// shell reports a command that SIGINT stopped. Existing outputs keep what they had.
+pub fn install_interrupt_handler() {
+    let _ = ctrlc::set_handler(|| {
+        for temp in std::mem::take(&mut *lock(&IN_PROGRESS)) {
+            remove_temporary(&temp);
+        }
+        abandon();
+        eprintln!("limitsurf: interrupted; no output was written");
+        std::process::exit(130);
+    });
+}
+
+/// Remove a temporary file and the one the library's own atomic writer may be filling
+/// beside it (`io::write_atomically`: `.NAME.partial-PID`).
+fn remove_temporary(temp: &Path) {
+    let _ = std::fs::remove_file(temp);
+    if let Some(name) = temp.file_name() {
+        let partial = format!(".{}.partial-{}", name.to_string_lossy(), std::process::id());
+        let _ = std::fs::remove_file(temp.with_file_name(partial));
+    }
 }
 
 /// [`file`] with the bytes to write.
@@ -92,7 +122,7 @@ pub fn commit() -> Result<()> {
 /// Remove every staged file: the command failed.
 pub fn abandon() {
     for (temp, _) in std::mem::take(&mut *lock(&STAGED)) {
-        let _ = std::fs::remove_file(temp);
+        remove_temporary(&temp);
     }
 }
 

@@ -331,3 +331,37 @@ fn characteristic_map_methods_refuse_rings_the_grid_cannot_hold() {
     assert_eq!(v["refused"].as_array().unwrap().len(), 3, "{v}");
     assert_eq!(v["methods"].as_array().unwrap().len(), 3, "{v}");
 }
+
+/// Ctrl-C (SIGINT) stops a command with exit status 130, a one-line notice and no file
+/// written or left behind.
+#[test]
+fn an_interrupt_leaves_no_files() {
+    let dir = scratch("interrupt");
+    let mesh = cube(&dir);
+    let out = dir.join("big.ply");
+    let child = Command::new(env!("CARGO_BIN_EXE_limitsurf"))
+        .args([
+            "tessellate",
+            s(&mesh),
+            "--method",
+            "exact",
+            "-n",
+            "8",
+            "-o",
+            s(&out),
+        ])
+        .stdout(Stdio::null())
+        .stderr(Stdio::piped())
+        .spawn()
+        .unwrap();
+    std::thread::sleep(std::time::Duration::from_millis(1500));
+    let kill = Command::new("kill")
+        .args(["-INT", &child.id().to_string()])
+        .status()
+        .unwrap();
+    assert!(kill.success());
+    let o = child.wait_with_output().unwrap();
+    assert_eq!(o.status.code(), Some(130), "stderr: {}", stderr(&o));
+    assert!(stderr(&o).contains("interrupted"), "{}", stderr(&o));
+    assert_eq!(listing(&dir), ["cube.obj"], "files were left behind");
+}
