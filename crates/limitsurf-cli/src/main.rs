@@ -3,8 +3,7 @@
 //!
 //! Exit codes: 0 success, 2 bad input or unsupported request (one line on stderr),
 //! 1 internal error, 130 interrupted (Ctrl-C), 141 when standard output was closed by
-//! its reader. Outputs are
-//! written atomically (`outputs.rs`).
+//! its reader. Outputs are written atomically (`outputs.rs`).
 
 mod budget;
 mod cage_arg;
