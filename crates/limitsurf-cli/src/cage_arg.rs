@@ -55,16 +55,9 @@ pub fn read_cage(path: &Path, rules: &RuleArgs) -> Result<Cage> {
     let rules = RefineOptions::default()
         .with_file_rules(&mesh.tags.rules)
         .with_file_rules(&given);
-    let (mesh, topology) = match Topology::new(&mesh) {
-        Ok(t) => (mesh, t),
-        Err(e) => match limitsurf::mesh::unglue(&mesh) {
-            Some(copy) => {
-                let t = Topology::new(&copy.mesh).map_err(|e| e.in_file(&name))?;
-                (copy.mesh, t)
-            }
-            None => return Err(e.in_file(&name).into()),
-        },
-    };
+    let (copy, topology) =
+        limitsurf::mesh::manifold_topology(&mesh).map_err(|e| e.in_file(&name))?;
+    let mesh = copy.unwrap_or(mesh);
     Ok(Cage {
         mesh,
         topology,

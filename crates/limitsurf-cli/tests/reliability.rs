@@ -246,27 +246,21 @@ fn requests_over_the_memory_budget_are_refused_with_what_fits() {
         "4G",
     ]);
     assert_bad_input(&o, &["8000×8000", "memory budget"]);
-    let o = limitsurf(&[
-        "refine",
-        s(&mesh),
-        "-n",
-        "1",
-        "-o",
-        s(&out),
-        "--max-memory",
-        "lots",
-    ]);
+    let refine_within = |budget: &str| {
+        limitsurf(&[
+            "refine",
+            s(&mesh),
+            "-n",
+            "1",
+            "-o",
+            s(&out),
+            "--max-memory",
+            budget,
+        ])
+    };
+    let o = refine_within("lots");
     assert_bad_input(&o, &["--max-memory", "not a size"]);
-    let o = limitsurf(&[
-        "refine",
-        s(&mesh),
-        "-n",
-        "1",
-        "-o",
-        s(&out),
-        "--max-memory",
-        "64M",
-    ]);
+    let o = refine_within("64M");
     assert!(o.status.success(), "{}", stderr(&o));
 }
 
@@ -355,8 +349,9 @@ fn an_interrupt_leaves_no_files() {
         .spawn()
         .unwrap();
     std::thread::sleep(std::time::Duration::from_millis(1500));
-    let kill = Command::new("kill")
-        .args(["-INT", &child.id().to_string()])
+    // Through the shell's own `kill`, present wherever `sh` is.
+    let kill = Command::new("sh")
+        .args(["-c", &format!("kill -INT {}", child.id())])
         .status()
         .unwrap();
     assert!(kill.success());

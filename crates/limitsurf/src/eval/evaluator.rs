@@ -54,14 +54,9 @@ pub struct Evaluator {
 impl Evaluator {
     /// The evaluator of `mesh` under `scheme`.
     pub fn new(mesh: &PolyMesh, scheme: &dyn Scheme, options: &EvalOptions) -> Result<Self> {
-        let base = match Topology::new(mesh) {
-            Ok(t) => t,
-            // A non-manifold cage: its manifold copy has the same faces and surface.
-            Err(e) => match crate::mesh::unglue(mesh) {
-                Some(copy) => return Evaluator::new(&copy.mesh, scheme, options),
-                None => return Err(e),
-            },
-        };
+        // A non-manifold cage: its manifold copy has the same faces and surface.
+        let (copy, base) = crate::mesh::manifold_topology(mesh)?;
+        let mesh = copy.as_ref().unwrap_or(mesh);
         let refine = options.refine_options();
         let state = LevelSharpness::base(&base, options.boundary);
         let smooth_triangles =

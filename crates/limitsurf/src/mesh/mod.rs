@@ -30,4 +30,4 @@ pub use tags::{
     TriangleSubdivision, INFINITELY_SHARP,
 };
 pub use topology::{Topology, TopologyOptions, INVALID};
-pub use unglue::{unglue, Unglued};
+pub use unglue::{manifold_topology, unglue, Unglued};

@@ -206,6 +206,22 @@ fn carried_tags(
     tags
 }
 
+/// The topology of `mesh`, or, when `mesh` is non-manifold, of its manifold copy
+/// ([`unglue`]: the same faces in the same order, the same surface), returned with it.
+/// The error is the manifold topology's refusal when no copy helps.
+pub fn manifold_topology(mesh: &PolyMesh) -> crate::Result<(Option<PolyMesh>, super::Topology)> {
+    match super::Topology::new(mesh) {
+        Ok(t) => Ok((None, t)),
+        Err(e) => match unglue(mesh) {
+            Some(copy) => {
+                let t = super::Topology::new(&copy.mesh)?;
+                Ok((Some(copy.mesh), t))
+            }
+            None => Err(e),
+        },
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -187,14 +187,9 @@ pub fn tessellate(
     method: Method,
     options: &TessellateOptions,
 ) -> Result<TriMesh> {
-    let topology = match Topology::new(mesh) {
-        Ok(t) => t,
-        // A non-manifold cage: its manifold copy has the same faces and surface.
-        Err(e) => match crate::mesh::unglue(mesh) {
-            Some(copy) => return tessellate(&copy.mesh, scheme, method, options),
-            None => return Err(e),
-        },
-    };
+    // A non-manifold cage: its manifold copy has the same faces and surface.
+    let (copy, topology) = crate::mesh::manifold_topology(mesh)?;
+    let mesh = copy.as_ref().unwrap_or(mesh);
     let state = LevelSharpness::base(&topology, options.boundary);
     let domains = Domains::new(&topology);
     let n = options.levels;
