@@ -39,7 +39,7 @@ pub fn run(args: &EvalArgs) -> Result<()> {
     let name = args.points.display().to_string();
     crate::outputs::input(&args.points);
     let text = read_points_text(&args.points)?;
-    let (points, lines) = parse_points(&text, &name)?;
+    let (points, lines) = limitsurf::io::parse_points(&text, &name)?;
     let mesh_name = args.mesh.display().to_string();
     let crate::cage_arg::Cage {
         mesh,
@@ -81,42 +81,6 @@ fn read_points_text(path: &Path) -> Result<String> {
         })?;
     }
     Ok(text)
-}
-
-/// Parsed `(face, u, v)` points.
-type Points = Vec<(usize, f64, f64)>;
-
-/// Points and their 1-based line numbers.
-fn parse_points(text: &str, name: &str) -> Result<(Points, Vec<usize>)> {
-    let mut points = Vec::new();
-    let mut lines = Vec::new();
-    for (i, raw) in text.lines().enumerate() {
-        let body = raw.split('#').next().unwrap_or("").trim();
-        if body.is_empty() {
-            continue;
-        }
-        let bad = |msg: String| Error::invalid(format!("{name}: line {}", i + 1), msg);
-        let fields: Vec<&str> = body.split_whitespace().collect();
-        if fields.len() != 3 {
-            return Err(bad(format!(
-                "expected `face u v`, found {} field(s): {body:?}",
-                fields.len()
-            ))
-            .into());
-        }
-        let face: usize = fields[0]
-            .parse()
-            .map_err(|_| bad(format!("face {:?} is not a 0-based index", fields[0])))?;
-        let coord = |s: &str| -> Result<f64, Error> {
-            match s.parse::<f64>() {
-                Ok(x) if x.is_finite() => Ok(x),
-                _ => Err(bad(format!("{s:?} is not a finite number"))),
-            }
-        };
-        points.push((face, coord(fields[1])?, coord(fields[2])?));
-        lines.push(i + 1);
-    }
-    Ok((points, lines))
 }
 
 fn format_sample(s: &LimitSample, normals: bool) -> String {

@@ -10,6 +10,7 @@
 //!   scalar type, and the `face` element's `vertex_indices` (or `vertex_index`) list.
 //! * **OFF** ([`read_off`]): `OFF`, `COFF`, `NOFF` and `CNOFF`; positions, faces, and
 //!   the per-vertex normals of `NOFF`/`CNOFF`.
+//! * **Points** ([`parse_points`]): `face u v` per line, the input of `limitsurf eval`.
 //!
 //! # What is ignored
 //!
@@ -39,10 +40,12 @@ mod obj;
 mod obj_tags;
 mod off;
 mod ply;
+mod points;
 
 pub use obj::{read_obj, write_obj};
 pub use off::{read_off, write_off};
 pub use ply::{read_ply, write_ply, write_ply_with, PlyEncoding, PropertyValues, VertexProperty};
+pub use points::{parse_points, Points};
 
 use crate::mesh::PolyMesh;
 use crate::{Error, Result};
