@@ -22,10 +22,26 @@ pub fn report(result: anyhow::Result<()>) -> ExitCode {
             let internal = e
                 .downcast_ref::<limitsurf::Error>()
                 .is_some_and(|e| !e.is_user_error());
-            eprintln!("limitsurf: error: {}", one_line(&format!("{e:#}")));
+            eprintln!("limitsurf: error: {}", one_line(&chain(&e)));
             ExitCode::from(if internal { INTERNAL } else { BAD_INPUT })
         }
     }
+}
+
+/// The error and its causes, `: `-separated, leaving out a cause that the message
+/// before it already ends with (a file error names the OS error in its own message and
+/// carries it again as its source).
+fn chain(e: &anyhow::Error) -> String {
+    let mut text = String::new();
+    for cause in e.chain() {
+        let part = cause.to_string();
+        if text.is_empty() {
+            text = part;
+        } else if !text.ends_with(&part) {
+            text = format!("{text}: {part}");
+        }
+    }
+    text
 }
 
 /// clap's own help and version output exit 0; its usage errors exit 2.
@@ -63,4 +79,21 @@ pub fn install_panic_hook() {
 
 fn one_line(text: &str) -> String {
     text.split_whitespace().collect::<Vec<_>>().join(" ")
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_cause_already_in_the_message_is_not_repeated() {
+        let io = std::io::Error::new(std::io::ErrorKind::NotFound, "No such file");
+        let e = anyhow::Error::new(limitsurf::Error::Io {
+            path: "a.obj".into(),
+            source: io,
+        });
+        assert_eq!(chain(&e), "a.obj: No such file");
+        let e = anyhow::anyhow!("inner").context("outer");
+        assert_eq!(chain(&e), "outer: inner");
+    }
 }

@@ -11,6 +11,7 @@ mod commands;
 mod exit;
 mod outputs;
 mod pictures;
+mod progress;
 mod scheme_arg;
 
 use clap::{Parser, Subcommand};
@@ -77,6 +78,7 @@ fn main() -> ExitCode {
         Command::Scheme(args) => commands::scheme::run(&args),
     };
     // Every file appears together, and only when the command succeeded.
+    progress::finish();
     let result = match result {
         Ok(()) => outputs::commit(),
         Err(e) => {

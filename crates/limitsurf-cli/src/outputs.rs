@@ -79,6 +79,7 @@ pub fn install_interrupt_handler() {
             remove_temporary(&temp);
         }
         abandon();
+        crate::progress::finish();
         eprintln!("limitsurf: interrupted; no output was written");
         std::process::exit(130);
     });

@@ -264,34 +264,86 @@ fn requests_over_the_memory_budget_are_refused_with_what_fits() {
     assert!(o.status.success(), "{}", stderr(&o));
 }
 
-/// At λ near 1 the characteristic-map rings would fall below the parameter grid: the
-/// three methods that use them refuse with the reason and what to change (they used to
-/// fail with an internal error); `compare` reports them refused and runs the others.
+/// One λ range for the tuned families, checked once and so refused alike by every
+/// command (`eval` used to accept λ = 0.9999999 and put a cube's corner at 3.5e5);
+/// up to that limit the characteristic-map methods work (rings 58 to 84 levels deep at
+/// λ = 0.95), refuse a map that folds (valence 3 at 0.95) with the analysis that shows
+/// it, and refuse a ring density the 2⁻¹²⁰ grid cannot hold with the largest that fits.
 #[test]
-fn characteristic_map_methods_refuse_rings_the_grid_cannot_hold() {
+fn tuned_lambda_has_one_range_and_the_tessellators_cover_it() {
     let dir = scratch("lambda");
     let fan = dir.join("fan.obj");
     let o = limitsurf(&["shape", "fan-8", "-o", s(&fan)]);
     assert!(o.status.success(), "{}", stderr(&o));
+    let cube = cube(&dir);
+    let points = dir.join("p.txt");
+    std::fs::write(&points, "0 0.5 0.5\n").unwrap();
     let out = dir.join("x.obj");
+    for scheme in [
+        "bounded:lambda=0.9999999",
+        "bounded:lambda=0.96",
+        "bounded-2ring:lambda=0.97",
+    ] {
+        let family = scheme.split(':').next().unwrap();
+        for args in [
+            vec!["eval", s(&cube), "-p", s(&points)],
+            vec!["tessellate", s(&fan), "-m", "exact", "-o", s(&out)],
+            vec!["tessellate", s(&fan), "-m", "uniform", "-o", s(&out)],
+            vec!["refine", s(&cube), "-n", "1", "-o", s(&out)],
+            vec!["compare", s(&fan)],
+            vec!["scheme", "analyze", "--valence", "5"],
+        ] {
+            let mut args = args.clone();
+            args.extend(["--scheme", scheme]);
+            let o = limitsurf(&args);
+            let err = stderr(&o);
+            assert_eq!(o.status.code(), Some(2), "{args:?}: {err}");
+            assert!(
+                err.contains("is out of range")
+                    && err.contains(&format!("{family} takes λ in"))
+                    && err.contains("0.95]"),
+                "{args:?}: {err}"
+            );
+        }
+    }
+    assert!(!out.exists());
     for method in ["exact", "bezier-spokes", "bezier-triangles"] {
+        for density in ["1", "4"] {
+            let o = limitsurf(&[
+                "tessellate",
+                s(&fan),
+                "--method",
+                method,
+                "--scheme",
+                "bounded:lambda=0.95",
+                "--ring-density",
+                density,
+                "-n",
+                "2",
+                "-o",
+                s(&out),
+            ]);
+            let err = stderr(&o);
+            assert!(o.status.success(), "{method} {density}: {err}");
+            assert!(err.contains(", watertight)"), "{method} {density}: {err}");
+        }
         let o = limitsurf(&[
             "tessellate",
-            s(&fan),
+            s(&cube),
             "--method",
             method,
             "--scheme",
-            "bounded:lambda=0.97",
+            "bounded:lambda=0.95",
             "-o",
             s(&out),
         ]);
-        // A warning about the scheme's shape may come first; the error is one line.
         let err = stderr(&o);
         assert_eq!(o.status.code(), Some(2), "{err}");
         let last = err.trim_end().lines().last().unwrap_or_default();
-        for part in ["characteristic-map rings", "λ = 0.9700", "parameter grid"] {
-            assert!(last.contains(part), "{err}");
-        }
+        assert!(
+            last.contains("valence 3 is not injective") && last.contains("scheme analyze"),
+            "{err}"
+        );
     }
     let o = limitsurf(&[
         "tessellate",
@@ -299,25 +351,22 @@ fn characteristic_map_methods_refuse_rings_the_grid_cannot_hold() {
         "--method",
         "exact",
         "--scheme",
-        "bounded:lambda=0.92",
+        "bounded:lambda=0.95",
         "--ring-density",
         "16",
         "-n",
-        "3",
+        "6",
         "-o",
         s(&out),
     ]);
-    assert!(
-        stderr(&o).contains("ring density of at most 7"),
-        "{}",
-        stderr(&o)
-    );
-    assert_eq!(o.status.code(), Some(2));
+    let err = stderr(&o);
+    assert_eq!(o.status.code(), Some(2), "{err}");
+    assert!(err.contains("ring density of at most 14"), "{err}");
     let o = limitsurf(&[
         "compare",
-        s(&fan),
+        s(&cube),
         "--scheme",
-        "bounded:lambda=0.97",
+        "bounded:lambda=0.95",
         "--json",
     ]);
     assert!(o.status.success(), "{}", stderr(&o));
@@ -359,4 +408,61 @@ fn an_interrupt_leaves_no_files() {
     assert_eq!(o.status.code(), Some(130), "stderr: {}", stderr(&o));
     assert!(stderr(&o).contains("interrupted"), "{}", stderr(&o));
     assert_eq!(listing(&dir), ["cube.obj"], "files were left behind");
+}
+
+/// Long steps announce themselves: on a terminal as an indicatif line (here through
+/// `script`, which gives the command a pseudo-terminal), as plain lines with
+/// `LIMITSURF_PROGRESS=lines`, and not at all when standard error is a pipe.
+#[test]
+fn progress_shows_on_a_terminal_and_on_request_only() {
+    let dir = scratch("progress");
+    let fan = dir.join("fan.obj");
+    let o = limitsurf(&["shape", "fan-8", "-o", s(&fan)]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let out = dir.join("x.obj");
+    let args = [
+        "tessellate",
+        s(&fan),
+        "-m",
+        "exact",
+        "-n",
+        "2",
+        "-o",
+        s(&out),
+    ];
+    let piped = limitsurf(&args);
+    assert!(piped.status.success(), "{}", stderr(&piped));
+    assert!(
+        !stderr(&piped).contains("polygonizing"),
+        "{}",
+        stderr(&piped)
+    );
+    let lines = Command::new(env!("CARGO_BIN_EXE_limitsurf"))
+        .args(args)
+        .env("LIMITSURF_PROGRESS", "lines")
+        .output()
+        .unwrap();
+    let err = stderr(&lines);
+    for step in [
+        "limitsurf: building the exact evaluator of 72 faces",
+        "limitsurf: polygonizing by exact at level 2…",
+        "limitsurf: writing ",
+    ] {
+        assert!(err.contains(step), "{err}");
+    }
+    // A dense analysis long enough for the spinner to draw, on a pseudo-terminal.
+    let command = format!(
+        "{} scheme analyze --valence 200 --scheme bounded:lambda=0.9 > /dev/null",
+        env!("CARGO_BIN_EXE_limitsurf")
+    );
+    let tty = Command::new("script")
+        .args(["-qec", &command, "/dev/null"])
+        .output()
+        .expect("`script` (util-linux) runs a command on a pseudo-terminal");
+    let screen = String::from_utf8_lossy(&tty.stdout);
+    assert!(tty.status.success(), "{screen}");
+    assert!(
+        screen.contains("analysing bounded:lambda=0.9 at valence 200"),
+        "{screen}"
+    );
 }

@@ -20,6 +20,7 @@ pub mod colormap;
 mod figure;
 pub mod font;
 pub mod image;
+mod normalise;
 pub mod png_out;
 mod raster;
 pub mod scene;
@@ -203,9 +204,13 @@ pub fn render(scene: &Scene, options: &RenderOptions) -> Result<Image, RenderErr
         .filter(|b| options.width >= 2 * b.width + 16);
     let bar = bar_image.as_ref().map_or(0, |b| b.width);
     let view_w = options.width - bar;
-    let (centre, radius) = scene.bounds();
+    // Everything below works in a frame of about unit size, whatever the scene's scale.
+    let frame_of = normalise::Normalise::of(&scene.positions);
+    let positions: Vec<[f64; 3]> = scene.positions.iter().map(|&p| frame_of.point(p)).collect();
+    let (centre, radius) = scene::bounds_of(&positions);
     let aspect = view_w as f64 / options.height as f64;
-    let camera = Camera::fit(&scene.positions, centre, radius, options.view, aspect);
+    let view = frame_of.view(options.view);
+    let camera = Camera::fit(&positions, centre, radius, view, aspect);
     let target = Target {
         width: view_w as usize,
         height: options.height as usize,
@@ -217,8 +222,7 @@ pub fn render(scene: &Scene, options: &RenderOptions) -> Result<Image, RenderErr
     };
     let frame = camera.frame();
     let projector = Projector::new(&camera, &target);
-    let cam: Vec<[f64; 3]> = scene
-        .positions
+    let cam: Vec<[f64; 3]> = positions
         .iter()
         .map(|&p| camera.to_camera(&frame, p))
         .collect();

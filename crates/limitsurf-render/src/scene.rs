@@ -135,16 +135,27 @@ impl Scene {
     /// Centre and radius of the bounding sphere of the vertices (the box's centre and
     /// half diagonal).
     pub fn bounds(&self) -> ([f64; 3], f64) {
-        let mut lo = [f64::INFINITY; 3];
-        let mut hi = [f64::NEG_INFINITY; 3];
-        for p in &self.positions {
-            for k in 0..3 {
-                lo[k] = lo[k].min(p[k]);
-                hi[k] = hi[k].max(p[k]);
-            }
-        }
-        let centre = std::array::from_fn(|k| 0.5 * (lo[k] + hi[k]));
-        let r = (0..3).map(|k| (hi[k] - lo[k]).powi(2)).sum::<f64>().sqrt() * 0.5;
-        (centre, r.max(1e-12))
+        bounds_of(&self.positions)
     }
+}
+
+/// The lower and upper corners of the points' bounding box (infinite when empty).
+pub(crate) fn bounding_box(positions: &[[f64; 3]]) -> ([f64; 3], [f64; 3]) {
+    let mut lo = [f64::INFINITY; 3];
+    let mut hi = [f64::NEG_INFINITY; 3];
+    for p in positions {
+        for k in 0..3 {
+            lo[k] = lo[k].min(p[k]);
+            hi[k] = hi[k].max(p[k]);
+        }
+    }
+    (lo, hi)
+}
+
+/// [`Scene::bounds`] of any points.
+pub fn bounds_of(positions: &[[f64; 3]]) -> ([f64; 3], f64) {
+    let (lo, hi) = bounding_box(positions);
+    let centre = std::array::from_fn(|k| 0.5 * (lo[k] + hi[k]));
+    let r = (0..3).map(|k| (hi[k] - lo[k]).powi(2)).sum::<f64>().sqrt() * 0.5;
+    (centre, r.max(1e-12))
 }

@@ -200,3 +200,43 @@ fn bad_scenes_and_options_are_errors() {
     scene.values = Values::PerVertex(vec![1.0; 3]);
     assert!(render(&scene, &small()).is_err());
 }
+
+/// The same cube at 1e-100 … 1e200 (and moved far from the origin) draws the unit
+/// cube's picture: the renderer works in a normalised frame. Scaling by a power of ten
+/// rounds the corners, so a few edge pixels may differ; the picture may not be empty or
+/// different.
+#[test]
+fn every_scale_draws_the_same_picture() {
+    let options = small().with_shading(Shading::Flat).with_edges(true);
+    let unit = render(&cube(), &options).unwrap();
+    let background = unit.rgb[..3].to_vec();
+    let covered = |rgb: &[u8]| {
+        rgb.chunks(3)
+            .filter(|p| *p != background.as_slice())
+            .count()
+    };
+    assert!(covered(&unit.rgb) > 1000);
+    for (scale, shift) in [
+        (1e-100, 0.0),
+        (1e-20, 3e-20),
+        (1e100, 0.0),
+        (1e200, -5e200),
+        (3.0, 1e6),
+    ] {
+        let mut scene = cube();
+        for p in &mut scene.positions {
+            *p = p.map(|x| x * scale + shift);
+        }
+        let image = render(&scene, &options).unwrap();
+        let differing = image
+            .rgb
+            .chunks(3)
+            .zip(unit.rgb.chunks(3))
+            .filter(|(a, b)| a.iter().zip(*b).any(|(x, y)| x.abs_diff(*y) > 8))
+            .count();
+        assert!(
+            differing * 200 < unit.rgb.len() / 3,
+            "scale {scale}, shift {shift}: {differing} pixels differ"
+        );
+    }
+}

@@ -736,3 +736,42 @@ fn huge_and_tiny_cages_keep_unit_normals() {
         }
     }
 }
+
+/// A [`FacePoint`] near any corner is as exact as (u, v) near (0, 0): on the cube (an EV
+/// at every corner of every face) under λ = 0.9, points 2⁻ᵏ from each corner along the
+/// diagonal approach the corner's limit point by λ per level (up to the μ/λ = 0.9 per
+/// level of the next eigenvalue), down to k = 100, where 1 − 2⁻ᵏ would already be 1 in
+/// f64 and the points would all sit on the corner; away from the corner they equal the
+/// (u, v) evaluation.
+#[test]
+fn corner_points_stay_exact_far_below_the_resolution_of_u() {
+    use limitsurf::eval::FacePoint;
+    let mesh = shapes::cube();
+    let scheme = Bounded::new(0.9).unwrap();
+    let eval = Evaluator::new(&mesh, &scheme, &EvalOptions::default()).unwrap();
+    for face in 0..mesh.face_count() {
+        for corner in 0..4u8 {
+            let at = |x: f64, y: f64| {
+                eval.evaluate_at(&FacePoint::near_corner(face, None, corner, x, y))
+                    .unwrap()
+            };
+            let (cu, cv): (f64, f64) =
+                [(0.0, 0.0), (1.0, 0.0), (1.0, 1.0), (0.0, 1.0)][corner as usize];
+            let (x, y) = (0.25, 0.375);
+            let (u, v) = ((cu - x).abs(), (cv - y).abs());
+            let plain = eval.evaluate(face, u, v).unwrap();
+            assert!(dist(at(x, y).position, plain.position) < 1e-15);
+            let ev = at(0.0, 0.0).position;
+            let mut last = dist(at(2f64.powi(-40), 2f64.powi(-40)).position, ev);
+            for k in 41..=100 {
+                let d = dist(at(2f64.powi(-k), 2f64.powi(-k)).position, ev);
+                assert!(
+                    (d / last - 0.9).abs() < 0.5 * 0.9f64.powi(k) + 1e-9,
+                    "face {face} corner {corner} k {k}: ratio {}",
+                    d / last
+                );
+                last = d;
+            }
+        }
+    }
+}

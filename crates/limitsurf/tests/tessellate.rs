@@ -432,3 +432,28 @@ fn non_manifold_cages_tessellate() {
         assert_eq!(t.edge_counts().bad, 0, "{}", method.name());
     }
 }
+
+/// Rings far below what (u, v) resolves: on the cube (its EVs at every corner of the
+/// faces) at λ = 0.92 and ring density 8, the innermost ring lies 54 levels below its
+/// level-3 face, beyond the 2⁻⁵³ that a base-face parameter next to u = 1 can tell
+/// apart. The 2⁻¹²⁰ grid and the evaluator's corner-held points keep every ring point
+/// distinct: closed, manifold, the Euler characteristic kept, no two vertices together.
+#[test]
+fn deep_rings_stay_distinct_at_every_corner() {
+    let mesh = shapes::cube();
+    let topology = Topology::new(&mesh).unwrap();
+    let scheme = Bounded::new(0.92).unwrap();
+    let options = TessellateOptions::default()
+        .with_levels(3)
+        .with_ring_density(8);
+    for method in [Method::Exact, Method::BezierTriangles] {
+        let t = tessellate(&mesh, &scheme, method, &options).unwrap();
+        assert_manifold(&t, &topology, method.name());
+        assert_eq!(
+            near_duplicates(&t, 1e-9 * size(&mesh)),
+            0,
+            "{}",
+            method.name()
+        );
+    }
+}

@@ -156,8 +156,11 @@ fn the_family_exports_to_a_two_ring_file_that_reloads_to_the_same_weights() {
 #[test]
 fn out_of_range_lambda_is_refused_with_the_range() {
     let e = BoundedTwoRing::new(0.4).unwrap_err().to_string();
-    assert!(e.contains("(0.5, 1)"), "{e}");
-    assert!(BoundedTwoRing::new(1.0).is_err() && BoundedTwoRing::new(f64::NAN).is_err());
+    assert!(e.contains("(0.5000, 0.95]"), "{e}");
+    for bad in [0.96, 1.0, f64::NAN] {
+        assert!(BoundedTwoRing::new(bad).is_err());
+    }
+    assert!(BoundedTwoRing::new(0.95).is_ok());
 }
 
 /// The built-in table is the tuner's optimum: at valence 8 the cup's curvature at the

@@ -49,8 +49,14 @@ pub fn run(args: &EvalArgs) -> Result<()> {
     crate::budget::check_evaluator(&mesh)?;
     let options = EvalOptions::default().with_rules(&rules);
     crate::scheme_arg::warn_about_shape(scheme.as_ref(), &topology);
+    crate::progress::phase(format!(
+        "building the exact evaluator of {} faces under {}",
+        mesh.face_count(),
+        scheme.name()
+    ));
     let evaluator =
         Evaluator::new(&mesh, scheme.as_ref(), &options).map_err(|e| e.in_file(&mesh_name))?;
+    crate::progress::phase(format!("evaluating {} points", points.len()));
     // Every point is checked before anything is written: a bad point leaves no partial
     // output behind.
     let mut text = String::with_capacity(200 * points.len());
@@ -59,6 +65,7 @@ pub fn run(args: &EvalArgs) -> Result<()> {
         text.push_str(&format_sample(&s, args.normals));
         text.push('\n');
     }
+    crate::progress::finish();
     if args.output == Path::new("-") {
         crate::outputs::print(&text)
     } else {
@@ -153,17 +160,6 @@ mod tests {
         }
         for x in [0.1, 1e-300, 5e-324, f64::MAX, -1.0 / 7.0, 12345.678] {
             assert_eq!(g17(x).parse::<f64>().unwrap(), x);
-        }
-    }
-
-    #[test]
-    fn points_parse_with_comments_and_name_their_line() {
-        let (p, l) = parse_points("# header\n0 0.5 0.25\n\n3 1 0 # corner\n", "pts").unwrap();
-        assert_eq!(p, vec![(0, 0.5, 0.25), (3, 1.0, 0.0)]);
-        assert_eq!(l, vec![2, 4]);
-        for bad in ["0 0.5", "x 0 0", "0 nan 0", "0 0 0 0", "-1 0 0"] {
-            let e = parse_points(bad, "pts").unwrap_err().to_string();
-            assert!(e.contains("pts: line 1"), "{e}");
         }
     }
 }

@@ -56,18 +56,27 @@ pub fn run(args: &RefineArgs) -> Result<()> {
         },
     };
     crate::scheme_arg::warn_about_shape(scheme.as_ref(), &topology);
+    crate::progress::phase(format!(
+        "refining {} faces {} level(s) under {}",
+        mesh.face_count(),
+        args.levels,
+        scheme.name()
+    ));
     let plan = RefinementPlan::new(&topology, scheme.as_ref(), args.levels, &options)?;
     let mut out = plan.refine(&mesh.positions)?;
     if args.limit {
+        crate::progress::phase("pushing the refined vertices to the limit");
         let level = plan.levels();
         let frame = LimitPlan::for_level(&plan, level, scheme.as_ref(), &options)?
             .apply(&plan.refine_positions(&mesh.positions)?)?;
         out.positions = frame.positions;
         out.normals = Some(frame.normals);
     }
+    crate::progress::phase(format!("writing {}", args.output.display()));
     crate::outputs::file(&args.output, |temp| {
         Ok(limitsurf::io::write_mesh(temp, &out)?)
     })?;
+    crate::progress::finish();
     eprintln!(
         "limitsurf: wrote {} ({} vertices, {} faces; level {}, {}{})",
         args.output.display(),
@@ -88,6 +97,11 @@ fn refine_non_manifold(
     scheme: &dyn limitsurf::scheme::Scheme,
     options: &RefineOptions,
 ) -> Result<()> {
+    crate::progress::phase(format!(
+        "refining {} faces (non-manifold) {} level(s)",
+        mesh.face_count(),
+        args.levels
+    ));
     let out = if args.limit {
         plan.limit(&mesh.positions, scheme, options)?
     } else {

@@ -109,6 +109,9 @@ pub fn run(args: &RenderArgs) -> Result<()> {
     } else if needs_surface {
         crate::budget::check_evaluator(&mesh)?;
     }
+    if needs_surface {
+        crate::progress::phase("building the exact evaluator");
+    }
     let surface = needs_surface
         .then(|| {
             Evaluator::new(
@@ -153,6 +156,13 @@ pub fn run(args: &RenderArgs) -> Result<()> {
         .with_levels(args.surface.levels)
         .with_rules(&rules)
         .with_ring_density(args.surface.ring_density);
+    if let Some(m) = method {
+        crate::progress::phase(format!(
+            "polygonizing by {} at level {}",
+            m.name(),
+            args.surface.levels
+        ));
+    }
     let polygons = method
         .map(|m| tessellate(&mesh, scheme.as_ref(), m, &tessellation))
         .transpose()?;
@@ -171,8 +181,16 @@ pub fn run(args: &RenderArgs) -> Result<()> {
         scene.values = values;
         options = options.with_scale(scale);
     }
+    crate::progress::phase(format!(
+        "rendering {} triangles at {}×{}, {}² samples per pixel",
+        scene.triangles.len(),
+        args.width,
+        args.height,
+        args.supersample
+    ));
     let image = render(&scene, &options)?;
     crate::outputs::file(&args.output, |temp| Ok(image.save(temp)?))?;
+    crate::progress::finish();
     eprintln!(
         "limitsurf: wrote {} ({}×{}, {} triangles{})",
         args.output.display(),

@@ -115,6 +115,11 @@ fn analyze_command(args: &AnalyzeArgs) -> Result<()> {
         )
         .into());
     }
+    crate::progress::phase(format!(
+        "analysing {} at valence {}",
+        scheme.name(),
+        args.valence
+    ));
     let a = if args.reach == "auto" {
         match analyze(scheme.as_ref(), args.valence, Reach::OneRing) {
             Err(limitsurf::Error::Unsupported(_)) => {
@@ -357,9 +362,14 @@ fn tune_command(args: &TuneArgs) -> Result<()> {
             .into())
         }
     }
+    let progress = crate::progress::counted("tuning λ of the 1-ring family", valences.len() as u64);
     let results = valences
         .iter()
-        .map(|&n| tune(n))
+        .map(|&n| {
+            let t = tune(n);
+            progress.inc();
+            t
+        })
         .collect::<Result<Vec<_>, _>>()?;
     if args.json {
         let rows: Vec<Value> = results
@@ -414,9 +424,15 @@ fn tune_command(args: &TuneArgs) -> Result<()> {
 
 fn tune_two_ring_command(valences: &[usize], as_json: bool) -> Result<()> {
     let mut results = Vec::new();
-    for &n in valences {
+    for (i, &n) in valences.iter().enumerate() {
+        crate::progress::phase(format!(
+            "tuning bounded-2ring at valence {n} ({} of {}; 20 to 40 s each)",
+            i + 1,
+            valences.len()
+        ));
         let t = std::time::Instant::now();
         results.push(limitsurf::design::tune_two_ring(n)?);
+        crate::progress::finish();
         eprintln!(
             "limitsurf: valence {n} tuned in {:.1} s",
             t.elapsed().as_secs_f64()
@@ -503,8 +519,20 @@ fn export_command(args: &ExportArgs) -> Result<()> {
 fn tune_ring_command(valences: &[usize], lambda: f64, budget: usize, as_json: bool) -> Result<()> {
     let results = valences
         .iter()
-        .map(|&n| limitsurf::analysis::tune_ring_with(n, lambda, budget))
+        .enumerate()
+        .map(|(i, &n)| {
+            let progress = crate::progress::counted(
+                format!(
+                    "tuning the 2-ring rules at valence {n} ({} of {})",
+                    i + 1,
+                    valences.len()
+                ),
+                budget as u64 + 2,
+            );
+            limitsurf::analysis::tune_ring_reporting(n, lambda, budget, &|| progress.inc())
+        })
         .collect::<Result<Vec<_>, _>>()?;
+    crate::progress::finish();
     if as_json {
         let rows: Vec<Value> = results
             .iter()

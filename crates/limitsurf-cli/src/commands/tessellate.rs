@@ -100,6 +100,11 @@ fn read_input(mesh: &Path, args: &SurfaceArgs) -> Result<Input> {
         .with_levels(args.levels)
         .with_rules(&rules)
         .with_ring_density(args.ring_density);
+    crate::progress::phase(format!(
+        "building the exact evaluator of {} faces under {}",
+        mesh.face_count(),
+        scheme.name()
+    ));
     let surface = Evaluator::new(
         &mesh,
         scheme.as_ref(),
@@ -116,8 +121,14 @@ fn read_input(mesh: &Path, args: &SurfaceArgs) -> Result<Input> {
 }
 
 fn run_method(input: &Input, method: Method) -> Result<(TriMesh, Fidelity)> {
+    crate::progress::phase(format!(
+        "polygonizing by {} at level {}",
+        method.name(),
+        input.options.levels
+    ));
     let clock = Instant::now();
     let t = tessellate(&input.mesh, input.scheme.as_ref(), method, &input.options)?;
+    crate::progress::phase(format!("measuring the {} polygonization", method.name()));
     let seconds = clock.elapsed().as_secs_f64();
     let f = measure(&t, &input.surface, method.name(), seconds, input.open)?;
     Ok((t, f))
@@ -140,6 +151,7 @@ pub fn run_tessellate(args: &TessellateArgs) -> Result<()> {
     limitsurf::io::MeshFormat::from_path(&args.output)?;
     let input = read_input(&args.mesh, &args.surface)?;
     let (t, f) = run_method(&input, method)?;
+    crate::progress::phase(format!("writing {}", args.output.display()));
     crate::outputs::file(&args.output, |temp| Ok(t.write(temp)?))?;
     if let Some(path) = &args.provenance {
         let mut text = String::from("# face u v of each vertex of the tessellation\n");
@@ -152,6 +164,7 @@ pub fn run_tessellate(args: &TessellateArgs) -> Result<()> {
         let text = serde_json::to_string_pretty(&f)?;
         crate::outputs::bytes(path, (text + "\n").as_bytes())?;
     }
+    crate::progress::finish();
     eprintln!(
         "limitsurf: wrote {} ({} triangles, {} vertices; {}, level {}, {}; max normal deviation {:.3}°, {})",
         args.output.display(),

@@ -33,10 +33,12 @@ pub use fourier::{is_rotation_symmetric, symmetric_spectrum};
 pub use local_matrix::{local_matrix, LocalMatrix};
 pub use ring_sampler::RingSampler;
 pub use ring_tuner::{
-    bounded_ring, standard_ring_stencils, tune_ring, tune_ring_with, RingTuned, MAX_EVALUATIONS,
+    bounded_ring, standard_ring_stencils, tune_ring, tune_ring_reporting, tune_ring_with,
+    RingTuned, MAX_EVALUATIONS,
 };
 pub use scheme_file::{
-    export_scheme, load_scheme, parse_scheme_file, write_scheme_file, FileFormat, ValenceReport,
+    export_scheme, load_scheme, parse_scheme_file, scheme_from_text, write_scheme_file, FileFormat,
+    ValenceReport,
 };
 pub use shape_warning::{extraordinary_valences, shape_warnings, ShapeWarning, RIPPLE_RATIO};
 pub use spectrum::{dense_spectrum, spectrum, Eigenvalue, Spectrum};

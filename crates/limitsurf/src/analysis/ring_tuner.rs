@@ -105,8 +105,22 @@ pub fn tune_ring(n: usize, lambda: f64) -> Result<RingTuned> {
 
 /// As [`tune_ring`], with `budget` objective evaluations.
 pub fn tune_ring_with(n: usize, lambda: f64, budget: usize) -> Result<RingTuned> {
+    tune_ring_reporting(n, lambda, budget, &|| {})
+}
+
+/// [`tune_ring_with`], calling `on_evaluation` before each objective evaluation (a
+/// progress count; a search takes about `budget` of them, plus two).
+pub fn tune_ring_reporting(
+    n: usize,
+    lambda: f64,
+    budget: usize,
+    on_evaluation: &dyn Fn(),
+) -> Result<RingTuned> {
     Bounded::new(lambda)?.check_valence(n)?;
-    let f = |p: &[f64; RING_PARAMETERS]| evaluate(n, lambda, *p).map(|r| r.0);
+    let f = |p: &[f64; RING_PARAMETERS]| {
+        on_evaluation();
+        evaluate(n, lambda, *p).map(|r| r.0)
+    };
     let start = [0.0; RING_PARAMETERS];
     let (params, objective) = nelder_mead(f, start, 0.05, budget.max(RING_PARAMETERS + 1))?;
     let (_, cup_ratio, largest_other) = evaluate(n, lambda, params)?;

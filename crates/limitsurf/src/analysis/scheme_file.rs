@@ -78,8 +78,18 @@ pub fn load_scheme(path: &Path) -> Result<(CustomScheme, Vec<ValenceReport>)> {
         path: name.clone(),
         source,
     })?;
-    let file = parse_scheme_file(&text, format).map_err(|e| e.in_file(&name))?;
-    let mut scheme = CustomScheme::from_file(&file).map_err(|e| e.in_file(&name))?;
+    scheme_from_text(&text, format, &name)
+}
+
+/// Parse, check and analyse a scheme file's text, as [`load_scheme`] does with a file's
+/// content; `name` (a file name) goes into error messages.
+pub fn scheme_from_text(
+    text: &str,
+    format: FileFormat,
+    name: &str,
+) -> Result<(CustomScheme, Vec<ValenceReport>)> {
+    let file = parse_scheme_file(text, format).map_err(|e| e.in_file(name))?;
+    let mut scheme = CustomScheme::from_file(&file).map_err(|e| e.in_file(name))?;
     let reach = scheme.reach();
     let mut reports = Vec::new();
     for n in scheme.valences() {

@@ -18,7 +18,7 @@ use crate::Result;
 
 /// The λ interval searched (its lower end is raised to ½ for even valences, where the
 /// family needs λ > ½).
-pub const TUNE_RANGE: (f64, f64) = (0.36, 0.95);
+pub const TUNE_RANGE: (f64, f64) = (0.36, crate::scheme::MAX_LAMBDA);
 
 /// The tuner's result at one valence.
 #[derive(Debug, Clone, PartialEq, serde::Serialize)]

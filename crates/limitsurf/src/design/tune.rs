@@ -14,7 +14,17 @@ use crate::analysis::characteristic;
 use crate::Result;
 
 /// The λ grid searched.
-pub const GRID: [f64; 9] = [0.55, 0.6, 0.65, 0.7, 0.75, 0.8, 0.85, 0.9, 0.95];
+pub const GRID: [f64; 9] = [
+    0.55,
+    0.6,
+    0.65,
+    0.7,
+    0.75,
+    0.8,
+    0.85,
+    0.9,
+    crate::scheme::MAX_LAMBDA,
+];
 
 /// The tuner's result at one valence.
 #[derive(Debug, Clone, PartialEq, serde::Serialize)]

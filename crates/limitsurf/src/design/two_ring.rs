@@ -101,15 +101,15 @@ pub const TUNED_LAMBDA_2RING: [(usize, f64); 13] = [
 ];
 
 impl BoundedTwoRing {
-    /// λ at every EV; it must lie in (½, 1). Whether a valence can meet it is found when
-    /// the valence is first used.
+    /// λ at every EV; it must lie in (½, [`crate::scheme::MAX_LAMBDA`]]. Whether a
+    /// valence can meet it is found when the valence is first used.
     pub fn new(lambda: f64) -> Result<Self> {
-        if !(lambda.is_finite() && lambda > 0.5 && lambda < 1.0) {
-            return Err(Error::invalid(
-                "bounded-2ring",
-                format!("lambda = {lambda} is out of range: it must lie in (0.5, 1)"),
-            ));
-        }
+        crate::scheme::check_lambda(
+            "bounded-2ring",
+            lambda,
+            0.5,
+            "above ½, the lower end of its design",
+        )?;
         Ok(BoundedTwoRing {
             lambda: Lambda::Fixed(lambda),
             limit: LimitChoice::default(),

@@ -1,6 +1,7 @@
 //! The reusable evaluator: built once per surface, then queried at any (face, u, v).
 
 use super::bspline;
+use super::face_point::{Coord, FacePoint};
 use super::isolation::{isolate, spline_nets, FaceKind, Instance};
 use super::iteration::{step, widen};
 use super::net::Net;
@@ -136,7 +137,13 @@ impl Evaluator {
 
     /// The limit surface at (face, u, v) of the base mesh.
     pub fn evaluate(&self, face: usize, u: f64, v: f64) -> Result<LimitSample> {
-        match self.descend(face, u, v)? {
+        self.evaluate_at(&self.face_point(face, u, v)?)
+    }
+
+    /// The limit surface at a point given relative to a corner of its face (exact at
+    /// any depth next to any corner; [`FacePoint`]).
+    pub fn evaluate_at(&self, point: &FacePoint) -> Result<LimitSample> {
+        match self.descend(point)? {
             Descent::Done(sample) => Ok(sample),
             Descent::Pending(p) => {
                 let inst = &self.instances[p.instance as usize];
@@ -151,7 +158,12 @@ impl Evaluator {
     /// regions of interior EVs (the faces within two rings of them at the isolation
     /// level) and where the subdominant eigenvalue is not real and double.
     pub fn characteristic_map(&self, face: usize, u: f64, v: f64) -> Result<Option<LimitSample>> {
-        let (f, s, t, jac) = self.locate(face, u, v)?;
+        self.characteristic_map_at(&self.face_point(face, u, v)?)
+    }
+
+    /// [`Evaluator::characteristic_map`] at a [`FacePoint`].
+    pub fn characteristic_map_at(&self, point: &FacePoint) -> Result<Option<LimitSample>> {
+        let (f, s, t, jac) = self.locate(point)?;
         let FaceKind::Region {
             instance,
             face: phi,
@@ -176,11 +188,24 @@ impl Evaluator {
     /// irregular vertex share the subdivision work (sorted by depth, each chunk iterates
     /// once to its deepest point).
     pub fn evaluate_many(&self, points: &[(usize, f64, f64)]) -> Vec<Result<LimitSample>> {
+        self.evaluate_many_with(points, |&(f, u, v)| self.face_point(f, u, v))
+    }
+
+    /// [`Evaluator::evaluate_many`] at [`FacePoint`]s.
+    pub fn evaluate_many_at(&self, points: &[FacePoint]) -> Vec<Result<LimitSample>> {
+        self.evaluate_many_with(points, |p| Ok(*p))
+    }
+
+    fn evaluate_many_with<P: Sync>(
+        &self,
+        points: &[P],
+        point: impl Fn(&P) -> Result<FacePoint> + Sync,
+    ) -> Vec<Result<LimitSample>> {
         // Finished samples in place; the rest wait, with a placeholder, for their
         // iteration.
         let (mut out, waiting): (Vec<Result<LimitSample>>, Vec<Option<Pending>>) = points
             .par_iter()
-            .map(|&(f, u, v)| match self.descend(f, u, v) {
+            .map(|p| match point(p).and_then(|p| self.descend(&p)) {
                 Ok(Descent::Done(s)) => (Ok(s), None),
                 Ok(Descent::Pending(p)) => (Ok(PLACEHOLDER), Some(p)),
                 Err(e) => (Err(e), None),
@@ -259,11 +284,11 @@ impl Evaluator {
     }
 
     /// Locate the point on the isolated level and descend through its region.
-    fn descend(&self, face: usize, u: f64, v: f64) -> Result<Descent> {
-        let (f, s, t, jac) = self.locate(face, u, v)?;
+    fn descend(&self, point: &FacePoint) -> Result<Descent> {
+        let (f, s, t, jac) = self.locate(point)?;
         if self.holes.get(f) == Some(&true) {
             return Err(Error::invalid(
-                format!("face {face}"),
+                format!("face {}", point.face),
                 "is a hole (a tagged hole, or a boundary face under the boundary rule \
                  none): it has no limit surface",
             ));
@@ -278,7 +303,12 @@ impl Evaluator {
                         self.positions[q + 2],
                     ]
                 });
-                Ok(Descent::Done(self.patch_sample(&pts, s, t, jac)))
+                Ok(Descent::Done(self.patch_sample(
+                    &pts,
+                    s.value(),
+                    t.value(),
+                    jac,
+                )))
             }
             FaceKind::Regular | FaceKind::Hole => Err(Error::Internal(format!(
                 "face {f} of the isolated level was never classified"
@@ -292,7 +322,12 @@ impl Evaluator {
                         slot.iter_mut().zip(q).for_each(|(a, b)| *a += w * b);
                     }
                 }
-                Ok(Descent::Done(self.patch_sample(&pts, s, t, jac)))
+                Ok(Descent::Done(self.patch_sample(
+                    &pts,
+                    s.value(),
+                    t.value(),
+                    jac,
+                )))
             }
             FaceKind::Region {
                 instance,
@@ -355,9 +390,36 @@ impl Evaluator {
         }
     }
 
-    /// The face of the isolated level holding (face, u, v), the point's parameters
-    /// there, and d(local)/d(base).
-    fn locate(&self, face: usize, u: f64, v: f64) -> Result<(usize, f64, f64, Jacobian)> {
+    /// (face, u, v) as a [`FacePoint`]: a quad's square, or the n-gon sub-face that
+    /// holds it.
+    fn face_point(&self, face: usize, u: f64, v: f64) -> Result<FacePoint> {
+        let size = self.face_size(face)?;
+        if size == 4 {
+            if !(0.0..=1.0).contains(&u) || !(0.0..=1.0).contains(&v) {
+                return Err(Error::invalid(
+                    format!("face {face}"),
+                    format!("(u, v) = ({u}, {v}) is outside [0, 1]²"),
+                ));
+            }
+            return Ok(FacePoint::near_corner(face, None, 0, u, v));
+        }
+        let layout = SubFaces::new(size);
+        let (sub, s, t) = layout.locate(u, v).ok_or_else(|| {
+            Error::invalid(
+                format!("face {face}"),
+                format!(
+                    "(u, v) = ({u}, {v}) is outside the {size}-sided face's domain \
+                     (OpenSubdiv's quad sub-faces: [i, i + ½] × [j, j + ½] for sub-face \
+                     {}·j + i)",
+                    layout.dim
+                ),
+            )
+        })?;
+        Ok(FacePoint::near_corner(face, Some(sub), 0, s, t))
+    }
+
+    /// Number of sides of base face `face`, or an error naming it.
+    fn face_size(&self, face: usize) -> Result<usize> {
         let n = self.face_count();
         if face >= n {
             return Err(Error::invalid(
@@ -365,39 +427,31 @@ impl Evaluator {
                 format!("no such face: the mesh has {n} faces (0-based)"),
             ));
         }
-        let size = (self.base_offsets[face + 1] - self.base_offsets[face]) as usize;
-        let (mut f, mut s, mut t, mut jac, mut level) = if size == 4 {
-            if !(0.0..=1.0).contains(&u) || !(0.0..=1.0).contains(&v) {
-                return Err(Error::invalid(
-                    format!("face {face}"),
-                    format!("(u, v) = ({u}, {v}) is outside [0, 1]²"),
-                ));
-            }
-            (face, u, v, Jacobian::IDENTITY, 0)
-        } else {
-            let layout = SubFaces::new(size);
-            let (sub, s, t) = layout.locate(u, v).ok_or_else(|| {
-                Error::invalid(
-                    format!("face {face}"),
-                    format!(
-                        "(u, v) = ({u}, {v}) is outside the {size}-sided face's domain \
-                         (OpenSubdiv's quad sub-faces: [i, i + ½] × [j, j + ½] for sub-face \
-                         {}·j + i)",
-                        layout.dim
-                    ),
-                )
-            })?;
+        Ok((self.base_offsets[face + 1] - self.base_offsets[face]) as usize)
+    }
+
+    /// The face of the isolated level holding `point`, the point's parameters there
+    /// (still held by their nearer ends), and d(local)/d(base).
+    fn locate(&self, point: &FacePoint) -> Result<(usize, Coord, Coord, Jacobian)> {
+        let face = point.face;
+        point.check(self.face_size(face)?)?;
+        let (mut s, mut t) = (point.s, point.t);
+        let (mut f, mut jac, mut level) = match point.sub {
+            None => (face, Jacobian::IDENTITY, 0),
             // Sub-face coordinates are twice the face's: one level down already.
-            let jac = Jacobian {
-                exponent: 1,
-                matrix: [[1, 0], [0, 1]],
-            };
-            (self.base_offsets[face] as usize + sub, s, t, jac, 1)
+            Some(sub) => (
+                self.base_offsets[face] as usize + sub,
+                Jacobian {
+                    exponent: 1,
+                    matrix: [[1, 0], [0, 1]],
+                },
+                1,
+            ),
         };
         while level < self.level {
-            let c = QuadMap::quadrant(s, t);
+            let c = QuadMap::quadrant_of(s, t);
             let map = QuadMap::aligned(c);
-            (s, t) = map.apply(s, t);
+            (s, t) = map.apply_coords(s, t);
             jac = jac.then(map.matrix());
             // Child c of a face is numbered after its parent's earlier corners.
             let first = if level == 0 {
@@ -483,16 +537,17 @@ enum Descent {
 
 /// Canonical parameters of a region face whose canonical first corner is its own
 /// corner `rot`, and the Jacobian composed with that rotation.
-fn rotate(rot: u8, s: f64, t: f64, jac: Jacobian) -> (f64, f64, Jacobian) {
-    let (p, m): ((f64, f64), [[i8; 2]; 2]) = match rot % 4 {
+fn rotate(rot: u8, s: Coord, t: Coord, jac: Jacobian) -> (f64, f64, Jacobian) {
+    let (p, m): ((Coord, Coord), [[i8; 2]; 2]) = match rot % 4 {
         0 => ((s, t), [[1, 0], [0, 1]]),
-        1 => ((t, 1.0 - s), [[0, 1], [-1, 0]]),
-        2 => ((1.0 - s, 1.0 - t), [[-1, 0], [0, -1]]),
-        _ => ((1.0 - t, s), [[0, -1], [1, 0]]),
+        1 => ((t, s.flip()), [[0, 1], [-1, 0]]),
+        2 => ((s.flip(), t.flip()), [[-1, 0], [0, -1]]),
+        _ => ((t.flip(), s), [[0, -1], [1, 0]]),
     };
     let mut out = jac.then(m);
     out.exponent -= 1;
-    (p.0, p.1, out)
+    // The region's EV is at its origin: the values next to it are exact.
+    (p.0.value(), p.1.value(), out)
 }
 
 #[cfg(test)]

@@ -62,6 +62,7 @@ mod bspline;
 mod characteristic;
 mod edge_tangents;
 mod evaluator;
+mod face_point;
 mod isolation;
 mod iteration;
 mod net;
@@ -74,6 +75,7 @@ mod tagged_region;
 mod template;
 
 pub use evaluator::{Evaluator, MAX_DEPTH, MAX_ISOLATION_LEVELS};
+pub use face_point::{Coord, FacePoint};
 pub use options::EvalOptions;
 pub use sample::LimitSample;
 

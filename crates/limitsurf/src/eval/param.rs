@@ -6,6 +6,8 @@
 //! exact in floating point) and the Jacobian is a power of two times a signed
 //! permutation, kept as an exponent and a matrix so that it never overflows.
 
+use super::face_point::Coord;
+
 /// The parameter corners of a quad: corner k at `CORNERS[k]`.
 const CORNERS: [(u8, u8); 4] = [(0, 0), (1, 0), (1, 1), (0, 1)];
 
@@ -99,6 +101,26 @@ impl QuadMap {
         let (p, q) = if self.swap { (b, a) } else { (a, b) };
         let f = |x: f64, flip: bool| if flip { 1.0 - x } else { x };
         (f(p, self.flip[0]), f(q, self.flip[1]))
+    }
+
+    /// [`QuadMap::apply`] on parameters held by their nearer end (exact at every
+    /// corner).
+    pub fn apply_coords(&self, s: Coord, t: Coord) -> (Coord, Coord) {
+        let (ox, oy) = CORNERS[self.corner as usize];
+        let (a, b) = (s.double(ox == 1), t.double(oy == 1));
+        let (p, q) = if self.swap { (b, a) } else { (a, b) };
+        let f = |x: Coord, flip: bool| if flip { x.flip() } else { x };
+        (f(p, self.flip[0]), f(q, self.flip[1]))
+    }
+
+    /// The quadrant of held parameters (as [`QuadMap::quadrant`]).
+    pub fn quadrant_of(s: Coord, t: Coord) -> u8 {
+        match (s.upper(), t.upper()) {
+            (false, false) => 0,
+            (true, false) => 1,
+            (true, true) => 2,
+            (false, true) => 3,
+        }
     }
 
     /// The signed permutation part of d(child)/d(parent) (the factor 2 is kept apart).

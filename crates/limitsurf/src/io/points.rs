@@ -53,6 +53,8 @@ mod tests {
         assert_eq!(l, vec![3, 4]);
         for (text, what) in [
             ("0 0\n", "found 2 field(s)"),
+            ("0 0 0 0\n", "found 4 field(s)"),
+            ("x 0 0\n", "is not a 0-based index"),
             ("-1 0 0\n", "is not a 0-based index"),
             ("0 nan 0\n", "is not a finite number"),
             ("0 0 inf\n", "is not a finite number"),

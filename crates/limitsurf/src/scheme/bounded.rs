@@ -85,19 +85,15 @@ pub struct BoundedValence {
 
 impl Bounded {
     /// The family with subdominant eigenvalue `lambda` at every EV. Errors when λ is not
-    /// in (1/√8, 1); valence-specific limits are checked when a valence is first used
-    /// ([`Bounded::check_valence`]).
+    /// in (1/√8, [`super::MAX_LAMBDA`]]; valence-specific limits are checked when a
+    /// valence is first used ([`Bounded::check_valence`]).
     pub fn new(lambda: f64) -> Result<Self> {
-        if !(lambda.is_finite() && lambda > 0.125f64.sqrt() && lambda < 1.0) {
-            return Err(Error::invalid(
-                "bounded",
-                format!(
-                    "lambda = {lambda} is out of range: the subdominant eigenvalue must lie in \
-                     (0.3536, 1) — above the 2-ring's regular eigenvalue 1/8 once squared, \
-                     below 1 for convergence"
-                ),
-            ));
-        }
+        super::check_lambda(
+            "bounded",
+            lambda,
+            0.125f64.sqrt(),
+            "above 1/√8, so that λ² stays above the 2-ring's regular eigenvalue 1/8",
+        )?;
         Ok(Bounded {
             lambda: Lambda::Fixed(lambda),
             by_valence: Mutex::new(HashMap::new()),

@@ -18,6 +18,7 @@ pub mod bounded_ring;
 mod catmull_clark;
 mod config;
 pub mod custom;
+mod lambda_range;
 pub mod mask;
 
 pub use bounded::Bounded;
@@ -28,6 +29,7 @@ pub use catmull_clark::{
 };
 pub use config::{BoundaryInterpolation, VertexConfig, VertexRule};
 pub use custom::{CustomScheme, SchemeFile, ValenceRules};
+pub use lambda_range::{check_lambda, MAX_LAMBDA};
 pub use mask::{
     EdgeMask, LimitMask, LimitMasks, NeighbourhoodLimit, NeighbourhoodRules, Reach, VertexMask,
 };

@@ -8,7 +8,7 @@
 //! no vertex ever lies inside another triangle's edge (no T-junction). Other cells are
 //! split along one diagonal.
 
-use super::domain::{Domains, PointKey, FULL};
+use super::domain::{Domains, Fixed, PointKey, FULL};
 use rayon::prelude::*;
 use std::collections::HashMap;
 
@@ -17,19 +17,19 @@ use std::collections::HashMap;
 pub struct Cell {
     pub domain: u32,
     pub level: u32,
-    pub a: u64,
-    pub b: u64,
+    pub a: Fixed,
+    pub b: Fixed,
 }
 
 impl Cell {
-    fn size(&self) -> u64 {
+    fn size(&self) -> Fixed {
         FULL >> self.level
     }
 
     /// The four children, corner c's child at index c.
     pub fn children(&self) -> [Cell; 4] {
         let h = self.size() / 2;
-        let child = |a: u64, b: u64| Cell {
+        let child = |a: Fixed, b: Fixed| Cell {
             domain: self.domain,
             level: self.level + 1,
             a,
@@ -44,7 +44,7 @@ impl Cell {
     }
 
     /// Corners counter-clockwise from (a, b).
-    pub fn corners(&self) -> [(u64, u64); 4] {
+    pub fn corners(&self) -> [(Fixed, Fixed); 4] {
         let s = self.size();
         [
             (self.a, self.b),
@@ -59,8 +59,8 @@ impl Cell {
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub struct ParamVertex {
     pub domain: u32,
-    pub a: u64,
-    pub b: u64,
+    pub a: Fixed,
+    pub b: Fixed,
 }
 
 /// Triangles over parameter-space vertices.
@@ -72,7 +72,7 @@ pub struct ParamMesh {
     pub triangle_domain: Vec<u32>,
     /// Each triangle's corners in its own domain's coordinates (a shared vertex's
     /// [`ParamVertex`] may name it from another domain).
-    pub triangle_corners: Vec<[(u64, u64); 3]>,
+    pub triangle_corners: Vec<[(Fixed, Fixed); 3]>,
     /// The polygon each triangle belongs to: one per cell (its two triangles, or its
     /// transition fan), one per patch triangle. The edges between different polygons
     /// are the polygonization's own edges; the others are triangulation diagonals.
@@ -85,7 +85,7 @@ pub struct ParamMesh {
 #[derive(Debug, Clone, Default, PartialEq)]
 pub struct Patch {
     pub domain: u32,
-    pub points: Vec<(u64, u64)>,
+    pub points: Vec<(Fixed, Fixed)>,
     pub triangles: Vec<[u32; 3]>,
 }
 
@@ -95,7 +95,7 @@ const MAX_LEVEL: u32 = 58;
 /// The crack-free triangulation of `cells` (leaf cells of all domains) and `patches`;
 /// none may overlap another.
 pub fn triangulate(domains: &Domains, cells: &[Cell], patches: &[Patch]) -> ParamMesh {
-    let key = |d: u32, a: u64, b: u64| domains.list[d as usize].key(d, a, b);
+    let key = |d: u32, a: Fixed, b: Fixed| domains.list[d as usize].key(d, a, b);
     // Every cell corner, once: its key and the domain point that introduced it.
     let corner_keys: Vec<(PointKey, ParamVertex)> = cells
         .par_iter()
@@ -131,7 +131,7 @@ pub fn triangulate(domains: &Domains, cells: &[Cell], patches: &[Patch]) -> Para
         });
     }
     // Boundary of each cell: its corners and the finer corners on its edges, in order.
-    let boundaries: Vec<Vec<(u32, (u64, u64))>> = cells
+    let boundaries: Vec<Vec<(u32, (Fixed, Fixed))>> = cells
         .par_iter()
         .map(|c| {
             let mut ring = Vec::with_capacity(8);
@@ -144,7 +144,7 @@ pub fn triangulate(domains: &Domains, cells: &[Cell], patches: &[Patch]) -> Para
             ring
         })
         .collect();
-    let push = |mesh: &mut ParamMesh, domain: u32, t: [(u32, (u64, u64)); 3], polygon: u32| {
+    let push = |mesh: &mut ParamMesh, domain: u32, t: [(u32, (Fixed, Fixed)); 3], polygon: u32| {
         mesh.triangles.push(t.map(|x| x.0));
         mesh.triangle_corners.push(t.map(|x| x.1));
         mesh.triangle_domain.push(domain);
@@ -210,12 +210,12 @@ pub fn triangulate(domains: &Domains, cells: &[Cell], patches: &[Patch]) -> Para
 /// edge p–q (the corners of finer cells beside it), by bisection.
 fn edge_points(
     index: &HashMap<PointKey, u32>,
-    key: &impl Fn(u32, u64, u64) -> PointKey,
+    key: &impl Fn(u32, Fixed, Fixed) -> PointKey,
     domain: u32,
-    p: (u64, u64),
-    q: (u64, u64),
+    p: (Fixed, Fixed),
+    q: (Fixed, Fixed),
     level: u32,
-    out: &mut Vec<(u32, (u64, u64))>,
+    out: &mut Vec<(u32, (Fixed, Fixed))>,
 ) {
     if level >= MAX_LEVEL {
         return;

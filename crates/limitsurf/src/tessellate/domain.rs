@@ -9,12 +9,18 @@
 //! n-gon's centre, or a point inside one domain. Two domains that share a point share
 //! its key, which is what makes every tessellation crack-free by construction.
 
+use crate::eval::{Coord, FacePoint};
 use crate::mesh::Topology;
 
-/// Bits of the fixed-point domain coordinates: (a, b) ∈ [0, 2^BITS]².
-pub const BITS: u32 = 60;
+/// Bits of the fixed-point domain coordinates: (a, b) ∈ [0, 2^BITS]². 120 rather than
+/// 60 so that the characteristic-map rings of λ up to [`crate::scheme::MAX_LAMBDA`]
+/// (58 levels below a face at ring density 1, 111 at density 16) stay distinct grid
+/// points; the coordinates are u128, with room for sums of a few of them.
+pub const BITS: u32 = 120;
 /// The coordinate of a domain's far side.
-pub const FULL: u64 = 1 << BITS;
+pub const FULL: Fixed = 1 << BITS;
+/// A fixed-point domain coordinate.
+pub type Fixed = u128;
 
 /// A domain-independent name of a parameter point.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord)]
@@ -22,14 +28,14 @@ pub enum PointKey {
     /// A base vertex.
     Vertex(u32),
     /// A point on the base edge between vertices `lo < hi`, at `t`/[`FULL`] from `lo`.
-    Edge { lo: u32, hi: u32, t: u64 },
+    Edge { lo: u32, hi: u32, t: Fixed },
     /// A point on the seam of n-gon `face` from the midpoint of its edge `seam` to its
     /// centre, at `t`/[`FULL`] from the midpoint.
-    Seam { face: u32, seam: u32, t: u64 },
+    Seam { face: u32, seam: u32, t: Fixed },
     /// The centre of n-gon `face`.
     Centre(u32),
     /// A point inside domain `domain` (its index in [`Domains`]).
-    Inside { domain: u32, a: u64, b: u64 },
+    Inside { domain: u32, a: Fixed, b: Fixed },
 }
 
 /// One unit-square domain: a base quad, or sub-face `sub` of an n-gon.
@@ -113,8 +119,27 @@ impl Domain {
     }
 
     /// The base face's (u, v) of domain point (a, b).
-    pub fn uv(&self, a: u64, b: u64) -> (f64, f64) {
+    pub fn uv(&self, a: Fixed, b: Fixed) -> (f64, f64) {
         self.uv_real(a as f64, b as f64)
+    }
+
+    /// The evaluator's point at domain point (a, b), each coordinate held from the
+    /// nearer side of the square, so that points 100 levels below any corner stay exact
+    /// (the base face's (u, v) would round them to 2⁻⁵³ next to u = 1 or v = 1).
+    pub fn face_point(&self, a: Fixed, b: Fixed) -> FacePoint {
+        let coord = |x: Fixed| {
+            if x <= FULL / 2 {
+                Coord::new(x as f64 / FULL as f64)
+            } else {
+                Coord::from_one((FULL - x) as f64 / FULL as f64)
+            }
+        };
+        FacePoint {
+            face: self.face as usize,
+            sub: self.sub.map(|s| s as usize),
+            s: coord(a),
+            t: coord(b),
+        }
     }
 
     /// The base face's (u, v) of a domain point given as reals.
@@ -127,10 +152,10 @@ impl Domain {
     }
 
     /// The key of domain point (a, b) of domain number `index`.
-    pub fn key(&self, index: u32, a: u64, b: u64) -> PointKey {
+    pub fn key(&self, index: u32, a: Fixed, b: Fixed) -> PointKey {
         let v = &self.vertices;
         let n = v.len();
-        let edge = |from: u32, to: u32, t: u64| {
+        let edge = |from: u32, to: u32, t: Fixed| {
             if from < to {
                 PointKey::Edge {
                     lo: from,
@@ -165,7 +190,7 @@ impl Domain {
                 let i = i as usize;
                 let (here, next, prev) = (v[i], v[(i + 1) % n], v[(i + n - 1) % n]);
                 let face = self.face;
-                let seam = |s: usize, t: u64| {
+                let seam = |s: usize, t: Fixed| {
                     if t == FULL {
                         PointKey::Centre(face)
                     } else if t == 0 {
@@ -200,7 +225,7 @@ impl Domain {
 impl Domain {
     /// The point of this domain (number `index`) that `key` names, if the key is a
     /// point of its boundary edges (a base edge or an n-gon seam).
-    pub fn locate(&self, index: u32, key: PointKey) -> Option<(u64, u64)> {
+    pub fn locate(&self, index: u32, key: PointKey) -> Option<(Fixed, Fixed)> {
         let v = &self.vertices;
         let n = v.len();
         // Distance from `from` along the base edge from → to, of an edge key.
@@ -210,10 +235,10 @@ impl Domain {
             }
             _ => None,
         };
-        let mut candidates: Vec<(u64, u64)> = Vec::new();
+        let mut candidates: Vec<(Fixed, Fixed)> = Vec::new();
         match self.sub {
             None => {
-                const START: [(u64, u64); 4] = [(0, 0), (FULL, 0), (FULL, FULL), (0, FULL)];
+                const START: [(Fixed, Fixed); 4] = [(0, 0), (FULL, 0), (FULL, FULL), (0, FULL)];
                 for e in 0..4 {
                     if let Some(s) = along(v[e], v[(e + 1) % 4]) {
                         let (x, y) = START[e];
@@ -278,7 +303,7 @@ mod tests {
             let quarters = [0, FULL / 4, FULL / 2, 3 * FULL / 4, FULL];
             let halves = [0, FULL / 2, FULL];
             for (k, dom) in d.list.iter().enumerate() {
-                let steps: &[u64] = if dom.sub.is_some() {
+                let steps: &[Fixed] = if dom.sub.is_some() {
                     &halves
                 } else {
                     &quarters

@@ -15,8 +15,8 @@
 //! and evaluated exactly.
 
 use super::builder::{Cell, Patch};
-use super::domain::{Domains, PointKey, FULL};
-use crate::eval::Evaluator;
+use super::domain::{Domains, Fixed, PointKey, FULL};
+use crate::eval::{Evaluator, FacePoint};
 use crate::{Error, Result};
 use rayon::prelude::*;
 use std::collections::HashMap;
@@ -56,8 +56,8 @@ pub(super) enum Style {
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub(super) struct BezierPoint {
     pub domain: u32,
-    pub point: (u64, u64),
-    pub corners: [(u64, u64); 3],
+    pub point: (Fixed, Fixed),
+    pub corners: [(Fixed, Fixed); 3],
     pub beta: [f64; 3],
     /// How far the point stays on the exact surface instead (0: on the Bézier
     /// triangle); see [`exact_weight`].
@@ -156,38 +156,52 @@ impl<'a> Frame<'a> {
         }
     }
 
-    /// Domain coordinates of frame point (x, y), as reals.
-    fn ab(&self, x: f64, y: f64) -> (f64, f64) {
-        let (f, s) = (FULL as f64, self.size);
+    /// Distances of frame point (x, y) from the sector's corner along the domain's
+    /// first and second axes, in domain units (held this way, rather than as domain
+    /// coordinates, so that rings 100 levels deep stay exact at every corner).
+    fn offsets(&self, x: f64, y: f64) -> (f64, f64) {
+        let s = self.size;
         match self.corner {
-            0 => (x * s, y * s),
-            1 => (f - y * s, x * s),
-            2 => (f - x * s, f - y * s),
-            _ => (y * s, f - x * s),
+            0 | 2 => (x * s, y * s),
+            _ => (y * s, x * s),
         }
     }
 
+    /// Whether the sector's corner lies at the far side of the domain's first and
+    /// second axes.
+    fn far(&self) -> (bool, bool) {
+        [(false, false), (true, false), (true, true), (false, true)][self.corner]
+    }
+
     /// Domain coordinates as the fixed-point integers of keys.
-    fn fixed(&self, x: f64, y: f64) -> (u64, u64) {
-        let (a, b) = self.ab(x, y);
-        (
-            a.round().clamp(0.0, FULL as f64) as u64,
-            b.round().clamp(0.0, FULL as f64) as u64,
-        )
+    fn fixed(&self, x: f64, y: f64) -> (Fixed, Fixed) {
+        let (da, db) = self.offsets(x, y);
+        let (fa, fb) = self.far();
+        let snap = |d: f64, far: bool| {
+            let d = d.round().clamp(0.0, FULL as f64) as Fixed;
+            if far {
+                FULL - d
+            } else {
+                d
+            }
+        };
+        (snap(da, fa), snap(db, fb))
     }
 
     /// The characteristic map and its frame derivatives at (x, y).
     fn chi(&self, x: f64, y: f64) -> Result<Option<Chart>> {
         let d = &self.domains.list[self.domain as usize];
-        let (a, b) = self.ab(x, y);
+        let (da, db) = self.offsets(x, y);
         let scale = if d.sub.is_some() { 0.5 } else { 1.0 };
-        let (u, v) = d.uv_real(a, b);
-        let Some(s) = self.evaluator.characteristic_map(
+        let unit = |o: f64| (o / FULL as f64).clamp(0.0, 1.0);
+        let point = FacePoint::near_corner(
             d.face as usize,
-            u.clamp(0.0, f64::MAX),
-            v.clamp(0.0, f64::MAX),
-        )?
-        else {
+            d.sub.map(|s| s as usize),
+            self.corner as u8,
+            unit(da),
+            unit(db),
+        );
+        let Some(s) = self.evaluator.characteristic_map_at(&point)? else {
             return Ok(None);
         };
         // d(u, v)/dx and d(u, v)/dy of the frame.
@@ -303,7 +317,7 @@ fn sector_patch(
     // smallest barycentric coordinate is largest: points just outside both chords
     // extrapolate the nearer triangle), and x's coordinates there.
     let barycentric = |x: [f64; 2]| {
-        let coords = |(_, p, q): &([(u64, u64); 3], [f64; 2], [f64; 2])| {
+        let coords = |(_, p, q): &([(Fixed, Fixed); 3], [f64; 2], [f64; 2])| {
             let det = p[0] * q[1] - p[1] * q[0];
             let bp = (x[0] * q[1] - x[1] * q[0]) / det;
             let bq = (p[0] * x[1] - p[1] * x[0]) / det;
@@ -385,6 +399,10 @@ fn sub(a: [f64; 2], b: [f64; 2]) -> [f64; 2] {
 /// stay distinct grid points (the bisection along a spoke needs a few).
 const RING_MARGIN_BITS: f64 = 4.0;
 
+/// Most bisection steps along a spoke: halvings down to the innermost ring (at most
+/// [`super::domain::BITS`]) and then 53 more.
+const SPOKE_BISECTIONS: usize = 200;
+
 /// λ of a sector's EV (from the map's own self-similarity along the spoke), the radial
 /// step h ≤ γ / `density` (γ = (1 − λ)/λ, equal steps below 1), and the ring radii h,
 /// 2h, … below 1 that the domain grid can hold; `None` where the EV has no
@@ -392,7 +410,7 @@ const RING_MARGIN_BITS: f64 = 4.0;
 ///
 /// A ring at radius ρ lies log(1/ρ)/log(1/λ) levels below the sector's cell, since the
 /// map scales by λ per level: with λ near 1, or many rings per step, the innermost ring
-/// would fall below the domain grid's 2⁻⁶⁰ of a face. That is refused with the largest
+/// would fall below the domain grid's 2⁻¹²⁰ of a face. That is refused with the largest
 /// ring density that fits (an unsupported request, not a broken polygonization).
 fn sector_radii(frame: &Frame, density: u32) -> Result<Option<(f64, f64, Vec<f64>)>> {
     let Some((end, _)) = frame.chi(1.0, 0.0)? else {
@@ -443,9 +461,14 @@ fn spoke_points(
     let mut keys = Vec::with_capacity(radii.len());
     for &rho in radii {
         // |χ| grows monotonically along the straight spoke: bisection on t.
+        // Halving from the end until the point is inside, then to f64's relative
+        // precision: a ring 100 levels deep sits within 2⁻¹⁰⁰ of the EV.
         let (mut lo, mut hi) = (0.0f64, 1.0f64);
-        for _ in 0..60 {
-            let mid = 0.5 * (lo + hi);
+        for _ in 0..SPOKE_BISECTIONS {
+            if hi - lo <= hi * f64::EPSILON {
+                break;
+            }
+            let mid = if lo == 0.0 { 0.5 * hi } else { 0.5 * (lo + hi) };
             let (x, y) = at(mid);
             if norm(frame.chi_at(x, y)?) < rho * full {
                 lo = mid;
@@ -459,7 +482,7 @@ fn spoke_points(
     Ok(keys)
 }
 
-fn locate(d: &super::domain::Domain, index: u32, key: PointKey) -> Result<(u64, u64)> {
+fn locate(d: &super::domain::Domain, index: u32, key: PointKey) -> Result<(Fixed, Fixed)> {
     d.locate(index, key)
         .ok_or_else(|| Error::Internal(format!("exact: spoke point {key:?} is not on its sector")))
 }
@@ -521,12 +544,15 @@ fn invert(frame: &Frame, target: [f64; 2], guess: (f64, f64)) -> Result<(f64, f6
         x -= h * sx;
         y -= h * sy;
     }
-    Ok((x.clamp(1e-12, 1.0 - 1e-12), y.clamp(1e-12, 1.0 - 1e-12)))
+    // Strictly inside the cell, off both spokes: relative to the point's own size,
+    // since a ring may lie 100 levels below the cell.
+    let floor = 1e-12 * x.max(y).max(f64::MIN_POSITIVE);
+    Ok((x.clamp(floor, 1.0 - 1e-12), y.clamp(floor, 1.0 - 1e-12)))
 }
 
 /// A ring of points from spoke a to spoke b, each with its fraction of the way along
 /// (arc length in the characteristic map).
-type Ring = Vec<((u64, u64), f64)>;
+type Ring = Vec<((Fixed, Fixed), f64)>;
 
 /// Triangles between consecutive rings, counter-clockwise. The strip between two rings
 /// advances on the ring whose next edge is centred earlier (by fraction of the way),

@@ -63,7 +63,7 @@ use crate::refine::{RefineOptions, RefinementPlan};
 use crate::scheme::{BoundaryInterpolation, Scheme};
 use crate::{Error, Result};
 use builder::{triangulate, Cell, ParamMesh};
-use domain::{Domains, FULL};
+use domain::{Domains, Fixed, FULL};
 use rayon::prelude::*;
 use sharp_normals::SharpFeatures;
 
@@ -232,6 +232,7 @@ pub fn tessellate(
                      level-n face touches at most one EV",
                 ));
             }
+            refuse_folded_maps(scheme, &topology, method)?;
             let style = match method {
                 Method::Exact => exact::Style::Exact,
                 Method::BezierSpokes => exact::Style::Spokes,
@@ -257,6 +258,34 @@ pub fn tessellate(
     Ok(out)
 }
 
+/// The characteristic-map methods place their rings through the map: where it is not
+/// injective (a tuned scheme beyond its regular range, e.g. valence 3 from λ ≈ 0.93
+/// in the 1-ring family) the rings cross and the polygonization folds or cracks, so it
+/// is refused with the analysis that shows it.
+fn refuse_folded_maps(scheme: &dyn Scheme, topology: &Topology, method: Method) -> Result<()> {
+    for n in crate::analysis::extraordinary_valences(topology) {
+        // Catmull-Clark's own rules have an injective map at every valence (Peters and
+        // Reif); only tuned valences need the (dense, O(n³)) analysis.
+        if !matches!(scheme.neighbourhood_rules(n), Ok(Some(_))) {
+            continue;
+        }
+        let Ok(c) = crate::analysis::characteristic(scheme, n) else {
+            continue;
+        };
+        if !c.injective {
+            return Err(Error::Unsupported(format!(
+                "{method}: the characteristic map of {scheme} at valence {n} is not \
+                 injective (its Jacobian changes sign: limitsurf scheme analyze --valence \
+                 {n} --scheme {scheme}), so rings placed through it would cross; use \
+                 uniform, limit or adaptive, or a λ at which the map is injective",
+                method = method.name(),
+                scheme = scheme.name(),
+            )));
+        }
+    }
+    Ok(())
+}
+
 /// The Bézier methods: their points onto the sector's Bézier curves and triangles
 /// (corners and corner normals the exact limit ones). Their normals stay the exact
 /// limit normals at their parameters.
@@ -276,7 +305,7 @@ fn move_onto_bezier(
         .enumerate()
         .map(|(i, v)| (domains.list[v.domain as usize].key(v.domain, v.a, v.b), i))
         .collect();
-    let key = |d: u32, (a, b): (u64, u64)| domains.list[d as usize].key(d, a, b);
+    let key = |d: u32, (a, b): (Fixed, Fixed)| domains.list[d as usize].key(d, a, b);
     for m in moved {
         let Some(&i) = id.get(&key(m.domain, m.point)) else {
             continue;
@@ -301,8 +330,8 @@ fn grid_cells(domains: &Domains, n: u32) -> Vec<Cell> {
     for (d, dom) in domains.list.iter().enumerate() {
         let level = n.saturating_sub(dom.level());
         let size = FULL >> level;
-        for j in 0..1u64 << level {
-            for i in 0..1u64 << level {
+        for j in 0..1 << level {
+            for i in 0..1 << level {
                 cells.push(Cell {
                     domain: d as u32,
                     level,
@@ -321,16 +350,12 @@ fn evaluate_vertices(
     evaluator: &Evaluator,
     param: &ParamMesh,
 ) -> Result<Vec<crate::eval::LimitSample>> {
-    let points: Vec<(usize, f64, f64)> = param
+    let points: Vec<crate::eval::FacePoint> = param
         .vertices
         .iter()
-        .map(|v| {
-            let d = &domains.list[v.domain as usize];
-            let (u, w) = d.uv(v.a, v.b);
-            (d.face as usize, u, w)
-        })
+        .map(|v| domains.list[v.domain as usize].face_point(v.a, v.b))
         .collect();
-    evaluator.evaluate_many(&points).into_iter().collect()
+    evaluator.evaluate_many_at(&points).into_iter().collect()
 }
 
 /// The regular edge length of level n: the median limit edge of the level-n grid away
@@ -359,9 +384,8 @@ fn regular_edge_length(domains: &Domains, evaluator: &Evaluator, cells: &[Cell])
 /// Limit points at corners 0, 1 and 3 of a cell.
 fn corner_points(domains: &Domains, evaluator: &Evaluator, c: &Cell) -> Result<[[f64; 3]; 3]> {
     let d = &domains.list[c.domain as usize];
-    let at = |(a, b): (u64, u64)| -> Result<[f64; 3]> {
-        let (u, v) = d.uv(a, b);
-        Ok(evaluator.evaluate(d.face as usize, u, v)?.position)
+    let at = |(a, b): (Fixed, Fixed)| -> Result<[f64; 3]> {
+        Ok(evaluator.evaluate_at(&d.face_point(a, b))?.position)
     };
     let k = c.corners();
     Ok([at(k[0])?, at(k[1])?, at(k[3])?])
@@ -396,19 +420,17 @@ fn refine_near_ev(
     let limit = n + MAX_EXTRA_LEVELS;
     while !open.is_empty() {
         // Each open cell's corner and its two neighbours along the cell's edges.
-        let points: Vec<(usize, f64, f64)> = open
+        let points: Vec<crate::eval::FacePoint> = open
             .iter()
             .flat_map(|(c, k)| {
                 let d = &domains.list[c.domain as usize];
                 let corners = c.corners();
-                [corners[*k], corners[(k + 1) % 4], corners[(k + 3) % 4]].map(|(a, b)| {
-                    let (u, v) = d.uv(a, b);
-                    (d.face as usize, u, v)
-                })
+                [corners[*k], corners[(k + 1) % 4], corners[(k + 3) % 4]]
+                    .map(|(a, b)| d.face_point(a, b))
             })
             .collect();
         let samples: Vec<crate::eval::LimitSample> = evaluator
-            .evaluate_many(&points)
+            .evaluate_many_at(&points)
             .into_iter()
             .collect::<Result<_>>()?;
         let mut next = Vec::new();
@@ -437,7 +459,7 @@ fn refine_near_ev(
 fn ev_corner(domains: &Domains, c: &Cell) -> Option<usize> {
     let d = &domains.list[c.domain as usize];
     let corners = c.corners();
-    const DOMAIN: [(u64, u64); 4] = [(0, 0), (FULL, 0), (FULL, FULL), (0, FULL)];
+    const DOMAIN: [(Fixed, Fixed); 4] = [(0, 0), (FULL, 0), (FULL, FULL), (0, FULL)];
     (0..4).find(|&k| d.extraordinary[k] && corners[k] == DOMAIN[k])
 }
 
@@ -478,8 +500,8 @@ fn refined_vertex(
     plan: &RefinementPlan,
     start: usize,
     face: usize,
-    a: u64,
-    b: u64,
+    a: Fixed,
+    b: Fixed,
     steps: usize,
 ) -> usize {
     let (mut f, mut x, mut y) = (face, a, b);
