@@ -466,3 +466,64 @@ fn progress_shows_on_a_terminal_and_on_request_only() {
         "{screen}"
     );
 }
+
+/// Valid input that used to be refused or to run for minutes: a pillow (two quads back
+/// to back, a closed and consistently oriented manifold) refines and polygonizes; a
+/// valence-512 fan refines, renders and is analysed (the analysis is per Fourier
+/// block, not a dense eigenproblem of the 3073 × 3073 local matrix).
+#[test]
+fn a_pillow_and_a_valence_512_fan_are_accepted() {
+    let dir = scratch("unusual");
+    let pillow = dir.join("pillow.obj");
+    std::fs::write(
+        &pillow,
+        "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nf 1 2 3 4\nf 4 3 2 1\n",
+    )
+    .unwrap();
+    let out = dir.join("out.obj");
+    for args in [
+        vec!["refine", s(&pillow), "-n", "2", "-o", s(&out)],
+        vec!["tessellate", s(&pillow), "-m", "limit", "-o", s(&out)],
+    ] {
+        let o = limitsurf(&args);
+        assert!(o.status.success(), "{args:?}: {}", stderr(&o));
+    }
+    let fan = dir.join("fan.obj");
+    let o = limitsurf(&["shape", "fan-512x2", "-o", s(&fan)]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let png = dir.join("fan.png");
+    for args in [
+        vec!["refine", s(&fan), "-n", "1", "-o", s(&out)],
+        vec![
+            "refine",
+            s(&fan),
+            "-n",
+            "1",
+            "--scheme",
+            "bounded:lambda=0.9",
+            "-o",
+            s(&out),
+        ],
+        vec![
+            "render",
+            s(&fan),
+            "--width",
+            "64",
+            "--height",
+            "48",
+            "-o",
+            s(&png),
+        ],
+        vec![
+            "scheme",
+            "analyze",
+            "--valence",
+            "512",
+            "--scheme",
+            "bounded:lambda=0.9",
+        ],
+    ] {
+        let o = limitsurf(&args);
+        assert!(o.status.success(), "{args:?}: {}", stderr(&o));
+    }
+}

@@ -64,8 +64,13 @@ impl Evaluator {
             options.triangles == crate::mesh::TriangleSubdivision::Smooth && !base.is_all_quads();
         let tagged = !state.is_plain(&base) || smooth_triangles;
         // Semi-sharp sharpness must run out before the surface is self-similar anywhere.
+        // An all-quad cage may already be isolated as it is (a regular torus, or EVs five
+        // rings apart): then no level is refined at all, a quarter of the memory and
+        // patches four times larger, so fewer cache misses per point.
         let first = if tagged {
             decay_levels(&state).max(1)
+        } else if base.is_all_quads() {
+            0
         } else {
             1
         };

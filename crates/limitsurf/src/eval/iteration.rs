@@ -41,7 +41,7 @@ pub(super) fn step(tpl: &Template, d: &mut Vec<[f64; 3]>) -> i32 {
     const TINY: f64 = 1.0 / (1u64 << 60) as f64;
     if largest > 0.0 && largest < TINY {
         let scale = (largest.log2().floor() as i32).min(-1);
-        let factor = 2f64.powi(-scale);
+        let factor = crate::limit::pow2(-scale);
         next.iter_mut().flatten().for_each(|x| *x *= factor);
         exponent = -scale;
     }

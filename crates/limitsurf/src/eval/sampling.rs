@@ -12,7 +12,7 @@ use super::iteration::combine;
 use super::param::Jacobian;
 use super::template::Row;
 use super::LimitSample;
-use crate::limit::unit_cross;
+use crate::limit::{pow2, unit_cross};
 
 /// A point whose exit quad is known, waiting for the net `steps − 2` levels down.
 #[derive(Debug, Clone, Copy)]
@@ -71,15 +71,15 @@ pub(super) fn sample_from(
     exponent: i32,
     depth: u32,
 ) -> LimitSample {
-    let down = 2f64.powi(-exponent);
+    let down = pow2(-exponent);
     let position = std::array::from_fn(|k| origin[k] + values[0][k] * down);
     // Derivative scale 2^(levels − exponent), computed in one power so that it
     // overflows only when the derivative itself exceeds f64.
     let first = jac.exponent - exponent;
-    let [du, dv] = jac.first(values[1], values[2], 2f64.powi(first));
+    let [du, dv] = jac.first(values[1], values[2], pow2(first));
     let second = jac.second(
         [values[3], values[4], values[5]],
-        2f64.powi(2 * jac.exponent - exponent),
+        pow2(2 * jac.exponent - exponent),
     );
     // The normal from unscaled derivatives: finite however deep the point.
     let [nu, nv] = jac.first(values[1], values[2], 1.0);

@@ -25,4 +25,4 @@ mod sharp;
 mod unit_normal;
 
 pub use plan::{limit_points, LimitFrame, LimitPlan, MAX_PRE_STEPS};
-pub(crate) use unit_normal::{power_scaled, unit_cross};
+pub(crate) use unit_normal::{pow2, power_scaled, unit_cross};
