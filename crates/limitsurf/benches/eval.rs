@@ -112,7 +112,10 @@ fn benches(c: &mut Criterion) {
             ev.evaluate_many(points).iter().all(Result::is_ok),
             "{name}: a point failed"
         );
-        group.bench_function(*name, |b| b.iter(|| ev.evaluate_many(black_box(points))));
+        let mut out = Vec::new();
+        group.bench_function(*name, |b| {
+            b.iter(|| ev.evaluate_many_into(black_box(points), &mut out))
+        });
     }
     group.finish();
 

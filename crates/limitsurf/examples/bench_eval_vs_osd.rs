@@ -18,7 +18,7 @@
 //! * **e** n-gons: 50 000 uniform points on `prism(6)` (two hexagons, in OpenSubdiv's
 //!   quad sub-face layout).
 //!
-//! limitsurf: `Evaluator::new` (median of R builds) and `Evaluator::evaluate_many`
+//! limitsurf: `Evaluator::new` (median of R builds) and `Evaluator::evaluate_many_into`
 //! (median of R runs) on rayon's global pool and on a one-thread pool. OpenSubdiv, through
 //! `tests/oracle/osd_oracle.cpp eval` (single-threaded, double precision): `Bfr::Surface`
 //! with its default approximation levels and with level 10, and a `Far::PatchTable`
@@ -252,16 +252,19 @@ fn measure_ours(set: &Set, reps: u32, one_thread: &rayon::ThreadPool) -> Result<
     let max_depth = ok.iter().map(|s| s.depth).max().unwrap_or(0);
     let mean_depth = ok.iter().map(|s| f64::from(s.depth)).sum::<f64>() / ok.len().max(1) as f64;
 
+    // Into one buffer reused between runs, as OpenSubdiv's callers write into arrays
+    // they allocated beforehand (`evaluate_many_into`).
     let timed = |pool: Option<&rayon::ThreadPool>| {
         let mut t = Vec::new();
+        let mut out = Vec::new();
         for _ in 0..reps {
             let t0 = Instant::now();
-            let r = match pool {
-                Some(p) => p.install(|| ev.evaluate_many(black_box(&set.points))),
-                None => ev.evaluate_many(black_box(&set.points)),
+            match pool {
+                Some(p) => p.install(|| ev.evaluate_many_into(black_box(&set.points), &mut out)),
+                None => ev.evaluate_many_into(black_box(&set.points), &mut out),
             };
             t.push(since(t0));
-            black_box(&r);
+            black_box(&out);
         }
         median(t)
     };

@@ -3,12 +3,9 @@
 use super::bspline;
 use super::face_point::{Coord, FacePoint};
 use super::isolation::{isolate, spline_nets, FaceKind, Instance};
-use super::iteration::{step, widen};
 use super::net::Net;
 use super::param::{Jacobian, QuadMap, SubFaces};
-use super::sampling::{
-    deep_net, finish_deep, finish_pending, finish_shallow, sample_from, vertex_sample, Pending,
-};
+use super::sampling::{finish_pending, finish_shallow, sample_from, vertex_sample, Pending};
 use super::template::{Step, Template, RINGS};
 use super::{EvalOptions, LimitSample};
 use crate::mesh::{PolyMesh, Topology};
@@ -16,7 +13,6 @@ use crate::refine::internal::{is_semi_sharp, LevelSharpness};
 use crate::refine::RefinementPlan;
 use crate::scheme::{BoundaryInterpolation, Scheme};
 use crate::{Error, Result};
-use rayon::prelude::*;
 use std::sync::Arc;
 
 /// Most uniform steps the evaluator takes to separate irregular vertices.
@@ -26,9 +22,6 @@ pub const MAX_ISOLATION_LEVELS: usize = 6;
 /// point is evaluated at the corner of its level-1020 patch: the subnormal range of f64
 /// carries no further parameter information that a position could resolve.
 pub const MAX_DEPTH: u32 = 1100;
-
-/// Fewest points per parallel task in [`Evaluator::evaluate_many`].
-const CHUNK: usize = 256;
 
 /// Exact limit evaluation of one surface (mesh, scheme, rules).
 ///
@@ -47,7 +40,7 @@ pub struct Evaluator {
     kinds: Vec<FaceKind>,
     nets: Vec<[u32; 16]>,
     phantom_nets: Vec<Net>,
-    instances: Vec<Instance>,
+    pub(super) instances: Vec<Instance>,
     /// Per face of the isolated level, a hole (empty when there is none).
     holes: Vec<bool>,
 }
@@ -189,99 +182,6 @@ impl Evaluator {
         ))
     }
 
-    /// [`Evaluator::evaluate`] at many points, in parallel; points near the same
-    /// irregular vertex share the subdivision work (sorted by depth, each chunk iterates
-    /// once to its deepest point).
-    pub fn evaluate_many(&self, points: &[(usize, f64, f64)]) -> Vec<Result<LimitSample>> {
-        self.evaluate_many_with(points, |&(f, u, v)| self.face_point(f, u, v))
-    }
-
-    /// [`Evaluator::evaluate_many`] at [`FacePoint`]s.
-    pub fn evaluate_many_at(&self, points: &[FacePoint]) -> Vec<Result<LimitSample>> {
-        self.evaluate_many_with(points, |p| Ok(*p))
-    }
-
-    fn evaluate_many_with<P: Sync>(
-        &self,
-        points: &[P],
-        point: impl Fn(&P) -> Result<FacePoint> + Sync,
-    ) -> Vec<Result<LimitSample>> {
-        // Finished samples in place; the rest wait, with a placeholder, for their
-        // iteration.
-        let (mut out, waiting): (Vec<Result<LimitSample>>, Vec<Option<Pending>>) = points
-            .par_iter()
-            .map(|p| match point(p).and_then(|p| self.descend(&p)) {
-                Ok(Descent::Done(s)) => (Ok(s), None),
-                Ok(Descent::Pending(p)) => (Ok(PLACEHOLDER), Some(p)),
-                Err(e) => (Err(e), None),
-            })
-            .unzip();
-        // (instance, steps, exit, point) of every waiting point.
-        let mut pending: Vec<(u32, u32, u32, u32)> = waiting
-            .iter()
-            .enumerate()
-            .filter_map(|(i, p)| p.map(|p| (p.instance, p.steps, p.exit, i as u32)))
-            .collect();
-        if pending.is_empty() {
-            return out;
-        }
-        pending.par_sort_unstable();
-        // Chunks share one iteration each: as large as possible while every thread
-        // still gets a few.
-        let chunk = (pending.len() / (4 * rayon::current_num_threads())).clamp(CHUNK, 16 * CHUNK);
-        let mut chunks: Vec<&[(u32, u32, u32, u32)]> = Vec::new();
-        for run in pending.chunk_by(|a, b| a.0 == b.0) {
-            chunks.extend(run.chunks(chunk));
-        }
-        let finished: Vec<Vec<(u32, LimitSample)>> = chunks
-            .par_iter()
-            .map(|chunk| self.finish_chunk(chunk, &waiting))
-            .collect();
-        for (i, s) in finished.into_iter().flatten() {
-            out[i as usize] = Ok(s);
-        }
-        out
-    }
-
-    /// One iteration chain for points of one instance sorted by depth.
-    fn finish_chunk(
-        &self,
-        chunk: &[(u32, u32, u32, u32)],
-        waiting: &[Option<Pending>],
-    ) -> Vec<(u32, LimitSample)> {
-        let inst = &self.instances[chunk[0].0 as usize];
-        let mut d = inst.offsets.clone();
-        let mut exponent = 0i32;
-        let mut done = 0usize;
-        let mut out = Vec::with_capacity(chunk.len());
-        // Widened offsets of the current depth, and the last net (points sorted by
-        // depth then exit quad share both).
-        let mut wide: Option<Vec<[f64; 3]>> = None;
-        let mut last: Option<(u32, u32, [[f64; 3]; 16])> = None;
-        for &(_, steps, _, i) in chunk {
-            let Some(p) = &waiting[i as usize] else {
-                continue;
-            };
-            let target = steps.saturating_sub(2) as usize;
-            while done < target {
-                exponent += step(&inst.template, &mut d);
-                done += 1;
-                wide = None;
-            }
-            let net = match last {
-                Some((s, e, net)) if s == steps && e == p.exit => net,
-                _ => {
-                    let d3 = wide.get_or_insert_with(|| widen(&inst.template, &d));
-                    let net = deep_net(inst, p, d3);
-                    last = Some((steps, p.exit, net));
-                    net
-                }
-            };
-            out.push((i, finish_deep(inst, p, &net, exponent)));
-        }
-        out
-    }
-
     /// The sample of a B-spline patch of the isolated level with control points `pts`.
     fn patch_sample(&self, pts: &[[f64; 3]; 16], s: f64, t: f64, jac: Jacobian) -> LimitSample {
         let values = bspline::evaluate(pts, s, t);
@@ -289,7 +189,7 @@ impl Evaluator {
     }
 
     /// Locate the point on the isolated level and descend through its region.
-    fn descend(&self, point: &FacePoint) -> Result<Descent> {
+    pub(super) fn descend(&self, point: &FacePoint) -> Result<Descent> {
         let (f, s, t, jac) = self.locate(point)?;
         if self.holes.get(f) == Some(&true) {
             return Err(Error::invalid(
@@ -397,7 +297,7 @@ impl Evaluator {
 
     /// (face, u, v) as a [`FacePoint`]: a quad's square, or the n-gon sub-face that
     /// holds it.
-    fn face_point(&self, face: usize, u: f64, v: f64) -> Result<FacePoint> {
+    pub(super) fn face_point(&self, face: usize, u: f64, v: f64) -> Result<FacePoint> {
         let size = self.face_size(face)?;
         if size == 4 {
             if !(0.0..=1.0).contains(&u) || !(0.0..=1.0).contains(&v) {
@@ -522,7 +422,7 @@ fn has_semi_sharp(state: &LevelSharpness) -> bool {
 }
 
 /// Stands in for a sample until its iteration has run.
-const PLACEHOLDER: LimitSample = LimitSample {
+pub(super) const PLACEHOLDER: LimitSample = LimitSample {
     position: [0.0; 3],
     du: [0.0; 3],
     dv: [0.0; 3],
@@ -535,7 +435,7 @@ const PLACEHOLDER: LimitSample = LimitSample {
 };
 
 /// Separate descents: done, or waiting for the subdivision iteration.
-enum Descent {
+pub(super) enum Descent {
     Done(LimitSample),
     Pending(Pending),
 }

@@ -58,6 +58,7 @@
 //!   O(depth) near an irregular vertex, shared between points of the same vertex in
 //!   [`Evaluator::evaluate_many`].
 
+mod batch;
 mod bspline;
 mod characteristic;
 mod edge_tangents;
