@@ -9,8 +9,8 @@
 //! split along one diagonal.
 
 use super::domain::{Domains, Fixed, PointKey, FULL};
+use super::fast_hash::{self, FastMap};
 use rayon::prelude::*;
-use std::collections::HashMap;
 
 /// A square cell of a domain: [a, a + size] × [b, b + size], size = FULL >> level.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -112,7 +112,7 @@ pub fn triangulate(domains: &Domains, cells: &[Cell], patches: &[Patch]) -> Para
             })
         })
         .collect();
-    let mut index: HashMap<PointKey, u32> = HashMap::with_capacity(corner_keys.len() / 3);
+    let mut index: FastMap<PointKey, u32> = fast_hash::with_capacity(corner_keys.len() / 3);
     let mut mesh = ParamMesh::default();
     let patch_keys = patches.iter().flat_map(|p| {
         p.points.iter().map(|&(a, b)| {
@@ -209,7 +209,7 @@ pub fn triangulate(domains: &Domains, cells: &[Cell], patches: &[Patch]) -> Para
 /// Append, in order from `p` to `q`, the existing vertices strictly inside the cell
 /// edge p–q (the corners of finer cells beside it), by bisection.
 fn edge_points(
-    index: &HashMap<PointKey, u32>,
+    index: &FastMap<PointKey, u32>,
     key: &impl Fn(u32, Fixed, Fixed) -> PointKey,
     domain: u32,
     p: (Fixed, Fixed),

@@ -3,11 +3,11 @@
 
 use super::builder::ParamMesh;
 use super::domain::{Domains, FULL};
+use super::fast_hash::{self, FastMap};
 use crate::eval::LimitSample;
 use crate::io::{write_ply_with, PlyEncoding, PropertyValues, VertexProperty};
 use crate::mesh::PolyMesh;
 use crate::Result;
-use std::collections::HashMap;
 use std::path::Path;
 
 /// Where a vertex sits on the limit surface's parameterization.
@@ -182,7 +182,8 @@ impl TriMesh {
     /// The diagonals that split a quad cell and the spokes of a transition fan are left
     /// out, so `uniform` and `limit` show the level-n quads, as TR-689's figures do.
     pub fn polygon_edges(&self) -> Vec<[u32; 2]> {
-        let mut sides: HashMap<[u32; 2], (u32, u32)> = HashMap::new();
+        let mut sides: FastMap<[u32; 2], (u32, u32)> =
+            fast_hash::with_capacity(self.triangles.len() * 3 / 2 + 16);
         for (t, &polygon) in self.triangles.iter().zip(&self.triangle_polygon) {
             for k in 0..3 {
                 let (a, b) = (t[k], t[(k + 1) % 3]);
@@ -208,7 +209,8 @@ impl TriMesh {
 
     /// How the triangles share their edges.
     pub fn edge_counts(&self) -> EdgeCounts {
-        let mut uses: HashMap<(u32, u32), (u32, u32)> = HashMap::new();
+        let mut uses: FastMap<(u32, u32), (u32, u32)> =
+            fast_hash::with_capacity(self.triangles.len() * 3 / 2 + 16);
         for t in &self.triangles {
             for k in 0..3 {
                 let point = |i: u32| self.same_point.get(i as usize).copied().unwrap_or(i);

@@ -51,6 +51,7 @@
 pub mod builder;
 pub mod domain;
 mod exact;
+mod fast_hash;
 mod mesh;
 mod sharp_normals;
 
