@@ -18,7 +18,14 @@ pub fn parse_scheme(text: &str) -> Result<Box<dyn Scheme>> {
         t if t.starts_with("file:") => {
             let path = std::path::Path::new(&t["file:".len()..]);
             crate::outputs::input(path);
+            // Each listed valence is analysed; one without rotational symmetry takes a
+            // dense eigen-analysis, cubic in the valence (seconds at valence 200).
+            crate::progress::phase(format!(
+                "loading {} and analysing each of its valences",
+                path.display()
+            ));
             let (scheme, reports) = limitsurf::analysis::load_scheme(path)?;
+            crate::progress::finish();
             for r in &reports {
                 eprintln!(
                     "limitsurf: {}: valence {}: lambda {:.9}, mu {:.9}",

@@ -2,6 +2,15 @@
 
 /// The limit surface at one point: position, derivatives with respect to the base
 /// face's (u, v), and the unit normal.
+///
+/// Next to an extraordinary vertex whose subdominant eigenvalue λ exceeds ½
+/// (Catmull-Clark's valences 5 and up, tuned valences with λ > ½) the derivatives with
+/// respect to (u, v) grow without bound, like (2λ)ᵏ at depth k, and the second ones like
+/// (4λ)ᵏ. Hundreds of levels deep they exceed f64 and are ±∞: at u = 10⁻³⁰⁰ beside
+/// a cube corner under `bounded:lambda=0.888` the second derivatives are infinite and
+/// `du` is 3·10²⁴⁸ (`tests/regressions.rs` of `limitsurf-fuzz`). That is the true value
+/// out of range, not an error: `position` and `normal` are computed apart from those
+/// scales and stay finite and exact at any depth.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct LimitSample {
     /// Limit position.
