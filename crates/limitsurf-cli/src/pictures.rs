@@ -148,11 +148,15 @@ pub fn close_up(
         frame.normals[3 * v + 1],
         frame.normals[3 * v + 2],
     ];
+    // Scaled by the largest component, so that cages at 1e-200 or 1e200 neither
+    // underflow nor overflow the squares.
     let dist = |p: [f64; 3]| {
-        (0..3)
-            .map(|i| (p[i] - target[i]).powi(2))
-            .sum::<f64>()
-            .sqrt()
+        let d: [f64; 3] = std::array::from_fn(|i| p[i] - target[i]);
+        let m = d.iter().fold(0.0f64, |m, x| m.max(x.abs()));
+        if m == 0.0 || !m.is_finite() {
+            return m;
+        }
+        m * d.iter().map(|x| (x / m).powi(2)).sum::<f64>().sqrt()
     };
     let h = 0.5f64.powi(levels as i32);
     let mut reach = 0.0f64;
@@ -172,9 +176,17 @@ pub fn close_up(
             }
         }
     }
+    // A degenerate neighbourhood (every far point on the target) still gets a view,
+    // at a size relative to the cage's.
+    if reach <= 0.0 {
+        reach = 1e-9
+            * (0..frame.positions.len() / 3)
+                .map(|i| dist(at(i)))
+                .fold(0.0, f64::max);
+    }
     Ok(View::CloseUp {
         target,
         direction,
-        radius: zoom * reach.max(1e-9),
+        radius: zoom * reach.max(f64::MIN_POSITIVE),
     })
 }

@@ -527,3 +527,62 @@ fn a_pillow_and_a_valence_512_fan_are_accepted() {
         assert!(o.status.success(), "{args:?}: {}", stderr(&o));
     }
 }
+
+/// `render` of a cube at 1e-100 or 1e200 draws the unit cube's picture, byte for byte,
+/// in the default view and in the close-up of an EV (whose radius used to underflow to
+/// an empty picture, or overflow to a refusal).
+#[test]
+fn render_draws_every_scale_alike() {
+    let dir = scratch("scales");
+    let unit = cube(&dir);
+    let text = std::fs::read_to_string(&unit).unwrap();
+    let scaled = |factor: f64| {
+        let path = dir.join(format!("cube-{factor:e}.obj"));
+        let body: String = text
+            .lines()
+            .map(|l| match l.strip_prefix("v ") {
+                Some(xyz) => {
+                    let v: Vec<String> = xyz
+                        .split_whitespace()
+                        .map(|t| format!("{:?}", t.parse::<f64>().unwrap() * factor))
+                        .collect();
+                    format!("v {}\n", v.join(" "))
+                }
+                None => format!("{l}\n"),
+            })
+            .collect();
+        std::fs::write(&path, body).unwrap();
+        path
+    };
+    for view in ["three-quarter", "close-up"] {
+        let picture = |mesh: &Path, name: &str| {
+            let png = dir.join(format!("{name}-{view}.png"));
+            let o = limitsurf(&[
+                "render",
+                s(mesh),
+                "--method",
+                "exact",
+                "-n",
+                "2",
+                "--view",
+                view,
+                "--width",
+                "96",
+                "--height",
+                "72",
+                "-o",
+                s(&png),
+            ]);
+            assert!(o.status.success(), "{name} {view}: {}", stderr(&o));
+            std::fs::read(&png).unwrap()
+        };
+        let reference = picture(&unit, "unit");
+        for factor in [1e-100, 1e200] {
+            let mesh = scaled(factor);
+            assert!(
+                picture(&mesh, &format!("{factor:e}")) == reference,
+                "{view} at {factor:e} differs from the unit cube's"
+            );
+        }
+    }
+}
