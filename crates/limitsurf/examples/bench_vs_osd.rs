@@ -15,10 +15,19 @@
 //!   `TopologyRefinerFactory::Create` + `RefineUniform`, `PrimvarRefiner::Interpolate`
 //!   through all levels, and the flat stencil table of the last level (build, one eval).
 //!
+//! Then the polygonizations (`bench_vs_osd/polygonize.rs`): `uniform`, `limit`, `exact`
+//! and `bezier-triangles` under Catmull-Clark and `bounded:lambda=0.9` on TR-689's
+//! Figure-1 shape at levels 4–6 and on the torus 100×100 at levels 2 and 3, each whole
+//! `tessellate` call against OpenSubdiv's uniform refinement of the same cage to the same
+//! level, its nearest counterpart.
+//!
 //! It checks that both libraries produce the same number of vertices and faces and
 //! prints one Markdown table per mesh (or, with `--json`, one JSON object). Without the
 //! oracle (no g++ or libosd-dev) it prints the limitsurf rows and says why OpenSubdiv is
 //! missing.
+
+#[path = "bench_vs_osd/polygonize.rs"]
+mod polygonize;
 
 #[path = "../tests/common/oracle.rs"]
 mod oracle;
@@ -449,8 +458,13 @@ fn run(args: &Args) -> Result<bool, Error> {
             print_markdown(name, &ours, &theirs);
         }
     }
+    let polygons = polygonize::measure(args.reps)?;
+    if !args.json {
+        polygonize::print_markdown(&polygons);
+    }
     if args.json {
         let doc = json!({
+            "polygonization": polygonize::json(&polygons),
             "levels": LEVELS,
             "reps": args.reps,
             "rayon_threads": threads,
