@@ -146,6 +146,7 @@ fn analyze_command(args: &AnalyzeArgs) -> Result<()> {
         .into_iter()
         .map(|d| (d.layout, d.data, d.rings))
         .collect();
+    crate::progress::finish();
     if args.json {
         let mut v = to_json(&a, &scheme.name());
         v["characteristic_map"] = json!({
@@ -371,6 +372,7 @@ fn tune_command(args: &TuneArgs) -> Result<()> {
             t
         })
         .collect::<Result<Vec<_>, _>>()?;
+    crate::progress::finish();
     if args.json {
         let rows: Vec<Value> = results
             .iter()

@@ -193,6 +193,7 @@ pub fn run_compare(args: &CompareArgs) -> Result<()> {
             Err(e) => return Err(e),
         }
     }
+    crate::progress::finish();
     if rows.is_empty() {
         let why: Vec<String> = refused
             .iter()
