@@ -45,8 +45,13 @@ impl Evaluator {
     /// [`Evaluator::evaluate_many`] at [`FacePoint`]s.
     pub fn evaluate_many_at(&self, points: &[FacePoint]) -> Vec<Result<LimitSample>> {
         let mut out = Vec::new();
-        self.evaluate_many_with(points, |p| Ok(*p), &mut out);
+        self.evaluate_many_at_into(points, &mut out);
         out
+    }
+
+    /// [`Evaluator::evaluate_many_at`] into `out` (cleared first), reusing its memory.
+    pub fn evaluate_many_at_into(&self, points: &[FacePoint], out: &mut Vec<Result<LimitSample>>) {
+        self.evaluate_many_with(points, |p| Ok(*p), out)
     }
 
     fn evaluate_many_with<P: Sync>(

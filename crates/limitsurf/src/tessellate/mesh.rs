@@ -4,7 +4,6 @@
 use super::builder::ParamMesh;
 use super::domain::{Domains, FULL};
 use super::fast_hash::{self, FastMap};
-use crate::eval::LimitSample;
 use crate::io::{write_ply_with, PlyEncoding, PropertyValues, VertexProperty};
 use crate::mesh::PolyMesh;
 use crate::Result;
@@ -62,7 +61,7 @@ impl TriMesh {
     pub(crate) fn from_param(
         domains: &Domains,
         param: &ParamMesh,
-        samples: &[LimitSample],
+        samples: super::VertexSamples,
         n: u32,
     ) -> Self {
         let provenance = param
@@ -112,8 +111,8 @@ impl TriMesh {
         TriMesh {
             triangle_face,
             triangle_uv,
-            positions: samples.iter().flat_map(|s| s.position).collect(),
-            normals: samples.iter().flat_map(|s| s.normal).collect(),
+            positions: samples.positions,
+            normals: samples.normals,
             triangles: param.triangles.clone(),
             provenance,
             near_ev,

@@ -248,8 +248,11 @@ pub fn tessellate(
     };
     let param = triangulate(&domains, &cells, &patches);
     let samples = evaluate_vertices(&domains, &evaluator, &param)?;
-    let mut out = TriMesh::from_param(&domains, &param, &samples, n);
-    move_onto_bezier(&domains, &param, &samples, &moved, &mut out);
+    let blended = onto_bezier(&domains, &param, &samples, &moved);
+    let mut out = TriMesh::from_param(&domains, &param, samples, n);
+    for (i, p) in blended {
+        out.positions[3 * i..3 * i + 3].copy_from_slice(&p);
+    }
     if method == Method::Uniform {
         out.positions = refined_positions(mesh, &topology, scheme, options, &domains, &param)?;
     }
@@ -290,15 +293,15 @@ fn refuse_folded_maps(scheme: &dyn Scheme, topology: &Topology, method: Method) 
 /// The Bézier methods: their points onto the sector's Bézier curves and triangles
 /// (corners and corner normals the exact limit ones). Their normals stay the exact
 /// limit normals at their parameters.
-fn move_onto_bezier(
+fn onto_bezier(
     domains: &Domains,
     param: &ParamMesh,
-    samples: &[crate::eval::LimitSample],
+    samples: &VertexSamples,
     moved: &[exact::BezierPoint],
-    out: &mut TriMesh,
-) {
+) -> Vec<(usize, [f64; 3])> {
+    let mut out = Vec::new();
     if moved.is_empty() {
-        return;
+        return out;
     }
     let id: std::collections::HashMap<domain::PointKey, usize> = param
         .vertices
@@ -315,14 +318,14 @@ fn move_onto_bezier(
         let [Some(c0), Some(c1), Some(c2)] = corners else {
             continue;
         };
-        let p = [c0, c1, c2].map(|c| samples[c].position);
-        let n = [c0, c1, c2].map(|c| samples[c].normal);
+        let p = [c0, c1, c2].map(|c| samples.position(c));
+        let n = [c0, c1, c2].map(|c| samples.normal(c));
         let q = exact::bezier_triangle(p, n, m.beta);
-        let e = samples[i].position;
+        let e = samples.position(i);
         let w = m.exact;
-        let blended: [f64; 3] = std::array::from_fn(|k| q[k] + w * (e[k] - q[k]));
-        out.positions[3 * i..3 * i + 3].copy_from_slice(&blended);
+        out.push((i, std::array::from_fn(|k| q[k] + w * (e[k] - q[k]))));
     }
+    out
 }
 
 /// The level-n grid of every domain.
@@ -345,18 +348,62 @@ fn grid_cells(domains: &Domains, n: u32) -> Vec<Cell> {
     cells
 }
 
+/// Exact limit positions and normals of the parameter mesh's vertices, flat (x, y, z per
+/// vertex), as the output mesh keeps them.
+pub(crate) struct VertexSamples {
+    pub positions: Vec<f64>,
+    pub normals: Vec<f64>,
+}
+
+impl VertexSamples {
+    fn position(&self, i: usize) -> [f64; 3] {
+        [
+            self.positions[3 * i],
+            self.positions[3 * i + 1],
+            self.positions[3 * i + 2],
+        ]
+    }
+    fn normal(&self, i: usize) -> [f64; 3] {
+        [
+            self.normals[3 * i],
+            self.normals[3 * i + 1],
+            self.normals[3 * i + 2],
+        ]
+    }
+}
+
+/// Points evaluated per batch: the full samples (with second derivatives) of one batch
+/// at a time, instead of a sample per vertex of the whole mesh.
+const BATCH: usize = 1 << 16;
+
 /// Exact limit samples at every vertex of the parameter mesh.
 fn evaluate_vertices(
     domains: &Domains,
     evaluator: &Evaluator,
     param: &ParamMesh,
-) -> Result<Vec<crate::eval::LimitSample>> {
-    let points: Vec<crate::eval::FacePoint> = param
-        .vertices
-        .iter()
-        .map(|v| domains.list[v.domain as usize].face_point(v.a, v.b))
-        .collect();
-    evaluator.evaluate_many_at(&points).into_iter().collect()
+) -> Result<VertexSamples> {
+    let n = param.vertices.len();
+    let mut out = VertexSamples {
+        positions: Vec::with_capacity(3 * n),
+        normals: Vec::with_capacity(3 * n),
+    };
+    let mut points = Vec::with_capacity(BATCH.min(n));
+    let mut batch = Vec::new();
+    for chunk in param.vertices.chunks(BATCH) {
+        points.clear();
+        points.extend(
+            chunk
+                .iter()
+                .map(|v| domains.list[v.domain as usize].face_point(v.a, v.b)),
+        );
+        evaluator.evaluate_many_at_into(&points, &mut batch);
+        for s in batch.drain(..) {
+            let s = s?;
+            out.positions.extend_from_slice(&s.position);
+            out.normals.extend_from_slice(&s.normal);
+        }
+    }
+    Ok(out)
 }
 
 /// The regular edge length of level n: the median limit edge of the level-n grid away
