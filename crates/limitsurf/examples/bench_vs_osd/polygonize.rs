@@ -5,20 +5,23 @@
 //! many triangles. limitsurf's time is a whole `tessellate` call: its evaluator, the
 //! parameter mesh, exact limit positions and normals at every vertex.
 
+use super::args::Section;
+use super::common::{arrays, median, num, parse_json, since, Error, OSD_BOUNDARY};
 use super::oracle;
-use super::{median, since, Error, OSD_BOUNDARY};
+use super::report::{Row, Table};
 use limitsurf::mesh::PolyMesh;
 use limitsurf::scheme::{Bounded, CatmullClark, Scheme};
 use limitsurf::tessellate::{tessellate, Method, TessellateOptions};
-use serde_json::{json, Value};
 use std::time::Instant;
 
 /// One comparison: a method under a scheme at a level of one cage.
-pub struct PolyRow {
-    pub phase: String,
-    pub triangles: usize,
-    pub ours: f64,
-    pub theirs: Option<f64>,
+struct PolyRow {
+    phase: String,
+    triangles: usize,
+    ours: f64,
+    theirs: Option<f64>,
+    /// Under a tuned scheme, which OpenSubdiv does not have.
+    tuned: bool,
 }
 
 /// The cages and levels measured: TR-689's Figure-1 shape at levels 4–6 and a
@@ -46,8 +49,8 @@ const METHODS: [Method; 4] = [
 ];
 
 /// Every row, limitsurf timed over `reps` runs (median), OpenSubdiv's refinement once
-/// per cage and level (its own medians over `reps`).
-pub fn measure(reps: u32) -> Result<Vec<PolyRow>, Error> {
+/// per cage and level (its own medians over `reps`) when `osd` is available.
+fn measure(reps: u32, osd: bool) -> Result<Vec<PolyRow>, Error> {
     let schemes: Vec<(&str, Box<dyn Scheme>)> = vec![
         ("Catmull-Clark", Box::new(CatmullClark)),
         ("bounded λ = 0.9", Box::new(Bounded::new(0.9)?)),
@@ -55,7 +58,12 @@ pub fn measure(reps: u32) -> Result<Vec<PolyRow>, Error> {
     let mut rows = Vec::new();
     for (name, mesh, levels) in cases() {
         for &level in &levels {
-            let theirs = osd_uniform(&mesh, level, reps).ok();
+            eprintln!("tessellate: {name}, level {level} ...");
+            let theirs = if osd {
+                osd_uniform(&mesh, level, reps).ok()
+            } else {
+                None
+            };
             let options = TessellateOptions::default().with_levels(level);
             for (scheme_name, scheme) in &schemes {
                 for method in METHODS {
@@ -75,6 +83,7 @@ pub fn measure(reps: u32) -> Result<Vec<PolyRow>, Error> {
                         triangles,
                         ours: median(times),
                         theirs,
+                        tuned: scheme_name.starts_with("bounded"),
                     });
                 }
             }
@@ -85,58 +94,60 @@ pub fn measure(reps: u32) -> Result<Vec<PolyRow>, Error> {
 
 /// OpenSubdiv's uniform refinement of `mesh` to `level`: topology + Interpolate.
 fn osd_uniform(mesh: &PolyMesh, level: u32, reps: u32) -> Result<f64, String> {
-    let positions: Vec<[f64; 3]> = (0..mesh.vertex_count()).map(|v| mesh.position(v)).collect();
-    let faces: Vec<Vec<u32>> = mesh.faces().map(<[u32]>::to_vec).collect();
-    let line = oracle::oracle_bench(&positions, &faces, level, reps, OSD_BOUNDARY)?;
-    let raw: Value = serde_json::from_str(&line).map_err(|e| format!("oracle JSON: {e}"))?;
-    let num = |k: &str| {
-        raw[k]
-            .as_f64()
-            .ok_or_else(|| format!("oracle JSON has no {k}"))
-    };
-    Ok(num("topology_seconds")? + num("interpolate_seconds")?)
+    let (positions, faces) = arrays(mesh);
+    let raw = parse_json(&oracle::oracle_bench(
+        &positions,
+        &faces,
+        level,
+        reps,
+        OSD_BOUNDARY,
+    )?)?;
+    Ok(num(&raw, "topology_seconds")? + num(&raw, "interpolate_seconds")?)
 }
 
-const COUNTERPART: &str = "OpenSubdiv: uniform refinement to the same level (topology + \
-    Interpolate), its nearest counterpart; it has no TR-689 methods";
+const COUNTERPART: &str = "OpenSubdiv has none of TR-689's methods: its nearest \
+    counterpart is uniform refinement to the same level (topology + Interpolate, \
+    positions of the level-n polyhedron without normals)";
 
-pub fn print_markdown(rows: &[PolyRow]) {
-    println!("#### polygonization");
-    println!();
-    println!("{COUNTERPART}.");
-    println!();
-    println!("| phase | triangles | limitsurf s | OpenSubdiv s | limitsurf Mtri/s | ratio (limitsurf/OSD time) |");
-    println!("|---|---:|---:|---:|---:|---:|");
+const COUNTERPART_TUNED: &str = "OpenSubdiv has neither TR-689's methods nor tuned \
+    schemes: its nearest counterpart is Catmull-Clark uniform refinement to the same \
+    level (topology + Interpolate, positions of the level-n polyhedron without normals)";
+
+/// The polygonization table.
+pub fn table(reps: u32, osd: &Result<(), String>) -> Result<Table, Error> {
+    let rows = measure(reps, osd.is_ok())?;
+    let mut table = Table::new(Section::Tessellate, "Polygonization");
+    table.intro.push(
+        "limitsurf's time is a whole `tessellate` call: its evaluator, the parameter \
+         mesh, exact limit positions and normals at every vertex. OpenSubdiv: uniform \
+         refinement of the same cage to the same level, its nearest counterpart (at level \
+         n both give the same quads, which `uniform` splits into twice as many \
+         triangles)."
+            .to_string(),
+    );
+    if let Err(e) = osd {
+        table.intro.push(format!("OpenSubdiv missing: {e}"));
+    }
+    table.columns = vec!["triangles".into(), "limitsurf Mtri/s".into()];
     for r in rows {
-        let theirs = r.theirs.map_or("—".into(), |t| format!("{t:.4}"));
-        let ratio = r
-            .theirs
-            .map_or("—".into(), |t| format!("{:.2}", r.ours / t));
-        println!(
-            "| {} | {} | {:.4} | {theirs} | {:.2} | {ratio} |",
-            r.phase,
-            r.triangles,
-            r.ours,
-            r.triangles as f64 / r.ours / 1e6
+        let mtri = r.triangles as f64 / r.ours / 1e6;
+        let note = if r.tuned {
+            COUNTERPART_TUNED
+        } else {
+            COUNTERPART
+        };
+        table.rows.push(
+            Row::new(r.phase, Some(r.ours), r.theirs)
+                .measures(
+                    "tessellate (evaluator + parameter mesh + positions and normals) | \
+                           TopologyRefinerFactory::Create + RefineUniform + Interpolate",
+                )
+                .note(note)
+                .cell(r.triangles.to_string())
+                .cell(format!("{mtri:.2}"))
+                .field("triangles", r.triangles)
+                .field("limitsurf_mtriangles_per_s", mtri),
         );
     }
-    println!();
-}
-
-pub fn json(rows: &[PolyRow]) -> Value {
-    let rows: Vec<Value> = rows
-        .iter()
-        .map(|r| {
-            json!({
-                "phase": r.phase,
-                "measures": COUNTERPART,
-                "triangles": r.triangles,
-                "limitsurf_seconds": r.ours,
-                "opensubdiv_seconds": r.theirs,
-                "limitsurf_mtriangles_per_s": r.triangles as f64 / r.ours / 1e6,
-                "ratio_limitsurf_over_osd_time": r.theirs.map(|t| r.ours / t),
-            })
-        })
-        .collect();
-    Value::Array(rows)
+    Ok(table)
 }

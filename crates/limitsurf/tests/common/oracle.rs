@@ -586,6 +586,31 @@ pub fn oracle_eval_bench(
     single_json_line("eval", &text)
 }
 
+/// Runs `osd_oracle memory` on the mesh in `mesh_obj` and returns its single JSON
+/// line verbatim: the peak-RSS growth (`peak_rss_delta_bytes`, first rep) and the
+/// median time (`seconds`) of `TopologyRefinerFactory::Create` + `RefineAdaptive` +
+/// `PatchTableFactory::Create` with the options of [`oracle_eval`]'s `"patch"`
+/// method (Gregory end caps, isolation `level`, `None` = 10), and the same with the
+/// refined and local points evaluation also needs (`with_points_*`); `clear_refs`
+/// says whether the peak could be reset before the build (else it is the peak since
+/// the oracle started, less the resident set before the build).
+pub fn oracle_memory(
+    mesh_obj: &Path,
+    boundary: &str,
+    level: Option<u32>,
+    reps: u32,
+) -> Result<String, String> {
+    let mut args: Vec<OsString> = vec![mesh_obj.into(), "--boundary".into(), boundary.into()];
+    if let Some(l) = level {
+        args.push("--level".into());
+        args.push(l.to_string().into());
+    }
+    args.push("--reps".into());
+    args.push(reps.max(1).to_string().into());
+    let text = run_oracle_args("memory", &args)?;
+    single_json_line("memory", &text)
+}
+
 /// Bfr's parameterization of an `n`-gon under Catmull-Clark: the `(u, v)`
 /// of each corner vertex (`Parameterization::GetVertexCoord`) and of the
 /// face centre (`GetCenterCoord`).  For `n != 4` corner `i` is the origin of

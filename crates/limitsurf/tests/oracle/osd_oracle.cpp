@@ -4,6 +4,7 @@
 //   osd_oracle bench  MESH.obj --levels N --reps R [SCHEME]
 //   osd_oracle eval   MESH.obj --points FILE [SCHEME] [--method bfr|patch]
 //                     [--level N] [--reps R]
+//   osd_oracle memory MESH.obj [SCHEME] [--level N] [--reps R]
 //   osd_oracle param  N
 //
 //   SCHEME: [--boundary none|edge-only|edge-and-corner]
@@ -26,7 +27,9 @@
 // of median timings.  "eval" evaluates the limit surface (position and first
 // derivatives) at "face u v" points, through Bfr or through a Far patch
 // table (see runEval); a point on a face without a limit surface (a hole, or
-// a boundary face excluded by boundary "none") prints "none".  "param"
+// a boundary face excluded by boundary "none") prints "none".  "memory"
+// prints one JSON line: the peak-RSS growth and time of building the
+// adaptive patch table "eval --method patch" uses (see runMemory).  "param"
 // prints Bfr's parameterization of an N-gon (see runParam).  Any usage,
 // input or OpenSubdiv error is reported on stderr with exit status 2, so the
 // Rust harness can tell "oracle rejected the input" apart from a crash.
@@ -443,6 +446,7 @@ const char *USAGE =
     "       osd_oracle bench  MESH.obj --levels N --reps R [SCHEME]\n"
     "       osd_oracle eval   MESH.obj --points FILE [SCHEME] [--method bfr|patch]\n"
     "                         [--level N] [--reps R]\n"
+    "       osd_oracle memory MESH.obj [SCHEME] [--level N] [--reps R]\n"
     "       osd_oracle param  N\n"
     "SCHEME: [--boundary none|edge-only|edge-and-corner] [--crease-method uniform|chaikin]\n"
     "        [--triangles catmark|smooth]  (override the file's t tags)";
@@ -453,6 +457,7 @@ bool flagAllowed(const std::string &mode, const std::string &flag) {
     if (flag == "--boundary" || flag == "--crease-method" || flag == "--triangles") return true;
     if (mode == "refine") return flag == "--levels";
     if (mode == "bench") return flag == "--levels" || flag == "--reps";
+    if (mode == "memory") return flag == "--level" || flag == "--reps";
     return flag == "--points" || flag == "--method" || flag == "--level" || flag == "--reps";
 }
 
@@ -466,7 +471,8 @@ Args parseArgs(int argc, char **argv) {
         return a;
     }
     a.path = argv[2];
-    if (a.mode != "refine" && a.mode != "bench" && a.mode != "eval") throw OracleError(USAGE);
+    if (a.mode != "refine" && a.mode != "bench" && a.mode != "eval" && a.mode != "memory")
+        throw OracleError(USAGE);
     for (int i = 3; i < argc; i += 2) {
         std::string flag = argv[i];
         if (!flagAllowed(a.mode, flag))
@@ -489,6 +495,10 @@ Args parseArgs(int argc, char **argv) {
     if (a.mode == "eval") {
         if (a.pointsPath.empty()) throw OracleError(std::string("--points is required\n") + USAGE);
         if (a.reps < 0) a.reps = 0;
+        return a;
+    }
+    if (a.mode == "memory") {
+        if (a.reps < 0) a.reps = 1;
         return a;
     }
     if (a.levels < 0) throw OracleError(std::string("--levels is required\n") + USAGE);
@@ -966,10 +976,25 @@ struct PatchEvaluator {
 
 int patchIsolationLevel(const Args &args) { return args.level > 0 ? args.level : 10; }
 
+Far::PatchTableFactory::Options patchOptions(const Args &args);
+std::vector<Point3> refinedAndLocalPoints(const ObjMesh &mesh, const Far::TopologyRefiner &r,
+                                          const Far::PatchTable &table);
+
 std::unique_ptr<PatchEvaluator> buildPatchEvaluator(const ObjMesh &mesh, const Args &args) {
     std::unique_ptr<PatchEvaluator> pe(new PatchEvaluator);
     pe->refiner = createRefiner(mesh, args);
+    const Far::PatchTableFactory::Options po = patchOptions(args);
+    pe->refiner->RefineAdaptive(po.GetRefineAdaptiveOptions());
+    pe->table.reset(Far::PatchTableFactory::Create(*pe->refiner, po));
+    if (!pe->table) throw OracleError("PatchTableFactory::Create returned null");
+    pe->patchMap.reset(new Far::PatchMap(*pe->table));
+    pe->ptex.reset(new Far::PtexIndices(*pe->refiner));
+    pe->holes = baseHoles(*pe->refiner);
+    pe->points = refinedAndLocalPoints(mesh, *pe->refiner, *pe->table);
+    return pe;
+}
 
+Far::PatchTableFactory::Options patchOptions(const Args &args) {
     typedef Far::PatchTableFactory::Options PatchOptions;
     PatchOptions po(static_cast<unsigned int>(patchIsolationLevel(args)));
     po.SetEndCapType(PatchOptions::ENDCAP_GREGORY_BASIS);
@@ -988,31 +1013,28 @@ std::unique_ptr<PatchEvaluator> buildPatchEvaluator(const ObjMesh &mesh, const A
     // bowties, degenerate and back-to-back quads) it changed no output bit,
     // and the suite's 1e-12 comparisons stay green, so it is always on.
     po.useInfSharpPatch = true;
-    pe->refiner->RefineAdaptive(po.GetRefineAdaptiveOptions());
-    pe->table.reset(Far::PatchTableFactory::Create(*pe->refiner, po));
-    if (!pe->table) throw OracleError("PatchTableFactory::Create returned null");
-    pe->patchMap.reset(new Far::PatchMap(*pe->table));
-    pe->ptex.reset(new Far::PtexIndices(*pe->refiner));
-    pe->holes = baseHoles(*pe->refiner);
+    return po;
+}
 
-    // One buffer: base vertices, each refined level in turn, local points.
-    const Far::TopologyRefiner &r = *pe->refiner;
+// One buffer: base vertices, each refined level in turn, local points.
+std::vector<Point3> refinedAndLocalPoints(const ObjMesh &mesh, const Far::TopologyRefiner &r,
+                                          const Far::PatchTable &table) {
     const int numRefined = r.GetNumVerticesTotal();
-    pe->points.resize(static_cast<size_t>(numRefined) + pe->table->GetNumLocalPoints());
-    std::copy(mesh.positions.begin(), mesh.positions.end(), pe->points.begin());
+    std::vector<Point3> points(static_cast<size_t>(numRefined) + table.GetNumLocalPoints());
+    std::copy(mesh.positions.begin(), mesh.positions.end(), points.begin());
     Far::PrimvarRefinerReal<double> primvar(r);
-    Point3 *src = pe->points.data();
+    Point3 *src = points.data();
     for (int level = 1; level <= r.GetMaxLevel(); ++level) {
         Point3 *dst = src + r.GetLevel(level - 1).GetNumVertices();
         primvar.Interpolate(level, src, dst);
         src = dst;
     }
-    if (pe->table->GetNumLocalPoints() > 0) {
-        const Far::StencilTableReal<double> *local = pe->table->GetLocalPointStencilTable<double>();
+    if (table.GetNumLocalPoints() > 0) {
+        const Far::StencilTableReal<double> *local = table.GetLocalPointStencilTable<double>();
         if (!local) throw OracleError("patch table has local points but no stencils");
-        local->UpdateValues(pe->points.data(), pe->points.data() + numRefined);
+        local->UpdateValues(points.data(), points.data() + numRefined);
     }
-    return pe;
+    return points;
 }
 
 // OpenSubdiv quirk: for a patch inside a sub-face of a non-quad face
@@ -1158,6 +1180,99 @@ int runEval(const ObjMesh &mesh, const Args &args) {
     return printResults(out);
 }
 
+// ---------------------------------------------------------------- memory ---
+//
+// What building the patch table of "eval --method patch" costs in memory:
+// the growth of the peak resident set (VmHWM) over the resident set before
+// the build.  Writing "5" to /proc/self/clear_refs resets VmHWM to the
+// current VmRSS, so the peak belongs to this build alone; where that file
+// cannot be written (not Linux, or no permission) the peak since process
+// start is used instead and "clear_refs" is false.  The refiner, its
+// adaptive refinement and the table stay alive until the peak is read; the
+// refined and end-cap local points an evaluation also needs are added after
+// it and reported apart ("with_points_...").  Only the first rep's memory is
+// reported: later ones reuse heap pages the first freed.  Times are medians.
+
+struct ProcStatus {
+    long rssBytes, hwmBytes;
+};
+
+ProcStatus readProcStatus() {
+    std::ifstream in("/proc/self/status");
+    if (!in) throw OracleError("cannot read /proc/self/status (Linux only)");
+    ProcStatus s = {-1, -1};
+    std::string key;
+    long kb = 0;
+    std::string line;
+    while (std::getline(in, line)) {
+        std::istringstream ls(line);
+        if (!(ls >> key >> kb)) continue;
+        if (key == "VmRSS:") s.rssBytes = kb * 1024;
+        else if (key == "VmHWM:") s.hwmBytes = kb * 1024;
+    }
+    if (s.rssBytes < 0 || s.hwmBytes < 0)
+        throw OracleError("/proc/self/status has no VmRSS or VmHWM line");
+    return s;
+}
+
+bool resetPeakRss() {
+    std::FILE *f = std::fopen("/proc/self/clear_refs", "w");
+    if (!f) return false;
+    const bool wrote = std::fputs("5", f) >= 0;
+    return std::fclose(f) == 0 && wrote;
+}
+
+struct MemorySample {
+    double seconds, withPointsSeconds;
+    long baseline, peak, peakWithPoints;
+    bool clearRefs;
+    int refinedVertices, patches, localPoints, maxLevel;
+};
+
+MemorySample memoryOnce(const ObjMesh &mesh, const Args &args) {
+    MemorySample m;
+    m.clearRefs = resetPeakRss();
+    m.baseline = readProcStatus().rssBytes;
+    Clock::time_point t0 = Clock::now();
+    RefinerPtr refiner = createRefiner(mesh, args);
+    const Far::PatchTableFactory::Options po = patchOptions(args);
+    refiner->RefineAdaptive(po.GetRefineAdaptiveOptions());
+    std::unique_ptr<Far::PatchTable> table(Far::PatchTableFactory::Create(*refiner, po));
+    if (!table) throw OracleError("PatchTableFactory::Create returned null");
+    m.seconds = secondsSince(t0);
+    m.peak = readProcStatus().hwmBytes;
+    std::vector<Point3> points = refinedAndLocalPoints(mesh, *refiner, *table);
+    m.withPointsSeconds = secondsSince(t0);
+    m.peakWithPoints = readProcStatus().hwmBytes;
+    sinkPoints(points);
+    m.refinedVertices = refiner->GetNumVerticesTotal();
+    m.maxLevel = refiner->GetMaxLevel();
+    m.patches = table->GetNumPatchesTotal();
+    m.localPoints = table->GetNumLocalPoints();
+    return m;
+}
+
+int runMemory(const ObjMesh &mesh, const Args &args) {
+    std::vector<double> build, withPoints;
+    MemorySample first = MemorySample();
+    for (int rep = 0; rep < args.reps; ++rep) {
+        const MemorySample m = memoryOnce(mesh, args);
+        if (rep == 0) first = m;
+        build.push_back(m.seconds);
+        withPoints.push_back(m.withPointsSeconds);
+    }
+    std::printf("{\"peak_rss_delta_bytes\": %ld, \"seconds\": %.9g, "
+                "\"with_points_peak_rss_delta_bytes\": %ld, \"with_points_seconds\": %.9g, "
+                "\"baseline_rss_bytes\": %ld, \"clear_refs\": %s, \"isolation_level\": %d, "
+                "\"max_level\": %d, \"refined_vertices\": %d, \"patches\": %d, "
+                "\"local_points\": %d, \"end_caps\": \"gregory-basis\", \"reps\": %d}\n",
+                first.peak - first.baseline, median(build), first.peakWithPoints - first.baseline,
+                median(withPoints), first.baseline, first.clearRefs ? "true" : "false",
+                patchIsolationLevel(args), first.maxLevel, first.refinedVertices, first.patches,
+                first.localPoints, args.reps);
+    return std::fflush(stdout) == 0 ? 0 : 2;
+}
+
 // ----------------------------------------------------------------- param ---
 
 // Bfr's (u, v) layout of an N-gon under Catmull-Clark: "i u v" for each
@@ -1186,6 +1301,7 @@ int main(int argc, char **argv) {
         if (args.mode == "param") return runParam(args);
         ObjMesh mesh = readObj(args.path);
         if (args.mode == "eval") return runEval(mesh, args);
+        if (args.mode == "memory") return runMemory(mesh, args);
         return args.mode == "refine" ? runRefine(mesh, args) : runBench(mesh, args);
     } catch (const std::exception &e) {
         std::fflush(stdout);
