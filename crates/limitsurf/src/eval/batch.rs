@@ -2,30 +2,42 @@
 //!
 //! Points that finish in their descent (regular faces, the first level below the
 //! isolated one) are written in place at once. The others, near an irregular vertex and
-//! deeper, wait: sorted by vertex, depth and exit quad, each chunk of them iterates the
-//! vertex's subdivision once down to its deepest point, so points near the same vertex
-//! share that work. Results are the same, bit for bit, as one [`Evaluator::evaluate`]
-//! per point.
+//! deeper, wait. The distinct (vertex, depth, exit quad) they need are listed; each
+//! vertex iterates its subdivision once down to its deepest point and keeps the 4 × 4
+//! net of every listed exit on the way. Then every waiting point looks its net up and
+//! is written in input order (scattered writes into a large output cost a cache miss
+//! each). Results are the same, bit for bit, as one [`Evaluator::evaluate`] per point.
 
 use super::evaluator::{Descent, Evaluator, PLACEHOLDER};
 use super::face_point::FacePoint;
+use super::isolation::Instance;
 use super::iteration::{step, widen};
 use super::sampling::{deep_net, finish_deep, Pending};
 use super::LimitSample;
 use crate::Result;
 use rayon::prelude::*;
 
-/// A point waiting for the iteration: (instance, steps, exit quad, index, its state),
-/// sorted in that order so that a chunk iterates once to its deepest point.
-type Waiting = (u32, u32, u32, u32, Pending);
+/// A point waiting for the iteration: its slot in the output and its state.
+type Waiting = (u32, Pending);
 
-/// Fewest points per parallel task in [`Evaluator::evaluate_many`].
-const CHUNK: usize = 256;
+/// What a waiting point needs from the iteration: (instance, steps, exit quad), packed
+/// in that order so that sorted keys list each instance's needs by depth.
+fn need_of(w: &Pending) -> u128 {
+    (u128::from(w.instance) << 64) | (u128::from(w.steps) << 32) | u128::from(w.exit)
+}
+
+fn instance_of(key: u128) -> u32 {
+    (key >> 64) as u32
+}
+
+/// Exit nets of offsets, one per listed need, with the exponent by which they are
+/// scaled up.
+type Nets = Vec<([[f64; 3]; 16], i32)>;
 
 impl Evaluator {
     /// [`Evaluator::evaluate`] at many points, in parallel; points near the same
-    /// irregular vertex share the subdivision work (sorted by depth, each chunk iterates
-    /// once to its deepest point).
+    /// irregular vertex share the subdivision work (each vertex iterates once, to its
+    /// deepest point).
     pub fn evaluate_many(&self, points: &[(usize, f64, f64)]) -> Vec<Result<LimitSample>> {
         let mut out = Vec::new();
         self.evaluate_many_into(points, &mut out);
@@ -66,16 +78,14 @@ impl Evaluator {
             .into_par_iter()
             .map(|_| Ok(PLACEHOLDER))
             .collect_into_vec(out);
-        let mut waiting: Vec<Waiting> = out
+        let waiting: Vec<Waiting> = out
             .par_iter_mut()
             .zip(points.par_iter())
             .enumerate()
             .filter_map(|(i, (slot, p))| {
                 match point(p).and_then(|p| self.descend(&p)) {
                     Ok(Descent::Done(s)) => *slot = Ok(s),
-                    Ok(Descent::Pending(w)) => {
-                        return Some((w.instance, w.steps, w.exit, i as u32, w))
-                    }
+                    Ok(Descent::Pending(w)) => return Some((i as u32, w)),
                     Err(e) => *slot = Err(e),
                 }
                 None
@@ -84,52 +94,59 @@ impl Evaluator {
         if waiting.is_empty() {
             return;
         }
-        waiting.par_sort_unstable_by_key(|w| (w.0, w.1, w.2, w.3));
-        // Chunks share one iteration each: as large as possible while every thread
-        // still gets a few.
-        let chunk = (waiting.len() / (4 * rayon::current_num_threads())).clamp(CHUNK, 16 * CHUNK);
-        let mut chunks: Vec<&[Waiting]> = Vec::new();
-        for run in waiting.chunk_by(|a, b| a.0 == b.0) {
-            chunks.extend(run.chunks(chunk));
-        }
-        let finished: Vec<Vec<(u32, LimitSample)>> = chunks
-            .par_iter()
-            .map(|chunk| self.finish_chunk(chunk))
+        let mut needs: Vec<u128> = waiting.par_iter().map(|(_, w)| need_of(w)).collect();
+        needs.par_sort_unstable();
+        needs.dedup();
+        let mut runs: Vec<&[u128]> = needs
+            .chunk_by(|a, b| instance_of(*a) == instance_of(*b))
             .collect();
-        for (i, s) in finished.into_iter().flatten() {
+        // Deepest first, so that the longest iterations start early.
+        runs.sort_by_key(|run| std::cmp::Reverse(run.len()));
+        let mut nets: Vec<(&[u128], Nets)> = runs
+            .into_par_iter()
+            .map(|run| (run, self.exit_nets(run)))
+            .collect();
+        nets.sort_unstable_by_key(|(run, _)| run[0]);
+        let starts: Vec<u128> = nets.iter().map(|(run, _)| run[0]).collect();
+        let results: Vec<(u32, LimitSample)> = waiting
+            .par_iter()
+            .map(|(i, p)| {
+                let need = need_of(p);
+                let r = starts.partition_point(|&s| s <= need) - 1;
+                let (run, nets) = &nets[r];
+                let k = run.partition_point(|&n| n < need);
+                let (net, exponent) = &nets[k];
+                let inst = &self.instances[p.instance as usize];
+                (*i, finish_deep(inst, p, net, *exponent))
+            })
+            .collect();
+        for (i, s) in results {
             out[i as usize] = Ok(s);
         }
     }
 
-    /// One iteration chain for points of one instance sorted by depth.
-    fn finish_chunk(&self, chunk: &[Waiting]) -> Vec<(u32, LimitSample)> {
-        let inst = &self.instances[chunk[0].0 as usize];
+    /// The exit nets one instance's waiting points need (`run`: its sorted needs), in
+    /// one iteration down to the deepest.
+    fn exit_nets(&self, run: &[u128]) -> Nets {
+        let inst: &Instance = &self.instances[instance_of(run[0]) as usize];
         let mut d = inst.offsets.clone();
         let mut exponent = 0i32;
         let mut done = 0usize;
-        let mut out = Vec::with_capacity(chunk.len());
-        // Widened offsets of the current depth, and the last net (points sorted by
-        // depth then exit quad share both).
-        let mut wide: Option<Vec<[f64; 3]>> = None;
-        let mut last: Option<(u32, u32, [[f64; 3]; 16])> = None;
-        for &(_, steps, _, i, ref p) in chunk {
+        let mut wide: Option<(usize, Vec<[f64; 3]>)> = None;
+        let mut nets = Vec::with_capacity(run.len());
+        for &need in run {
+            let (steps, exit) = ((need >> 32) as u32, need as u32);
             let target = steps.saturating_sub(2) as usize;
             while done < target {
                 exponent += step(&inst.template, &mut d);
                 done += 1;
-                wide = None;
             }
-            let net = match last {
-                Some((s, e, net)) if s == steps && e == p.exit => net,
-                _ => {
-                    let d3 = wide.get_or_insert_with(|| widen(&inst.template, &d));
-                    let net = deep_net(inst, p, d3);
-                    last = Some((steps, p.exit, net));
-                    net
-                }
-            };
-            out.push((i, finish_deep(inst, p, &net, exponent)));
+            if wide.as_ref().is_none_or(|(at, _)| *at != done) {
+                wide = Some((done, widen(&inst.template, &d)));
+            }
+            let d3 = &wide.as_ref().expect("widened above").1;
+            nets.push((deep_net(inst, exit, d3), exponent));
         }
-        out
+        nets
     }
 }

@@ -8,6 +8,7 @@ use super::param::{Jacobian, QuadMap, SubFaces};
 use super::sampling::{finish_pending, finish_shallow, sample_from, vertex_sample, Pending};
 use super::template::{Step, Template, RINGS};
 use super::{EvalOptions, LimitSample};
+use crate::limit::pow2;
 use crate::mesh::{PolyMesh, Topology};
 use crate::refine::internal::{is_semi_sharp, LevelSharpness};
 use crate::refine::RefinementPlan;
@@ -200,14 +201,15 @@ impl Evaluator {
         }
         match self.kinds[f] {
             FaceKind::Spline { net } => {
-                let pts = self.nets[net as usize].map(|p| {
+                let mut pts = [[0.0; 3]; 16];
+                for (slot, &p) in pts.iter_mut().zip(&self.nets[net as usize]) {
                     let q = 3 * p as usize;
-                    [
+                    *slot = [
                         self.positions[q],
                         self.positions[q + 1],
                         self.positions[q + 2],
-                    ]
-                });
+                    ];
+                }
                 Ok(Descent::Done(self.patch_sample(
                     &pts,
                     s.value(),
@@ -265,6 +267,20 @@ impl Evaluator {
         loop {
             if tpl.face_ring[phi] == 1 && s == 0.0 && t == 0.0 || steps >= MAX_DEPTH {
                 return Descent::Done(vertex_sample(inst, phi, jac, self.level as u32 + steps));
+            }
+            // A face that is its own child at the vertex: the k steps that stay there
+            // at once (each doubles s and t exactly and keeps the Jacobian's matrix, so
+            // this is bit for bit the same as k single steps, without the loop).
+            if tpl.stays_at_centre(phi) {
+                let k = corner_steps(s, t).min(MAX_DEPTH - steps);
+                if k > 0 {
+                    // Two exact factors: 2^k alone overflows for subnormal points.
+                    let (a, b) = (pow2((k / 2) as i32), pow2((k - k / 2) as i32));
+                    (s, t) = (s * a * b, t * a * b);
+                    jac.exponent += k as i32;
+                    steps += k;
+                    continue;
+                }
             }
             let c = QuadMap::quadrant(s, t) as usize;
             let (map, next) = match tpl.steps[phi][c] {
@@ -419,6 +435,31 @@ fn has_semi_sharp(state: &LevelSharpness) -> bool {
         .iter()
         .chain(&state.vertices)
         .any(|&s| is_semi_sharp(s))
+}
+
+/// Quadrant-0 steps before (s, t) leaves the quadrant at the corner: the k with
+/// max(s, t)·2^k in [½, 1) (zero when it is already there; [`MAX_DEPTH`] at the corner
+/// itself).
+fn corner_steps(s: f64, t: f64) -> u32 {
+    let m = s.max(t);
+    if m >= 0.5 {
+        return 0;
+    }
+    if m >= f64::MIN_POSITIVE {
+        // m = f·2^e with f in [1, 2): m·2^(−e−1) is in [½, 1).
+        let e = ((m.to_bits() >> 52) & 0x7ff) as i32 - 1023;
+        return (-e - 1) as u32;
+    }
+    if m <= 0.0 {
+        return MAX_DEPTH;
+    }
+    // Subnormal: count the doublings (exact, and rare enough not to matter).
+    let (mut m, mut k) = (m, 0);
+    while m < 0.5 {
+        m *= 2.0;
+        k += 1;
+    }
+    k
 }
 
 /// Stands in for a sample until its iteration has run.

@@ -30,7 +30,7 @@ pub(super) struct Pending {
 pub(super) fn finish_pending(inst: &Instance, p: &Pending) -> LimitSample {
     let steps = p.steps.saturating_sub(2) as usize;
     let (wide, exponent) = inst.depths.widened(&inst.template, &inst.offsets, steps);
-    let net = deep_net(inst, p, &wide);
+    let net = deep_net(inst, p.exit, &wide);
     finish_deep(inst, p, &net, exponent)
 }
 
@@ -44,8 +44,8 @@ pub(super) fn finish_shallow(inst: &Instance, p: &Pending) -> LimitSample {
 }
 
 /// The net offsets of a deeper point's exit quad from the widened offsets one level up.
-pub(super) fn deep_net(inst: &Instance, p: &Pending, d3: &[[f64; 3]]) -> [[f64; 3]; 16] {
-    gather(&inst.template.exits[p.exit as usize].from3, d3)
+pub(super) fn deep_net(inst: &Instance, exit: u32, d3: &[[f64; 3]]) -> [[f64; 3]; 16] {
+    gather(&inst.template.exits[exit as usize].from3, d3)
 }
 
 /// A deeper point from its net of offsets, plus the limit point.

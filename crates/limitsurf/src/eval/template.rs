@@ -79,6 +79,17 @@ pub(crate) struct Template {
 }
 
 impl Template {
+    /// True when the child of region face `phi` at its first corner (the centre's
+    /// side for a ring-1 face) is `phi` itself, with its own corner order: a point
+    /// near the centre then stays in `phi` level after level.
+    pub fn stays_at_centre(&self, phi: usize) -> bool {
+        self.steps[phi][0]
+            == Step::Next {
+                face: phi as u32,
+                map: QuadMap::aligned(0),
+            }
+    }
+
     /// The template of `region` (numbered around its centre), or `None` when one step
     /// does not reproduce the region (the configuration is not yet self-similar: another
     /// irregular vertex or a boundary corner is too close).

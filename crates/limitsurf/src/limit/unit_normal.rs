@@ -7,8 +7,9 @@ pub(crate) fn unit_cross(a: &[f64], b: &[f64]) -> [f64; 3] {
     let c = cross(a, b);
     let len2 = c[0] * c[0] + c[1] * c[1] + c[2] * c[2];
     if (PLAIN_LOW..=PLAIN_HIGH).contains(&len2) {
-        let len = len2.sqrt();
-        return [c[0] / len, c[1] / len, c[2] / len];
+        // One division, not three (within an ulp of dividing each component).
+        let inv = 1.0 / len2.sqrt();
+        return [c[0] * inv, c[1] * inv, c[2] * inv];
     }
     // Scaled by powers of two first (exact, so the result is bit for bit the unscaled
     // one wherever that neither overflows nor underflows): a cage at 1e200 or 1e-200
@@ -17,7 +18,8 @@ pub(crate) fn unit_cross(a: &[f64], b: &[f64]) -> [f64; 3] {
     let c = cross(&a, &b);
     let len = (c[0] * c[0] + c[1] * c[1] + c[2] * c[2]).sqrt();
     if len > 0.0 && len.is_finite() {
-        [c[0] / len, c[1] / len, c[2] / len]
+        let inv = 1.0 / len;
+        [c[0] * inv, c[1] * inv, c[2] * inv]
     } else {
         [0.0; 3]
     }
