@@ -3,6 +3,7 @@
 use super::bspline;
 use super::face_point::{Coord, FacePoint};
 use super::isolation::{isolate, spline_nets, FaceKind, Instance};
+use super::locate::Cells;
 use super::net::Net;
 use super::param::{Jacobian, QuadMap, SubFaces};
 use super::sampling::{finish_pending, finish_shallow, sample_from, vertex_sample, Pending};
@@ -44,6 +45,9 @@ pub struct Evaluator {
     pub(super) instances: Vec<Instance>,
     /// Per face of the isolated level, a hole (empty when there is none).
     holes: Vec<bool>,
+    /// Paths to the isolated level from a base quad and from an n-gon's sub-face.
+    quad_cells: Cells,
+    sub_cells: Cells,
 }
 
 impl Evaluator {
@@ -98,6 +102,8 @@ impl Evaluator {
                     phantom_nets,
                     instances,
                     holes: plan.holes(level).map(<[bool]>::to_vec).unwrap_or_default(),
+                    quad_cells: Cells::new(level),
+                    sub_cells: Cells::new(level.saturating_sub(1)),
                 });
             }
         }
@@ -339,8 +345,24 @@ impl Evaluator {
         Ok(FacePoint::near_corner(face, Some(sub), 0, s, t))
     }
 
+    /// First face of the level below base face `face` (its children, or its n-gon's
+    /// sub-faces).
+    pub(super) fn base_offset(&self, face: usize) -> usize {
+        self.base_offsets[face] as usize
+    }
+
+    /// The cell table of the levels below a point's start: `level` 0 for a quad's own
+    /// square, 1 for an n-gon's sub-face.
+    pub(super) fn cells(&self, level: usize) -> &Cells {
+        if level == 0 {
+            &self.quad_cells
+        } else {
+            &self.sub_cells
+        }
+    }
+
     /// Number of sides of base face `face`, or an error naming it.
-    fn face_size(&self, face: usize) -> Result<usize> {
+    pub(super) fn face_size(&self, face: usize) -> Result<usize> {
         let n = self.face_count();
         if face >= n {
             return Err(Error::invalid(
@@ -349,41 +371,6 @@ impl Evaluator {
             ));
         }
         Ok((self.base_offsets[face + 1] - self.base_offsets[face]) as usize)
-    }
-
-    /// The face of the isolated level holding `point`, the point's parameters there
-    /// (still held by their nearer ends), and d(local)/d(base).
-    fn locate(&self, point: &FacePoint) -> Result<(usize, Coord, Coord, Jacobian)> {
-        let face = point.face;
-        point.check(self.face_size(face)?)?;
-        let (mut s, mut t) = (point.s, point.t);
-        let (mut f, mut jac, mut level) = match point.sub {
-            None => (face, Jacobian::IDENTITY, 0),
-            // Sub-face coordinates are twice the face's: one level down already.
-            Some(sub) => (
-                self.base_offsets[face] as usize + sub,
-                Jacobian {
-                    exponent: 1,
-                    matrix: [[1, 0], [0, 1]],
-                },
-                1,
-            ),
-        };
-        while level < self.level {
-            let c = QuadMap::quadrant_of(s, t);
-            let map = QuadMap::aligned(c);
-            (s, t) = map.apply_coords(s, t);
-            jac = jac.then(map.matrix());
-            // Child c of a face is numbered after its parent's earlier corners.
-            let first = if level == 0 {
-                self.base_offsets[f] as usize
-            } else {
-                4 * f
-            };
-            f = first + c as usize;
-            level += 1;
-        }
-        Ok((f, s, t, jac))
     }
 }
 

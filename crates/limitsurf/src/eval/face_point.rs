@@ -43,6 +43,11 @@ impl Coord {
         }
     }
 
+    /// The parameter when it is held as its distance from 0 (then exactly its value).
+    pub(crate) fn plain(self) -> Option<f64> {
+        (!self.from_one).then_some(self.offset)
+    }
+
     /// Whether it lies in [0, 1] (finite).
     pub fn in_unit(self) -> bool {
         (0.0..=1.0).contains(&self.offset)

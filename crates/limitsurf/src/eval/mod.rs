@@ -66,6 +66,7 @@ mod evaluator;
 mod face_point;
 mod isolation;
 mod iteration;
+mod locate;
 mod net;
 mod options;
 mod param;

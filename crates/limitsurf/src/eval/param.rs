@@ -163,6 +163,14 @@ impl Jacobian {
         }
     }
 
+    /// [`Jacobian::then`] for `levels` steps at once whose maps multiply to `m` (the
+    /// same integer products, so the same result).
+    pub fn then_all(&self, m: [[i8; 2]; 2], levels: i32) -> Jacobian {
+        let mut out = self.then(m);
+        out.exponent += levels - 1;
+        out
+    }
+
     /// Derivatives with respect to the base parameters from those with respect to the
     /// local ones, `[d/ds, d/dt]`, each already scaled by `2^scale`:
     /// `d/du = J₀₀ d/ds + J₁₀ d/dt`, `d/dv = J₀₁ d/ds + J₁₁ d/dt`.

@@ -1,0 +1,185 @@
+//! From a base face's parameters to the face of the isolated level that holds them.
+//!
+//! Each level below the base takes the quadrant of the point and the child's own corner
+//! order ([`QuadMap::aligned`]), so after m levels the point lies in one of the 2^m × 2^m
+//! cells of its face, with a local frame that is a rotation or reflection of the face's.
+//! [`Cells`] lists the m-level path of every cell once per evaluator, so that most points
+//! find their face with one lookup instead of m steps. Exactness: the fast path takes
+//! only points inside a cell (not on any dividing line, where the stepwise rule decides
+//! which side), scales by 2^m and subtracts the cell's integer corner, both exact, so it
+//! holds the same real parameters as the steps and rounds them the same way.
+
+use super::evaluator::Evaluator;
+use super::face_point::{Coord, FacePoint};
+use super::param::{Jacobian, QuadMap};
+use crate::Result;
+
+/// Most levels the cell table covers (4^6 cells, 32 KB); deeper isolation steps.
+const MAX_TABLE_LEVELS: usize = 6;
+
+/// One cell's path: the sum of its children's indices (c₀·4^(m−1) + … + c_{m−1}, the
+/// offset of its face among the level's descendants of the base face) and the signed
+/// permutation from the face's frame to the cell's (the product of the steps' maps).
+#[derive(Debug, Clone, Copy, PartialEq)]
+struct Cell {
+    path: u32,
+    matrix: [[i8; 2]; 2],
+}
+
+/// The cells of a face `levels` levels down, row by row (`cells[j · 2^m + i]`).
+#[derive(Debug, Clone, Default)]
+pub(super) struct Cells {
+    levels: usize,
+    cells: Vec<Cell>,
+}
+
+impl Cells {
+    /// The table for `levels` levels, or an empty one (every point steps) when there is
+    /// nothing to skip or the table would be large.
+    pub(super) fn new(levels: usize) -> Cells {
+        if levels == 0 || levels > MAX_TABLE_LEVELS {
+            return Cells::default();
+        }
+        let n = 1usize << levels;
+        let mut cells = Vec::with_capacity(n * n);
+        for j in 0..n {
+            for i in 0..n {
+                // The cell's centre is inside every quadrant it passes: no ties.
+                let centre = |k: usize| Coord::new((k as f64 + 0.5) / n as f64);
+                cells.push(path_of(centre(i), centre(j), levels));
+            }
+        }
+        Cells { levels, cells }
+    }
+
+    /// The cell strictly holding (x, y) of the face, with the point's parameters in
+    /// it; `None` on a dividing line, outside [0, 1)², or without a table.
+    fn find(&self, x: f64, y: f64) -> Option<(Cell, Coord, Coord)> {
+        if self.cells.is_empty() {
+            return None;
+        }
+        let n = (1usize << self.levels) as f64;
+        let (sx, sy) = (x * n, y * n);
+        let (i, j) = (sx.floor(), sy.floor());
+        let (fx, fy) = (sx - i, sy - j);
+        if !(fx > 0.0 && fy > 0.0 && sx < n && sy < n) {
+            return None;
+        }
+        let cell = self.cells[((j as usize) << self.levels) | i as usize];
+        let local = |row: [i8; 2]| match row {
+            [1, 0] => Coord::new(fx),
+            [-1, 0] => Coord::from_one(fx),
+            [0, 1] => Coord::new(fy),
+            _ => Coord::from_one(fy),
+        };
+        Some((cell, local(cell.matrix[0]), local(cell.matrix[1])))
+    }
+}
+
+/// The stepwise descent of (s, t) through `levels` levels from a face numbered 0.
+fn path_of(mut s: Coord, mut t: Coord, levels: usize) -> Cell {
+    let mut jac = Jacobian::IDENTITY;
+    let mut path = 0u32;
+    for _ in 0..levels {
+        let c = QuadMap::quadrant_of(s, t);
+        let map = QuadMap::aligned(c);
+        (s, t) = map.apply_coords(s, t);
+        jac = jac.then(map.matrix());
+        path = 4 * path + u32::from(c);
+    }
+    Cell {
+        path,
+        matrix: jac.matrix,
+    }
+}
+
+impl Evaluator {
+    /// The face of the isolated level holding `point`, the point's parameters there
+    /// (still held by their nearer ends), and d(local)/d(base).
+    pub(super) fn locate(&self, point: &FacePoint) -> Result<(usize, Coord, Coord, Jacobian)> {
+        let face = point.face;
+        point.check(self.face_size(face)?)?;
+        let (mut s, mut t) = (point.s, point.t);
+        let (mut f, mut jac, mut level) = match point.sub {
+            None => (face, Jacobian::IDENTITY, 0),
+            // Sub-face coordinates are twice the face's: one level down already.
+            Some(sub) => (
+                self.base_offset(face) + sub,
+                Jacobian {
+                    exponent: 1,
+                    matrix: [[1, 0], [0, 1]],
+                },
+                1,
+            ),
+        };
+        let cells = self.cells(level);
+        if let (Some(x), Some(y)) = (s.plain(), t.plain()) {
+            if let Some((cell, cs, ct)) = cells.find(x, y) {
+                let m = cells.levels;
+                let first = if level == 0 {
+                    self.base_offset(f)
+                } else {
+                    4 * f
+                };
+                let f = (first << (2 * (m - 1))) + cell.path as usize;
+                return Ok((f, cs, ct, jac.then_all(cell.matrix, m as i32)));
+            }
+        }
+        while level < self.isolation_level() {
+            let c = QuadMap::quadrant_of(s, t);
+            let map = QuadMap::aligned(c);
+            (s, t) = map.apply_coords(s, t);
+            jac = jac.then(map.matrix());
+            // Child c of a face is numbered after its parent's earlier corners.
+            let first = if level == 0 {
+                self.base_offset(f)
+            } else {
+                4 * f
+            };
+            f = first + c as usize;
+            level += 1;
+        }
+        Ok((f, s, t, jac))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The table's answer is the stepwise one wherever it answers, and it declines on
+    /// every dividing line.
+    #[test]
+    fn cells_agree_with_the_steps() {
+        for levels in 1..=4 {
+            let cells = Cells::new(levels);
+            let n = 1 << levels;
+            for a in 0..=4 * n {
+                for b in 0..=4 * n {
+                    let (x, y) = (a as f64 / (4 * n) as f64, b as f64 / (4 * n) as f64);
+                    let (x, y) = (x + 1e-9 * (a % 3) as f64, y + 1e-9 * (b % 5) as f64);
+                    let on_line = (x * n as f64).fract() == 0.0 || (y * n as f64).fract() == 0.0;
+                    let Some((cell, s, t)) = cells.find(x, y) else {
+                        assert!(on_line || x >= 1.0 || y >= 1.0, "{levels}: ({x}, {y})");
+                        continue;
+                    };
+                    assert!(!on_line);
+                    let (mut ss, mut tt) = (Coord::new(x), Coord::new(y));
+                    let mut jac = Jacobian::IDENTITY;
+                    let mut path = 0;
+                    for _ in 0..levels {
+                        let c = QuadMap::quadrant_of(ss, tt);
+                        let map = QuadMap::aligned(c);
+                        (ss, tt) = map.apply_coords(ss, tt);
+                        jac = jac.then(map.matrix());
+                        path = 4 * path + u32::from(c);
+                    }
+                    assert_eq!(cell.path, path);
+                    assert_eq!(cell.matrix, jac.matrix);
+                    assert_eq!(s.value().to_bits(), ss.value().to_bits());
+                    assert_eq!(t.value().to_bits(), tt.value().to_bits());
+                }
+            }
+        }
+    }
+}
