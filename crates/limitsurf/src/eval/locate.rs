@@ -46,7 +46,7 @@ impl Cells {
             for i in 0..n {
                 // The cell's centre is inside every quadrant it passes: no ties.
                 let centre = |k: usize| Coord::new((k as f64 + 0.5) / n as f64);
-                cells.push(path_of(centre(i), centre(j), levels));
+                cells.push(path_of(centre(i), centre(j), levels).0);
             }
         }
         Cells { levels, cells }
@@ -76,8 +76,9 @@ impl Cells {
     }
 }
 
-/// The stepwise descent of (s, t) through `levels` levels from a face numbered 0.
-fn path_of(mut s: Coord, mut t: Coord, levels: usize) -> Cell {
+/// The stepwise descent of (s, t) through `levels` levels from a face numbered 0: the
+/// cell and the point's parameters in it.
+fn path_of(mut s: Coord, mut t: Coord, levels: usize) -> (Cell, Coord, Coord) {
     let mut jac = Jacobian::IDENTITY;
     let mut path = 0u32;
     for _ in 0..levels {
@@ -87,10 +88,11 @@ fn path_of(mut s: Coord, mut t: Coord, levels: usize) -> Cell {
         jac = jac.then(map.matrix());
         path = 4 * path + u32::from(c);
     }
-    Cell {
+    let cell = Cell {
         path,
         matrix: jac.matrix,
-    }
+    };
+    (cell, s, t)
 }
 
 impl Evaluator {
@@ -164,18 +166,8 @@ mod tests {
                         continue;
                     };
                     assert!(!on_line);
-                    let (mut ss, mut tt) = (Coord::new(x), Coord::new(y));
-                    let mut jac = Jacobian::IDENTITY;
-                    let mut path = 0;
-                    for _ in 0..levels {
-                        let c = QuadMap::quadrant_of(ss, tt);
-                        let map = QuadMap::aligned(c);
-                        (ss, tt) = map.apply_coords(ss, tt);
-                        jac = jac.then(map.matrix());
-                        path = 4 * path + u32::from(c);
-                    }
-                    assert_eq!(cell.path, path);
-                    assert_eq!(cell.matrix, jac.matrix);
+                    let (steps, ss, tt) = path_of(Coord::new(x), Coord::new(y), levels);
+                    assert_eq!(cell, steps);
                     assert_eq!(s.value().to_bits(), ss.value().to_bits());
                     assert_eq!(t.value().to_bits(), tt.value().to_bits());
                 }
