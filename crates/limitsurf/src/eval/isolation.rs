@@ -183,12 +183,14 @@ pub(super) fn spline_nets(
             }
         }
     }
-    let built: Vec<Option<Net>> = kinds
+    // Built compactly, in parallel: a plain net is 16 indices (a general one, ten
+    // times that size, is boxed), so the transient list stays small beside the mesh.
+    let built: Vec<Option<Built>> = kinds
         .par_iter()
         .enumerate()
         .map(|(f, kind)| match kind {
             FaceKind::Regular => control_net(t, f, 0, boundary, sharp)
-                .map(Some)
+                .map(|net| Some(Built::of(net)))
                 .ok_or_else(|| {
                     Error::Internal(format!("face {f} of the isolated level is not regular"))
                 }),
@@ -198,24 +200,43 @@ pub(super) fn spline_nets(
     let mut nets = Vec::new();
     let mut phantom_nets = Vec::new();
     for (kind, net) in kinds.iter_mut().zip(built) {
-        let Some(net) = net else { continue };
+        match net {
+            None => {}
+            Some(Built::Plain(points)) => {
+                nets.push(points);
+                *kind = FaceKind::Spline {
+                    net: (nets.len() - 1) as u32,
+                };
+            }
+            Some(Built::Phantom(net)) => {
+                phantom_nets.push(*net);
+                *kind = FaceKind::Phantom {
+                    net: (phantom_nets.len() - 1) as u32,
+                };
+            }
+        }
+    }
+    Ok((nets, phantom_nets))
+}
+
+/// A regular face's net: plain control points, or combinations (phantom points).
+enum Built {
+    Plain([u32; 16]),
+    Phantom(Box<Net>),
+}
+
+impl Built {
+    fn of(net: Net) -> Built {
         let plain = net
             .iter()
             .flatten()
             .all(|c| c.len == 1 && c.weights[0] == 1.0);
         if plain {
-            nets.push(std::array::from_fn(|k| net[k / 4][k % 4].points[0]));
-            *kind = FaceKind::Spline {
-                net: (nets.len() - 1) as u32,
-            };
+            Built::Plain(std::array::from_fn(|k| net[k / 4][k % 4].points[0]))
         } else {
-            phantom_nets.push(net);
-            *kind = FaceKind::Phantom {
-                net: (phantom_nets.len() - 1) as u32,
-            };
+            Built::Phantom(Box::new(net))
         }
     }
-    Ok((nets, phantom_nets))
 }
 
 /// A vertex that is not the regular corner of B-spline patches.
