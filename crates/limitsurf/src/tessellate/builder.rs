@@ -95,6 +95,16 @@ const MAX_LEVEL: u32 = 58;
 /// The crack-free triangulation of `cells` (leaf cells of all domains) and `patches`;
 /// none may overlap another.
 pub fn triangulate(domains: &Domains, cells: &[Cell], patches: &[Patch]) -> ParamMesh {
+    if patches.is_empty() {
+        if let Some(grids) = whole_grids(domains, cells) {
+            return triangulate_grids(domains, &grids);
+        }
+    }
+    triangulate_general(domains, cells, patches)
+}
+
+/// [`triangulate`] of any cells and patches: corners by key, transitions by search.
+fn triangulate_general(domains: &Domains, cells: &[Cell], patches: &[Patch]) -> ParamMesh {
     let key = |d: u32, a: Fixed, b: Fixed| domains.list[d as usize].key(d, a, b);
     // Every cell corner, once: its key and the domain point that introduced it.
     let corner_keys: Vec<(PointKey, ParamVertex)> = cells
@@ -206,6 +216,128 @@ pub fn triangulate(domains: &Domains, cells: &[Cell], patches: &[Patch]) -> Para
     mesh
 }
 
+/// One domain's complete uniform grid of cells: its domain, level and cells (row by
+/// row, as `grid_cells` lists them).
+struct Grid<'a> {
+    domain: u32,
+    level: u32,
+    cells: &'a [Cell],
+}
+
+/// `cells` as whole uniform grids, one per domain, all to the same depth below the
+/// base mesh (so that no border point of one lies inside a cell edge of another), or
+/// `None` when they are anything else (refined towards a corner, or in another order).
+fn whole_grids<'a>(domains: &Domains, cells: &'a [Cell]) -> Option<Vec<Grid<'a>>> {
+    let mut grids = Vec::new();
+    let mut depth = None;
+    for run in cells.chunk_by(|x, y| x.domain == y.domain) {
+        let level = run[0].level;
+        if level > 12 || run.len() != 1 << (2 * level) {
+            return None;
+        }
+        let below_base = level + domains.list[run[0].domain as usize].level();
+        if *depth.get_or_insert(below_base) != below_base {
+            return None;
+        }
+        let size = FULL >> level;
+        let side = 1usize << level;
+        let in_order = run.iter().enumerate().all(|(k, c)| {
+            c.level == level
+                && c.a == (k % side) as Fixed * size
+                && c.b == (k / side) as Fixed * size
+        });
+        if !in_order {
+            return None;
+        }
+        grids.push(Grid {
+            domain: run[0].domain,
+            level,
+            cells: run,
+        });
+    }
+    Some(grids)
+}
+
+/// [`triangulate`] of whole uniform grids: the same triangles without the general
+/// search. No cell has finer neighbours, so every cell is split along a diagonal; only
+/// the points on a domain's border (shared with other domains) are looked up by key,
+/// the interior ones are numbered directly.
+fn triangulate_grids(domains: &Domains, grids: &[Grid<'_>]) -> ParamMesh {
+    let cells: usize = grids.iter().map(|g| g.cells.len()).sum();
+    let mut mesh = ParamMesh {
+        vertices: Vec::with_capacity(cells + cells / 8 + 16),
+        triangles: Vec::with_capacity(2 * cells),
+        triangle_domain: Vec::with_capacity(2 * cells),
+        triangle_corners: Vec::with_capacity(2 * cells),
+        triangle_polygon: Vec::with_capacity(2 * cells),
+    };
+    let mut border: FastMap<PointKey, u32> = fast_hash::with_capacity(cells / 4 + 16);
+    let mut ids: Vec<u32> = Vec::new();
+    let mut polygon = 0u32;
+    for g in grids {
+        let dom = &domains.list[g.domain as usize];
+        let side = 1usize << g.level;
+        let size = FULL >> g.level;
+        let at = |i: usize| i as Fixed * size;
+        // This domain's grid points, row by row: border points by key, once.
+        ids.clear();
+        for j in 0..=side {
+            for i in 0..=side {
+                let (a, b) = (at(i), at(j));
+                let vertex = ParamVertex {
+                    domain: g.domain,
+                    a,
+                    b,
+                };
+                let on_border = i == 0 || j == 0 || i == side || j == side;
+                let id = if on_border {
+                    *border
+                        .entry(dom.key(g.domain, a, b))
+                        .or_insert_with(|| push_vertex(&mut mesh.vertices, vertex))
+                } else {
+                    push_vertex(&mut mesh.vertices, vertex)
+                };
+                ids.push(id);
+            }
+        }
+        let id = |i: usize, j: usize| ids[j * (side + 1) + i];
+        let fold = |i: usize, j: usize| {
+            (i == 0 || i == side)
+                && (j == 0 || j == side)
+                && {
+                    matches!(dom.key(g.domain, at(i), at(j)), PointKey::Vertex(v) if domains.folds[v as usize])
+                }
+        };
+        for j in 0..side {
+            for i in 0..side {
+                let corners = [(i, j), (i + 1, j), (i + 1, j + 1), (i, j + 1)];
+                // As the general path: along the diagonal from corner 0, unless another
+                // corner is a fold.
+                let k = (0..4)
+                    .find(|&k| fold(corners[k].0, corners[k].1))
+                    .unwrap_or(0);
+                let r = |m: usize| {
+                    let (x, y) = corners[(k + m) % 4];
+                    (id(x, y), (at(x), at(y)))
+                };
+                for t in [[r(0), r(1), r(2)], [r(0), r(2), r(3)]] {
+                    mesh.triangles.push(t.map(|x| x.0));
+                    mesh.triangle_corners.push(t.map(|x| x.1));
+                    mesh.triangle_domain.push(g.domain);
+                    mesh.triangle_polygon.push(polygon);
+                }
+                polygon += 1;
+            }
+        }
+    }
+    mesh
+}
+
+fn push_vertex(vertices: &mut Vec<ParamVertex>, v: ParamVertex) -> u32 {
+    vertices.push(v);
+    (vertices.len() - 1) as u32
+}
+
 /// Append, in order from `p` to `q`, the existing vertices strictly inside the cell
 /// edge p–q (the corners of finer cells beside it), by bisection.
 fn edge_points(
@@ -225,5 +357,56 @@ fn edge_points(
         edge_points(index, key, domain, p, m, level + 1, out);
         out.push((v, m));
         edge_points(index, key, domain, m, q, level + 1, out);
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::mesh::Topology;
+
+    /// The whole-grid path makes the general path's triangles: the same points (by key),
+    /// corners, domains and polygons, triangle by triangle, on quads, n-gons and a fold.
+    #[test]
+    fn grids_triangulate_as_the_general_path() {
+        let meshes = [
+            crate::shapes::fan(5, 2),
+            crate::shapes::prism(6),
+            crate::shapes::pyramid(5),
+            crate::shapes::folded_grid(),
+        ];
+        for mesh in &meshes {
+            let topology = Topology::new(mesh).unwrap();
+            let domains = Domains::new(&topology);
+            for n in 1..=3 {
+                let cells = super::super::grid_cells(&domains, n);
+                let grids = whole_grids(&domains, &cells).expect("whole grids");
+                let fast = triangulate_grids(&domains, &grids);
+                let general = triangulate_general(&domains, &cells, &[]);
+                assert_eq!(fast.vertices.len(), general.vertices.len());
+                assert_eq!(fast.triangle_corners, general.triangle_corners);
+                assert_eq!(fast.triangle_domain, general.triangle_domain);
+                assert_eq!(fast.triangle_polygon, general.triangle_polygon);
+                let key_of = |m: &ParamMesh, i: u32| {
+                    let v = m.vertices[i as usize];
+                    domains.list[v.domain as usize].key(v.domain, v.a, v.b)
+                };
+                for (f, g) in fast.triangles.iter().zip(&general.triangles) {
+                    assert_eq!(f.map(|i| key_of(&fast, i)), g.map(|i| key_of(&general, i)));
+                }
+            }
+        }
+    }
+
+    /// Cells refined towards a corner are not whole grids.
+    #[test]
+    fn refined_cells_take_the_general_path() {
+        let mesh = crate::shapes::fan(5, 2);
+        let topology = Topology::new(&mesh).unwrap();
+        let domains = Domains::new(&topology);
+        let mut cells = super::super::grid_cells(&domains, 1);
+        let first = cells.remove(0);
+        cells.splice(0..0, first.children());
+        assert!(whole_grids(&domains, &cells).is_none());
     }
 }

@@ -7,6 +7,7 @@ use super::fast_hash::{self, FastMap};
 use crate::io::{write_ply_with, PlyEncoding, PropertyValues, VertexProperty};
 use crate::mesh::PolyMesh;
 use crate::Result;
+use rayon::prelude::*;
 use std::path::Path;
 
 /// Where a vertex sits on the limit surface's parameterization.
@@ -64,9 +65,11 @@ impl TriMesh {
         samples: super::VertexSamples,
         n: u32,
     ) -> Self {
+        // Every per-vertex and per-triangle list in parallel: they are large (tens of
+        // bytes per triangle), so filling them is as much page faults as arithmetic.
         let provenance = param
             .vertices
-            .iter()
+            .par_iter()
             .map(|v| {
                 let d = &domains.list[v.domain as usize];
                 let (u, w) = d.uv(v.a, v.b);
@@ -79,7 +82,7 @@ impl TriMesh {
             .collect();
         let near_ev = param
             .triangle_corners
-            .iter()
+            .par_iter()
             .zip(&param.triangle_domain)
             .map(|(t, &d)| {
                 let dom = &domains.list[d as usize];
@@ -99,12 +102,12 @@ impl TriMesh {
             .collect();
         let triangle_face = param
             .triangle_domain
-            .iter()
+            .par_iter()
             .map(|&d| domains.list[d as usize].face)
             .collect();
         let triangle_uv = param
             .triangle_corners
-            .iter()
+            .par_iter()
             .zip(&param.triangle_domain)
             .map(|(c, &d)| c.map(|(a, b)| domains.list[d as usize].uv(a, b)))
             .collect();
