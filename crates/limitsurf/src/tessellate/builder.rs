@@ -105,10 +105,31 @@ pub fn triangulate(domains: &Domains, cells: &[Cell], patches: &[Patch]) -> Para
 
 /// [`triangulate`] of any cells and patches: corners by key, transitions by search.
 fn triangulate_general(domains: &Domains, cells: &[Cell], patches: &[Patch]) -> ParamMesh {
+    triangulate_keyed(domains, cells, patches, true)
+}
+
+/// [`triangulate_general`]; with `shortcut`, the cells deep inside a domain that is one
+/// whole uniform grid skip the keys and the search (their corners are private to the
+/// domain and no finer cell is beside them), with the same triangles in the same order.
+fn triangulate_keyed(
+    domains: &Domains,
+    cells: &[Cell],
+    patches: &[Patch],
+    shortcut: bool,
+) -> ParamMesh {
     let key = |d: u32, a: Fixed, b: Fixed| domains.list[d as usize].key(d, a, b);
-    // Every cell corner, once: its key and the domain point that introduced it.
+    let inner = if shortcut {
+        inner_cells(domains, cells)
+    } else {
+        vec![None; cells.len()]
+    };
+    // Every cell corner but the inner cells', once: its key and the domain point that
+    // introduced it.
     let corner_keys: Vec<(PointKey, ParamVertex)> = cells
         .par_iter()
+        .zip(&inner)
+        .filter(|(_, inner)| inner.is_none())
+        .map(|(c, _)| c)
         .flat_map_iter(|c| {
             c.corners().map(|(a, b)| {
                 (
@@ -140,12 +161,46 @@ fn triangulate_general(domains: &Domains, cells: &[Cell], patches: &[Patch]) -> 
             (mesh.vertices.len() - 1) as u32
         });
     }
+    // The points deep inside whole-grid domains (off the two outer rings of points),
+    // numbered directly: per domain the first id and the grid's side.
+    let mut deep: Vec<Option<(u32, usize)>> = vec![None; domains.list.len()];
+    for (c, inner) in cells.iter().zip(&inner) {
+        let Some(g) = inner else { continue };
+        let slot = &mut deep[c.domain as usize];
+        if slot.is_none() {
+            *slot = Some((mesh.vertices.len() as u32, g.side));
+            let size = FULL >> c.level;
+            for j in 2..=g.side - 2 {
+                for i in 2..=g.side - 2 {
+                    mesh.vertices.push(ParamVertex {
+                        domain: c.domain,
+                        a: i as Fixed * size,
+                        b: j as Fixed * size,
+                    });
+                }
+            }
+        }
+    }
+    let id_of = |c: &Cell, i: usize, j: usize, p: (Fixed, Fixed)| match deep[c.domain as usize] {
+        Some((first, side)) if (2..=side - 2).contains(&i) && (2..=side - 2).contains(&j) => {
+            first + ((j - 2) * (side - 3) + (i - 2)) as u32
+        }
+        _ => index[&key(c.domain, p.0, p.1)],
+    };
     // Boundary of each cell: its corners and the finer corners on its edges, in order.
     let boundaries: Vec<Vec<(u32, (Fixed, Fixed))>> = cells
         .par_iter()
-        .map(|c| {
+        .zip(&inner)
+        .map(|(c, inner)| {
             let mut ring = Vec::with_capacity(8);
             let corners = c.corners();
+            if let Some(g) = inner {
+                const STEPS: [(usize, usize); 4] = [(0, 0), (1, 0), (1, 1), (0, 1)];
+                for (p, (di, dj)) in corners.into_iter().zip(STEPS) {
+                    ring.push((id_of(c, g.i + di, g.j + dj, p), p));
+                }
+                return ring;
+            }
             for e in 0..4 {
                 let (p, q) = (corners[e], corners[(e + 1) % 4]);
                 ring.push((index[&key(c.domain, p.0, p.1)], p));
@@ -177,8 +232,13 @@ fn triangulate_general(domains: &Domains, cells: &[Cell], patches: &[Patch]) -> 
             polygons += 1;
         }
     }
-    for (c, ring) in cells.iter().zip(&boundaries) {
-        if ring.len() == 4 {
+    for ((c, ring), inner) in cells.iter().zip(&boundaries).zip(&inner) {
+        if inner.is_some() {
+            // No corner of an inner cell is a base vertex, so none is a fold.
+            let r = |i: usize| ring[i];
+            push(&mut mesh, c.domain, [r(0), r(1), r(2)], polygons);
+            push(&mut mesh, c.domain, [r(0), r(2), r(3)], polygons);
+        } else if ring.len() == 4 {
             // Along the diagonal from corner 0, unless another corner is a fold (an
             // interior valence-2 vertex): then through it, since the two faces at a
             // fold share both its edges and would otherwise each make the triangle
@@ -338,6 +398,38 @@ fn push_vertex(vertices: &mut Vec<ParamVertex>, v: ParamVertex) -> u32 {
     (vertices.len() - 1) as u32
 }
 
+/// Where an inner cell lies in its domain's grid: the grid's side (cells per row) and
+/// the cell's column and row.
+#[derive(Debug, Clone, Copy)]
+struct GridCell {
+    side: usize,
+    i: usize,
+    j: usize,
+}
+
+/// Per cell, its place when it lies in a domain covered by one whole uniform grid and
+/// off the grid's outer ring of cells (so none of its corners is on the domain's
+/// border, nor a corner of a cell that is not inner, unless it is one of the points
+/// next to the ring, which the ring's cells key).
+fn inner_cells(domains: &Domains, cells: &[Cell]) -> Vec<Option<GridCell>> {
+    let mut out = vec![None; cells.len()];
+    let mut start = 0;
+    for run in cells.chunk_by(|x, y| x.domain == y.domain) {
+        let whole = whole_grids(domains, run).is_some_and(|g| g.len() == 1);
+        let side = 1usize << run[0].level.min(31);
+        if whole && side >= 4 {
+            for (k, slot) in out[start..start + run.len()].iter_mut().enumerate() {
+                let (i, j) = (k % side, k / side);
+                if (1..side - 1).contains(&i) && (1..side - 1).contains(&j) {
+                    *slot = Some(GridCell { side, i, j });
+                }
+            }
+        }
+        start += run.len();
+    }
+    out
+}
+
 /// Append, in order from `p` to `q`, the existing vertices strictly inside the cell
 /// edge p–q (the corners of finer cells beside it), by bisection.
 fn edge_points(
@@ -383,18 +475,54 @@ mod tests {
                 let grids = whole_grids(&domains, &cells).expect("whole grids");
                 let fast = triangulate_grids(&domains, &grids);
                 let general = triangulate_general(&domains, &cells, &[]);
-                assert_eq!(fast.vertices.len(), general.vertices.len());
-                assert_eq!(fast.triangle_corners, general.triangle_corners);
-                assert_eq!(fast.triangle_domain, general.triangle_domain);
-                assert_eq!(fast.triangle_polygon, general.triangle_polygon);
-                let key_of = |m: &ParamMesh, i: u32| {
-                    let v = m.vertices[i as usize];
-                    domains.list[v.domain as usize].key(v.domain, v.a, v.b)
-                };
-                for (f, g) in fast.triangles.iter().zip(&general.triangles) {
-                    assert_eq!(f.map(|i| key_of(&fast, i)), g.map(|i| key_of(&general, i)));
-                }
+                assert_same(&domains, &fast, &general);
             }
+        }
+    }
+
+    /// The shortcut through inner cells of whole-grid domains changes nothing: the
+    /// characteristic-map method's cells and patches (refined towards the EV, whole grids
+    /// elsewhere) make the same triangles, points, corners and polygons either way.
+    #[test]
+    fn inner_cells_triangulate_as_the_general_path() {
+        use crate::eval::{EvalOptions, Evaluator};
+        for mesh in [crate::shapes::fan(5, 4), crate::shapes::pole(5, 3)] {
+            let topology = Topology::new(&mesh).unwrap();
+            let domains = Domains::new(&topology);
+            let evaluator =
+                Evaluator::new(&mesh, &crate::scheme::CatmullClark, &EvalOptions::default())
+                    .unwrap();
+            for n in [3, 4] {
+                let cells = super::super::grid_cells(&domains, n);
+                let (cells, patches, _) = super::super::exact::exact_patches(
+                    &domains,
+                    &evaluator,
+                    cells,
+                    super::super::exact::Style::Exact,
+                    2,
+                )
+                .unwrap();
+                let inner = inner_cells(&domains, &cells);
+                assert!(inner.iter().any(Option::is_some), "n = {n}: no inner cell");
+                let fast = triangulate_keyed(&domains, &cells, &patches, true);
+                let slow = triangulate_keyed(&domains, &cells, &patches, false);
+                assert_same(&domains, &fast, &slow);
+            }
+        }
+    }
+
+    /// The same triangles (their points by key), corners, domains and polygons.
+    fn assert_same(domains: &Domains, fast: &ParamMesh, slow: &ParamMesh) {
+        assert_eq!(fast.vertices.len(), slow.vertices.len());
+        assert_eq!(fast.triangle_corners, slow.triangle_corners);
+        assert_eq!(fast.triangle_domain, slow.triangle_domain);
+        assert_eq!(fast.triangle_polygon, slow.triangle_polygon);
+        let key_of = |m: &ParamMesh, i: u32| {
+            let v = m.vertices[i as usize];
+            domains.list[v.domain as usize].key(v.domain, v.a, v.b)
+        };
+        for (f, g) in fast.triangles.iter().zip(&slow.triangles) {
+            assert_eq!(f.map(|i| key_of(fast, i)), g.map(|i| key_of(slow, i)));
         }
     }
 
