@@ -100,7 +100,7 @@ fn row(
         (None, p) => p.map(|(a, b)| a <= b),
     };
     let ratio_bytes = ours_bytes.zip(theirs_bytes).map(|(a, b)| a / b);
-    let isolated = level.map(|l| facts.vertices_at(l));
+    let kept = built.and_then(|o| o["kept_vertices"].as_u64());
     let mut r = Row::new(format!("isolation memory, {name}"), ours_s, theirs_s)
         .measures(
             "Evaluator::new (CatmullClark, EvalOptions::default()) | \
@@ -122,7 +122,7 @@ fn row(
         ))
         .cell(format!(
             "{} / {}",
-            isolated.map_or("—".to_string(), |v| v.to_string()),
+            kept.map_or("—".to_string(), |v| v.to_string()),
             t.map_or("—".to_string(), |t| t["refined_vertices"].to_string())
         ))
         .cell(format!(
@@ -140,7 +140,7 @@ fn row(
         .field("irregular_vertices", facts.irregular)
         .field("max_valence", facts.max_valence)
         .field("limitsurf_isolation_level", json!(level))
-        .field("limitsurf_isolated_vertices", json!(isolated))
+        .field("limitsurf_kept_vertices", json!(kept))
         .field("limitsurf", json!(o))
         .field("opensubdiv_bytes_with_points", json!(theirs_pts))
         .field("opensubdiv", json!(t))
@@ -202,7 +202,7 @@ pub fn table(reps: u32, osd: &Result<(), String>) -> Result<(Table, Vec<String>)
         "OSD + points MB",
         "base vertices / irregular",
         "levels (limitsurf / OSD)",
-        "vertices kept (limitsurf: isolated level / OSD: all levels)",
+        "vertices kept, all levels (limitsurf / OSD)",
         "memory target",
         "build ≤ OSD",
     ]

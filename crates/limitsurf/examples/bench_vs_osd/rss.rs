@@ -78,6 +78,8 @@ pub fn run_child(index: &str, reps: u32) -> Result<(), Error> {
         evaluator.isolation_level(),
         evaluator.irregular_vertex_count(),
         evaluator.template_count(),
+        evaluator.isolation_vertices(),
+        evaluator.is_adaptive(),
     );
     drop(evaluator);
     let mut times = vec![first];
@@ -96,6 +98,8 @@ pub fn run_child(index: &str, reps: u32) -> Result<(), Error> {
         "isolation_level": facts.0,
         "irregular_vertices": facts.1,
         "templates": facts.2,
+        "kept_vertices": facts.3,
+        "adaptive": facts.4,
     });
     println!("{out}");
     Ok(())

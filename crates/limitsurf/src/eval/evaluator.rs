@@ -1,14 +1,14 @@
 //! The reusable evaluator: built once per surface, then queried at any (face, u, v).
 
-use super::bspline;
+use super::adaptive::isolate_adaptive;
 use super::face_point::{Coord, FacePoint};
 use super::isolation::{isolate, spline_nets, FaceKind, Instance};
+use super::layer::Layer;
 use super::locate::Cells;
-use super::net::Net;
 use super::param::{Jacobian, QuadMap, SubFaces};
 use super::sampling::{finish_pending, finish_shallow, sample_from, vertex_sample, Pending};
 use super::template::{Step, Template, RINGS};
-use super::{EvalOptions, LimitSample};
+use super::{EvalOptions, Isolation, LimitSample};
 use crate::limit::pow2;
 use crate::mesh::{PolyMesh, Topology};
 use crate::refine::internal::{is_semi_sharp, LevelSharpness};
@@ -27,27 +27,32 @@ pub const MAX_DEPTH: u32 = 1100;
 
 /// Exact limit evaluation of one surface (mesh, scheme, rules).
 ///
-/// Building refines the mesh uniformly until its irregular vertices are far enough
-/// apart that each sees only regular quads within five rings (one step for quad
-/// meshes with separated EVs, up to [`MAX_ISOLATION_LEVELS`]; on a cage with semi-sharp
-/// creases or corners, first until their sharpness has run out), and precomputes one
-/// template per distinct configuration (the module docs say what a template is).
+/// Building refines the mesh until its irregular vertices are far enough apart that
+/// each sees only regular quads within five rings (up to [`MAX_ISOLATION_LEVELS`]
+/// steps), and precomputes one template per distinct configuration (the module docs
+/// say what a template is). On an untagged cage the refinement is feature-adaptive:
+/// each level refines only the faces near features still being separated
+/// ([`super::adaptive`]), so memory grows with the features, not with the cage. With
+/// sharpness, holes, the boundary rule `none` or smooth triangles it is uniform (on a
+/// cage with semi-sharp creases or corners, first until their sharpness has run out).
 /// Queries never refine anything: regular faces are B-spline patches, and near an
 /// irregular vertex a point at depth k costs k products with a small sparse matrix.
 #[derive(Debug, Clone)]
 pub struct Evaluator {
     base_offsets: Vec<u32>,
-    level: usize,
-    positions: Vec<f64>,
-    kinds: Vec<FaceKind>,
-    nets: Vec<[u32; 16]>,
-    phantom_nets: Vec<Net>,
+    /// Every level of a feature-adaptive isolation (indexed by level), or the one
+    /// level of a uniform isolation.
+    pub(super) layers: Vec<Layer>,
+    /// With a uniform isolation, the paths to its level.
+    pub(super) uniform: Option<UniformRoute>,
     pub(super) instances: Vec<Instance>,
-    /// Per face of the isolated level, a hole (empty when there is none).
-    holes: Vec<bool>,
-    /// Paths to the isolated level from a base quad and from an n-gon's sub-face.
-    quad_cells: Cells,
-    sub_cells: Cells,
+}
+
+/// Paths to a uniformly isolated level from a base quad and from an n-gon's sub-face.
+#[derive(Debug, Clone)]
+pub(super) struct UniformRoute {
+    pub quad_cells: Cells,
+    pub sub_cells: Cells,
 }
 
 impl Evaluator {
@@ -79,6 +84,24 @@ impl Evaluator {
                 .with_boundary(BoundaryInterpolation::EdgeOnly),
             _ => refine.clone(),
         };
+        let adaptive = options.isolation == Isolation::Adaptive;
+        if adaptive && !tagged && options.boundary != BoundaryInterpolation::None {
+            let adaptive = isolate_adaptive(
+                &base,
+                &mesh.positions,
+                scheme,
+                &refine,
+                MAX_ISOLATION_LEVELS,
+            )?;
+            if let Some(a) = adaptive {
+                return Ok(Evaluator {
+                    base_offsets: base.face_offsets().to_vec(),
+                    layers: a.layers,
+                    uniform: None,
+                    instances: a.instances,
+                });
+            }
+        }
         for level in first..first + MAX_ISOLATION_LEVELS {
             check_isolation_size(&base, level, first, options.max_faces)?;
             let plan = RefinementPlan::new(&base, scheme, level, &refine)?;
@@ -89,21 +112,26 @@ impl Evaluator {
             let positions = plan.refine_positions(&mesh.positions)?;
             let topology = plan.topology(level);
             if let Some((mut kinds, instances)) =
-                isolate(topology, &positions, scheme, &local, sharp)?
+                isolate(topology, &positions, scheme, &local, sharp, level as u32)?
             {
                 let (nets, phantom_nets) =
-                    spline_nets(topology, &mut kinds, local.boundary, sharp)?;
-                return Ok(Evaluator {
-                    base_offsets: base.face_offsets().to_vec(),
-                    level,
+                    spline_nets(topology, &mut kinds, local.boundary, sharp, false)?;
+                let layer = Layer {
+                    level: level as u32,
                     positions,
                     kinds,
                     nets,
                     phantom_nets,
-                    instances,
                     holes: plan.holes(level).map(<[bool]>::to_vec).unwrap_or_default(),
-                    quad_cells: Cells::new(level),
-                    sub_cells: Cells::new(level.saturating_sub(1)),
+                };
+                return Ok(Evaluator {
+                    base_offsets: base.face_offsets().to_vec(),
+                    layers: vec![layer],
+                    uniform: Some(UniformRoute {
+                        quad_cells: Cells::new(level),
+                        sub_cells: Cells::new(level.saturating_sub(1)),
+                    }),
+                    instances,
                 });
             }
         }
@@ -118,9 +146,26 @@ impl Evaluator {
         self.base_offsets.len() - 1
     }
 
-    /// Uniform levels taken to isolate irregular vertices.
+    /// Levels taken to isolate irregular vertices (the deepest, under feature-adaptive
+    /// isolation).
     pub fn isolation_level(&self) -> usize {
-        self.level
+        self.layers.last().map_or(0, |l| l.level as usize)
+    }
+
+    /// Faces kept over all levels of the isolation (the base cage's included), a
+    /// measure of its memory.
+    pub fn isolation_faces(&self) -> usize {
+        self.layers.iter().map(|l| l.kinds.len()).sum()
+    }
+
+    /// Vertices kept over all levels of the isolation (the base cage's included).
+    pub fn isolation_vertices(&self) -> usize {
+        self.layers.iter().map(|l| l.positions.len() / 3).sum()
+    }
+
+    /// True when the isolation was feature-adaptive rather than uniform.
+    pub fn is_adaptive(&self) -> bool {
+        self.uniform.is_none()
     }
 
     /// Number of irregular vertices at the isolation level.
@@ -168,12 +213,12 @@ impl Evaluator {
 
     /// [`Evaluator::characteristic_map`] at a [`FacePoint`].
     pub fn characteristic_map_at(&self, point: &FacePoint) -> Result<Option<LimitSample>> {
-        let (f, s, t, jac) = self.locate(point)?;
+        let (layer, f, s, t, jac) = self.locate(point)?;
         let FaceKind::Region {
             instance,
             face: phi,
             rot,
-        } = self.kinds[f]
+        } = self.layers[layer].kinds[f]
         else {
             return Ok(None);
         };
@@ -189,59 +234,28 @@ impl Evaluator {
         ))
     }
 
-    /// The sample of a B-spline patch of the isolated level with control points `pts`.
-    fn patch_sample(&self, pts: &[[f64; 3]; 16], s: f64, t: f64, jac: Jacobian) -> LimitSample {
-        let values = bspline::evaluate(pts, s, t);
-        sample_from([0.0; 3], &values, jac, 0, self.level as u32)
-    }
-
-    /// Locate the point on the isolated level and descend through its region.
+    /// Locate the point on its level and descend through its region.
     pub(super) fn descend(&self, point: &FacePoint) -> Result<Descent> {
-        let (f, s, t, jac) = self.locate(point)?;
-        if self.holes.get(f) == Some(&true) {
+        let (layer, f, s, t, jac) = self.locate(point)?;
+        let layer = &self.layers[layer];
+        if layer.is_hole(f) {
             return Err(Error::invalid(
                 format!("face {}", point.face),
                 "is a hole (a tagged hole, or a boundary face under the boundary rule \
                  none): it has no limit surface",
             ));
         }
-        match self.kinds[f] {
-            FaceKind::Spline { net } => {
-                let mut pts = [[0.0; 3]; 16];
-                for (slot, &p) in pts.iter_mut().zip(&self.nets[net as usize]) {
-                    let q = 3 * p as usize;
-                    *slot = [
-                        self.positions[q],
-                        self.positions[q + 1],
-                        self.positions[q + 2],
-                    ];
-                }
-                Ok(Descent::Done(self.patch_sample(
-                    &pts,
-                    s.value(),
-                    t.value(),
-                    jac,
-                )))
-            }
-            FaceKind::Regular | FaceKind::Hole => Err(Error::Internal(format!(
-                "face {f} of the isolated level was never classified"
-            ))),
-            FaceKind::Phantom { net } => {
-                let net = &self.phantom_nets[net as usize];
-                let mut pts = [[0.0; 3]; 16];
-                for (slot, cell) in pts.iter_mut().zip(net.iter().flatten()) {
-                    for (p, w) in cell.entries() {
-                        let q = &self.positions[3 * p as usize..3 * p as usize + 3];
-                        slot.iter_mut().zip(q).for_each(|(a, b)| *a += w * b);
-                    }
-                }
-                Ok(Descent::Done(self.patch_sample(
-                    &pts,
-                    s.value(),
-                    t.value(),
-                    jac,
-                )))
-            }
+        let kind = layer.kinds[f];
+        if let Some(values) = layer.patch_values(kind, s.value(), t.value()) {
+            return Ok(Descent::Done(sample_from(
+                [0.0; 3],
+                &values,
+                jac,
+                0,
+                layer.level,
+            )));
+        }
+        match kind {
             FaceKind::Region {
                 instance,
                 face: phi,
@@ -250,6 +264,10 @@ impl Evaluator {
                 let (s, t, jac) = rotate(rot, s, t, jac);
                 Ok(self.descend_region(instance, phi as usize, s, t, jac))
             }
+            _ => Err(Error::Internal(format!(
+                "face {f} of level {} was never classified",
+                layer.level
+            ))),
         }
     }
 
@@ -272,7 +290,7 @@ impl Evaluator {
         let mut steps = 0u32;
         loop {
             if tpl.face_ring[phi] == 1 && s == 0.0 && t == 0.0 || steps >= MAX_DEPTH {
-                return Descent::Done(vertex_sample(inst, phi, jac, self.level as u32 + steps));
+                return Descent::Done(vertex_sample(inst, phi, jac, inst.level + steps));
             }
             // A face that is its own child at the vertex: the k steps that stay there
             // at once (each doubles s and t exactly and keeps the Jacobian's matrix, so
@@ -306,7 +324,7 @@ impl Evaluator {
                         s,
                         t,
                         jac,
-                        depth: self.level as u32 + steps,
+                        depth: inst.level + steps,
                     };
                     if steps == 1 {
                         return Descent::Done(finish_shallow(inst, &pending));
@@ -349,16 +367,6 @@ impl Evaluator {
     /// sub-faces).
     pub(super) fn base_offset(&self, face: usize) -> usize {
         self.base_offsets[face] as usize
-    }
-
-    /// The cell table of the levels below a point's start: `level` 0 for a quad's own
-    /// square, 1 for an n-gon's sub-face.
-    pub(super) fn cells(&self, level: usize) -> &Cells {
-        if level == 0 {
-            &self.quad_cells
-        } else {
-            &self.sub_cells
-        }
     }
 
     /// Number of sides of base face `face`, or an error naming it.

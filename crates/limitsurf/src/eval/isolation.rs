@@ -35,7 +35,16 @@ pub(super) enum FaceKind {
     /// Face `face` of the region of irregular vertex `instance`, its canonical first
     /// corner being its own corner `rot`.
     Region { instance: u32, face: u32, rot: u8 },
+    /// Refined further (feature-adaptive isolation): its child at corner c is face
+    /// `first + c` of the next level.
+    Refined { first: u32 },
+    /// Kept for its neighbours' sake only (feature-adaptive isolation): no point lands
+    /// here.
+    Unused,
 }
+
+/// A `first` not yet known: the face's children are numbered once the level is cut.
+pub(super) const UNNUMBERED: u32 = u32::MAX;
 
 /// One irregular vertex: its template and its points.
 #[derive(Debug, Clone)]
@@ -56,6 +65,8 @@ pub(super) struct Instance {
     pub chart: Chart,
     /// Its iterated nets by depth (kept for high valences only).
     pub depths: DepthCache,
+    /// The level whose vertex it is (its samples' depths count from there).
+    pub level: u32,
 }
 
 /// A characteristic-net instance shared by the instances of one template.
@@ -78,6 +89,7 @@ impl Instance {
                 tangents: OnceLock::new(),
                 chart: Chart::default(),
                 depths: DepthCache::default(),
+                level: self.level,
             })
         });
         Ok(self.chart.get_or_init(|| built).as_deref())
@@ -94,6 +106,7 @@ pub(super) fn isolate(
     scheme: &dyn Scheme,
     options: &RefineOptions,
     sharp: Option<&LevelSharpness>,
+    level: u32,
 ) -> Result<Option<(Vec<FaceKind>, Vec<Instance>)>> {
     let marked: Vec<bool> = (0..t.vertex_count())
         .into_par_iter()
@@ -122,35 +135,16 @@ pub(super) fn isolate(
             })
         })
         .collect::<Result<_>>()?;
-    let mut keys: HashMap<Vec<u32>, usize> = HashMap::new();
-    let mut unique: Vec<&Region> = Vec::new();
-    let key_of: Vec<usize> = regions
-        .iter()
-        .map(|r| {
-            // Regions share a template only with the same sharp features too.
-            let mut key = r.key();
-            if let Some(state) = sharp {
-                key.extend(tag_key(r, t, state));
-            }
-            *keys.entry(key).or_insert_with(|| {
-                unique.push(r);
-                unique.len() - 1
-            })
-        })
-        .collect();
-    let templates: Vec<Option<Template>> = unique
-        .par_iter()
-        .map(|r| Template::build(r, scheme, options, sharp.map(|s| (t, s))))
-        .collect::<Result<_>>()?;
+    let mut cache = TemplateCache::default();
+    let refs: Vec<&Region> = regions.iter().collect();
+    let templates = cache.templates(&refs, t, scheme, options, sharp)?;
     if templates.iter().any(Option::is_none) {
         return Ok(None);
     }
-    let templates: Vec<Arc<Template>> = templates.into_iter().flatten().map(Arc::new).collect();
-    let charts: Vec<Chart> = templates.iter().map(|_| Chart::default()).collect();
     let mut kinds = vec![FaceKind::Regular; t.face_count()];
     let mut instances = Vec::with_capacity(regions.len());
-    for (k, region) in regions.iter().enumerate() {
-        let template = templates[key_of[k]].clone();
+    for (k, (region, built)) in regions.iter().zip(templates).enumerate() {
+        let (template, chart) = built.expect("checked above");
         for phi in 0..template.steps.len() {
             let f = region.faces[phi] as usize;
             if kinds[f] != FaceKind::Regular {
@@ -162,19 +156,72 @@ pub(super) fn isolate(
                 rot: region.face_rot[phi],
             };
         }
-        instances.push(instance_of(template, &charts[key_of[k]], region, positions));
+        instances.push(instance_of(template, &chart, region, positions, level));
     }
     Ok(Some((kinds, instances)))
 }
 
+/// A template with the characteristic-net slot its instances share.
+pub(super) type Shared = (Arc<Template>, Chart);
+
+/// Templates by configuration, built once each (also across the levels of a
+/// feature-adaptive isolation).
+#[derive(Default)]
+pub(super) struct TemplateCache {
+    built: HashMap<Vec<u32>, Option<Shared>>,
+}
+
+impl TemplateCache {
+    /// The template of each region of `t` (`None` where the configuration does not
+    /// reproduce itself one level down).
+    pub(super) fn templates(
+        &mut self,
+        regions: &[&Region],
+        t: &Topology,
+        scheme: &dyn Scheme,
+        options: &RefineOptions,
+        sharp: Option<&LevelSharpness>,
+    ) -> Result<Vec<Option<Shared>>> {
+        let keys: Vec<Vec<u32>> = regions
+            .par_iter()
+            .map(|r| {
+                // Regions share a template only with the same sharp features too.
+                let mut key = r.key();
+                if let Some(state) = sharp {
+                    key.extend(tag_key(r, t, state));
+                }
+                key
+            })
+            .collect();
+        let mut missing: Vec<(&Vec<u32>, &Region)> = Vec::new();
+        let mut queued = std::collections::HashSet::new();
+        for (key, r) in keys.iter().zip(regions) {
+            if !self.built.contains_key(key) && queued.insert(key) {
+                missing.push((key, r));
+            }
+        }
+        let built: Vec<Option<Template>> = missing
+            .par_iter()
+            .map(|(_, r)| Template::build(r, scheme, options, sharp.map(|s| (t, s))))
+            .collect::<Result<_>>()?;
+        for ((key, _), template) in missing.into_iter().zip(built) {
+            let shared = template.map(|tpl| (Arc::new(tpl), Chart::default()));
+            self.built.insert(key.clone(), shared);
+        }
+        Ok(keys.iter().map(|k| self.built[k].clone()).collect())
+    }
+}
+
 /// The nets of every face not claimed by an irregular vertex, built once: plain indices
 /// where all 16 points are mesh vertices, combinations where some are phantoms.
-/// With `sharp`, `t`'s sharpness: its holes get no net.
+/// With `sharp`, `t`'s sharpness: its holes get no net. A face without a regular net is
+/// an error, or with `refine_others` marked [`FaceKind::Refined`] (children unnumbered).
 pub(super) fn spline_nets(
     t: &Topology,
     kinds: &mut [FaceKind],
     boundary: BoundaryInterpolation,
     sharp: Option<&LevelSharpness>,
+    refine_others: bool,
 ) -> Result<(Vec<[u32; 16]>, Vec<Net>)> {
     if let Some(state) = sharp {
         for (kind, &hole) in kinds.iter_mut().zip(&state.holes) {
@@ -189,11 +236,13 @@ pub(super) fn spline_nets(
         .par_iter()
         .enumerate()
         .map(|(f, kind)| match kind {
-            FaceKind::Regular => control_net(t, f, 0, boundary, sharp)
-                .map(|net| Some(Built::of(net)))
-                .ok_or_else(|| {
-                    Error::Internal(format!("face {f} of the isolated level is not regular"))
-                }),
+            FaceKind::Regular => match control_net(t, f, 0, boundary, sharp) {
+                Some(net) => Ok(Some(Built::of(net))),
+                None if refine_others => Ok(Some(Built::Irregular)),
+                None => Err(Error::Internal(format!(
+                    "face {f} of the isolated level is not regular"
+                ))),
+            },
             _ => Ok(None),
         })
         .collect::<Result<_>>()?;
@@ -214,15 +263,18 @@ pub(super) fn spline_nets(
                     net: (phantom_nets.len() - 1) as u32,
                 };
             }
+            Some(Built::Irregular) => *kind = FaceKind::Refined { first: UNNUMBERED },
         }
     }
     Ok((nets, phantom_nets))
 }
 
-/// A regular face's net: plain control points, or combinations (phantom points).
+/// A regular face's net: plain control points, or combinations (phantom points); or
+/// none (a face to refine further).
 enum Built {
     Plain([u32; 16]),
     Phantom(Box<Net>),
+    Irregular,
 }
 
 impl Built {
@@ -239,10 +291,9 @@ impl Built {
     }
 }
 
-/// A vertex that is not the regular corner of B-spline patches.
 /// True when a vertex marked in `marked` other than `v` lies within `rings` vertex rings
 /// of `v` (ring r: the corners of faces at ring r, ring 1 being `v`'s own faces).
-fn crowded(t: &Topology, v: usize, marked: &[bool], rings: u8) -> bool {
+pub(super) fn crowded(t: &Topology, v: usize, marked: &[bool], rings: u8) -> bool {
     let mut seen: std::collections::HashSet<u32> = std::collections::HashSet::from([v as u32]);
     let mut frontier = vec![v as u32];
     for _ in 0..rings {
@@ -264,7 +315,8 @@ fn crowded(t: &Topology, v: usize, marked: &[bool], rings: u8) -> bool {
     false
 }
 
-fn is_irregular(t: &Topology, v: usize, boundary: BoundaryInterpolation) -> bool {
+/// A vertex that is not the regular corner of B-spline patches (untagged rules).
+pub(super) fn is_irregular(t: &Topology, v: usize, boundary: BoundaryInterpolation) -> bool {
     let ring = t.ring(v);
     if ring.is_isolated() {
         return false;
@@ -277,11 +329,13 @@ fn is_irregular(t: &Topology, v: usize, boundary: BoundaryInterpolation) -> bool
     }
 }
 
-fn instance_of(
+/// The instance of `template` at `region`'s centre, a vertex of `level`.
+pub(super) fn instance_of(
     template: Arc<Template>,
     chart: &Chart,
     region: &Region,
     positions: &[f64],
+    level: u32,
 ) -> Instance {
     let point = |i: usize| -> [f64; 3] {
         let v = region.vertices[i] as usize;
@@ -304,5 +358,6 @@ fn instance_of(
         tangents: OnceLock::new(),
         chart: chart.clone(),
         depths: DepthCache::default(),
+        level,
     }
 }

@@ -9,8 +9,9 @@
 //! which side), scales by 2^m and subtracts the cell's integer corner, both exact, so it
 //! holds the same real parameters as the steps and rounds them the same way.
 
-use super::evaluator::Evaluator;
+use super::evaluator::{Evaluator, UniformRoute};
 use super::face_point::{Coord, FacePoint};
+use super::isolation::FaceKind;
 use super::param::{Jacobian, QuadMap};
 use crate::Result;
 
@@ -96,25 +97,41 @@ fn path_of(mut s: Coord, mut t: Coord, levels: usize) -> (Cell, Coord, Coord) {
 }
 
 impl Evaluator {
-    /// The face of the isolated level holding `point`, the point's parameters there
-    /// (still held by their nearer ends), and d(local)/d(base).
-    pub(super) fn locate(&self, point: &FacePoint) -> Result<(usize, Coord, Coord, Jacobian)> {
+    /// The layer and face holding `point`, the point's parameters there (still held by
+    /// their nearer ends), and d(local)/d(base).
+    pub(super) fn locate(
+        &self,
+        point: &FacePoint,
+    ) -> Result<(usize, usize, Coord, Coord, Jacobian)> {
         let face = point.face;
         point.check(self.face_size(face)?)?;
+        match &self.uniform {
+            Some(route) => {
+                let (f, s, t, jac) = self.locate_uniform(route, point);
+                Ok((0, f, s, t, jac))
+            }
+            None => self.locate_adaptive(point),
+        }
+    }
+
+    /// Down a uniform isolation: by the numbering of uniform refinement.
+    fn locate_uniform(
+        &self,
+        route: &UniformRoute,
+        point: &FacePoint,
+    ) -> (usize, Coord, Coord, Jacobian) {
+        let face = point.face;
         let (mut s, mut t) = (point.s, point.t);
         let (mut f, mut jac, mut level) = match point.sub {
             None => (face, Jacobian::IDENTITY, 0),
             // Sub-face coordinates are twice the face's: one level down already.
-            Some(sub) => (
-                self.base_offset(face) + sub,
-                Jacobian {
-                    exponent: 1,
-                    matrix: [[1, 0], [0, 1]],
-                },
-                1,
-            ),
+            Some(sub) => (self.base_offset(face) + sub, SUB_FACE, 1),
         };
-        let cells = self.cells(level);
+        let cells = if level == 0 {
+            &route.quad_cells
+        } else {
+            &route.sub_cells
+        };
         if let (Some(x), Some(y)) = (s.plain(), t.plain()) {
             if let Some((cell, cs, ct)) = cells.find(x, y) {
                 let m = cells.levels;
@@ -124,7 +141,7 @@ impl Evaluator {
                     4 * f
                 };
                 let f = (first << (2 * (m - 1))) + cell.path as usize;
-                return Ok((f, cs, ct, jac.then_all(cell.matrix, m as i32)));
+                return (f, cs, ct, jac.then_all(cell.matrix, m as i32));
             }
         }
         while level < self.isolation_level() {
@@ -141,8 +158,47 @@ impl Evaluator {
             f = first + c as usize;
             level += 1;
         }
-        Ok((f, s, t, jac))
+        (f, s, t, jac)
     }
+
+    /// Down a feature-adaptive isolation: each refined face names its children.
+    fn locate_adaptive(&self, point: &FacePoint) -> Result<(usize, usize, Coord, Coord, Jacobian)> {
+        let (mut s, mut t) = (point.s, point.t);
+        let (mut f, mut jac, mut level) = (point.face, Jacobian::IDENTITY, 0);
+        if let Some(sub) = point.sub {
+            let FaceKind::Refined { first } = self.layers[0].kinds[f] else {
+                return Err(internal_kind(f, 0));
+            };
+            (f, jac, level) = (first as usize + sub, SUB_FACE, 1);
+        }
+        loop {
+            let layer = self
+                .layers
+                .get(level)
+                .ok_or_else(|| internal_kind(f, level))?;
+            let FaceKind::Refined { first } = layer.kinds[f] else {
+                return Ok((level, f, s, t, jac));
+            };
+            let c = QuadMap::quadrant_of(s, t);
+            let map = QuadMap::aligned(c);
+            (s, t) = map.apply_coords(s, t);
+            jac = jac.then(map.matrix());
+            f = first as usize + c as usize;
+            level += 1;
+        }
+    }
+}
+
+/// The Jacobian of an n-gon's sub-face coordinates (twice the face's).
+const SUB_FACE: Jacobian = Jacobian {
+    exponent: 1,
+    matrix: [[1, 0], [0, 1]],
+};
+
+fn internal_kind(f: usize, level: usize) -> crate::Error {
+    crate::Error::Internal(format!(
+        "feature-adaptive isolation: face {f} of level {level} leads nowhere"
+    ))
 }
 
 #[cfg(test)]

@@ -58,6 +58,7 @@
 //!   O(depth) near an irregular vertex, shared between points of the same vertex in
 //!   [`Evaluator::evaluate_many`].
 
+mod adaptive;
 mod batch;
 mod bspline;
 mod characteristic;
@@ -66,6 +67,7 @@ mod evaluator;
 mod face_point;
 mod isolation;
 mod iteration;
+mod layer;
 mod locate;
 mod net;
 mod options;
@@ -78,7 +80,7 @@ mod template;
 
 pub use evaluator::{Evaluator, MAX_DEPTH, MAX_ISOLATION_LEVELS};
 pub use face_point::{Coord, FacePoint};
-pub use options::EvalOptions;
+pub use options::{EvalOptions, Isolation};
 pub use sample::LimitSample;
 
 use crate::mesh::PolyMesh;

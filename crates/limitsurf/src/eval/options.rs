@@ -18,6 +18,22 @@ pub struct EvalOptions {
     /// Most faces the isolating refinement may make at its last level. Default:
     /// [`EvalOptions::DEFAULT_MAX_FACES`].
     pub max_faces: u64,
+    /// How irregular vertices are isolated. Default: [`Isolation::Adaptive`].
+    pub isolation: Isolation,
+}
+
+/// How an [`super::Evaluator`] isolates irregular vertices. Both give the same surface
+/// (to rounding); they differ in memory and build time.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum Isolation {
+    /// Refine only around the features still being separated, level by level (memory
+    /// grows with the number of features). Cages with sharpness, holes, the boundary
+    /// rule `none` or smooth triangles are isolated uniformly all the same.
+    #[default]
+    Adaptive,
+    /// Refine the whole cage until every irregular vertex is isolated (memory grows
+    /// with the cage times 4^levels).
+    Uniform,
 }
 
 impl Default for EvalOptions {
@@ -28,6 +44,7 @@ impl Default for EvalOptions {
             crease_method: refine.crease_method,
             triangles: refine.triangles,
             max_faces: Self::DEFAULT_MAX_FACES,
+            isolation: Isolation::default(),
         }
     }
 }
@@ -74,6 +91,12 @@ impl EvalOptions {
     /// These options with at most `max_faces` faces in the isolating refinement.
     pub fn with_max_faces(mut self, max_faces: u64) -> Self {
         self.max_faces = max_faces;
+        self
+    }
+
+    /// These options with isolation `isolation`.
+    pub fn with_isolation(mut self, isolation: Isolation) -> Self {
+        self.isolation = isolation;
         self
     }
 
