@@ -66,7 +66,8 @@ fn norm(a: [f64; 3]) -> f64 {
     a.iter().map(|x| x * x).sum::<f64>().sqrt()
 }
 
-/// Positions to 1e-12 of the cage's size, derivatives to 1e-9 relative, normals to 1e-9.
+/// Positions to 1e-12 of the cage's size, derivatives to 1e-9 relative, normals to 1e-9
+/// over the sine of the angle between du and dv.
 fn assert_same(name: &str, a: &LimitSample, b: &LimitSample, scale: f64, at: (usize, f64, f64)) {
     assert!(
         distance(a.position, b.position) <= 1e-12 * scale,
@@ -81,8 +82,16 @@ fn assert_same(name: &str, a: &LimitSample, b: &LimitSample, scale: f64, at: (us
             "{name} at {at:?}: derivative {da:?} vs {db:?}"
         );
     }
+    // The normal's rounding grows as du and dv turn parallel (next to an edge-only
+    // corner the two boundary edges become one smooth curve).
+    let cross = norm([
+        a.du[1] * a.dv[2] - a.du[2] * a.dv[1],
+        a.du[2] * a.dv[0] - a.du[0] * a.dv[2],
+        a.du[0] * a.dv[1] - a.du[1] * a.dv[0],
+    ]);
+    let sine = cross / (norm(a.du) * norm(a.dv)).max(f64::MIN_POSITIVE);
     assert!(
-        distance(a.normal, b.normal) <= 1e-9,
+        distance(a.normal, b.normal) <= 1e-9 / sine.clamp(1e-6, 1.0),
         "{name} at {at:?}: normals {:?} vs {:?}",
         a.normal,
         b.normal
@@ -180,6 +189,7 @@ fn close_evs_are_refined_locally() {
     for scheme in [
         Box::new(CatmullClark) as Box<dyn Scheme>,
         Box::new(Bounded::new(0.9).unwrap()),
+        Box::new(BoundedTwoRing::new(0.9).unwrap()),
     ] {
         let options = EvalOptions::default();
         let adaptive = compare("rotated torus", &mesh, scheme.as_ref(), &options);
@@ -200,6 +210,34 @@ fn close_evs_are_refined_locally() {
             adaptive.isolation_faces()
         );
         assert!(uniform.isolation_faces() >= cage * 16);
+    }
+}
+
+#[test]
+fn cuts_that_meet_a_real_boundary() {
+    // Cages large enough that the cut around the EV has an artificial border, and
+    // whose real boundary lies within its reach.
+    let cages = [
+        (
+            "grid, rotations at the border",
+            shapes::rotated_grid(16, &[(0, 0), (1, 6), (13, 14)]),
+        ),
+        (
+            "grid, rotations inside",
+            shapes::rotated_grid(16, &[(3, 3), (7, 8), (11, 2)]),
+        ),
+    ];
+    for (name, mesh) in &cages {
+        for scheme in [
+            Box::new(CatmullClark) as Box<dyn Scheme>,
+            Box::new(Bounded::new(0.9).unwrap()),
+        ] {
+            let ev = compare(name, mesh, scheme.as_ref(), &EvalOptions::default());
+            assert!(
+                ev.isolation_faces() > mesh.face_count(),
+                "{name}: something refined"
+            );
+        }
     }
 }
 

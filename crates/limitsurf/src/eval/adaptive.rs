@@ -60,12 +60,13 @@ struct Spacing {
 
 /// Standard rules everywhere (Catmull-Clark): a quad whose four corners are regular is
 /// a B-spline patch of its 16 points whatever lies beyond, so only the faces at a
-/// feature refine (as OpenSubdiv's feature-adaptive refinement). Three rings of margin
-/// put the cut's border eight rings (one level down) from the features, beyond their
-/// five-ring regions; settled vertices stay clear of the cut and its border.
+/// feature refine (as OpenSubdiv's feature-adaptive refinement). Two rings of margin
+/// put the cut's border six rings (one level down) from the features, beyond their
+/// five-ring regions, and keep four rings of exact points around them (regions read
+/// three); settled vertices stay clear of the cut and its border.
 const STANDARD: Spacing = Spacing {
     near: 0,
-    margin: 3,
+    margin: 2,
     apart: 8,
 };
 
@@ -100,6 +101,7 @@ pub(super) fn isolate_adaptive(
     let spacing = spacing_of(base, scheme);
     let mut candidate = vec![true; base.face_count()];
     let mut trusted = vec![true; base.face_count()];
+    let mut artificial = vec![false; base.vertex_count()];
     let mut cache = TemplateCache::default();
     let mut out = Adaptive {
         layers: Vec::new(),
@@ -126,6 +128,7 @@ pub(super) fn isolate_adaptive(
             spacing,
             candidate: &candidate,
             trusted: &trusted,
+            artificial: &artificial,
         };
         let unsettled = cx.settle(&mut kinds, &mut cache, &mut out.instances)?;
         let distance = distances(t, &unsettled, spacing.near);
@@ -164,6 +167,7 @@ pub(super) fn isolate_adaptive(
         out.layers.push(layer);
         candidate = next.candidate;
         trusted = next.trusted;
+        artificial = next.artificial;
         topology = Cow::Owned(next.topology);
     }
     Ok(None)
@@ -181,6 +185,8 @@ struct LevelContext<'a> {
     candidate: &'a [bool],
     /// Per face, a face whose points are exactly the uniform refinement's.
     trusted: &'a [bool],
+    /// Per vertex, on the cut's artificial border (or a child of it).
+    artificial: &'a [bool],
 }
 
 impl LevelContext<'_> {
@@ -217,8 +223,7 @@ impl LevelContext<'_> {
                 if crowded(t, v, &irregular, RINGS - 1) {
                     return None;
                 }
-                Region::around(t, v, 0, RINGS)
-                    .filter(|r| r.faces.iter().all(|&f| self.trusted[f as usize]))
+                Region::around(t, v, 0, RINGS).filter(|r| self.is_true(r))
             })
             .collect();
         let tried: Vec<&Region> = regions.iter().flatten().collect();
@@ -274,6 +279,20 @@ impl LevelContext<'_> {
         Ok(unsettled)
     }
 
+    /// A safeguard (the spacing already ensures it): `region` sees the uniform
+    /// refinement's topology (no vertex on a cut's artificial border) and its points
+    /// (faces within three rings trusted).
+    fn is_true(&self, region: &Region) -> bool {
+        let faces = region.faces.iter().zip(&region.face_ring);
+        region
+            .vertices
+            .iter()
+            .all(|&v| !self.artificial[v as usize])
+            && faces
+                .filter(|&(_, &ring)| ring <= 3)
+                .all(|(&f, _)| self.trusted[f as usize])
+    }
+
     /// Withdraw every settled region that claims a face another one claims, or a face
     /// that is not a candidate.
     fn drop_overlaps(&self, settled: &mut [Option<(&Region, Shared)>]) {
@@ -309,6 +328,8 @@ struct Cut {
     candidate: Vec<bool>,
     /// Per face of the next level, a child of a kept face clear of the cut's border.
     trusted: Vec<bool>,
+    /// Per vertex of the next level, a child of the cut's artificial border.
+    artificial: Vec<bool>,
 }
 
 /// Cut out the faces within `cx.spacing.margin` rings of `refined`, refine them one
@@ -379,12 +400,33 @@ fn refine_around(cx: &LevelContext, refined: &[usize], kinds: &mut [FaceKind]) -
             trusted[children].fill(true);
         }
     }
+    let artificial = artificial_border(t, &kept, &local, &next);
     Ok(Cut {
         topology: next,
         points: next_points,
         candidate,
         trusted,
+        artificial,
     })
+}
+
+/// The vertices of `next` (the child of cut `local`, whose face k is face `kept[k]` of
+/// `t`) that lie on the cut's artificial border: the points of its boundary edges that
+/// are interior edges of `t`, and of their ends.
+fn artificial_border(t: &Topology, kept: &[usize], local: &Topology, next: &Topology) -> Vec<bool> {
+    let (faces, edges) = (local.face_count(), local.edge_count());
+    let mut out = vec![false; next.vertex_count()];
+    for (k, &f) in kept.iter().enumerate() {
+        for (&e, &orig) in local.face_edges(k).iter().zip(t.face_edges(f)) {
+            if local.is_boundary_edge(e as usize) && !t.is_boundary_edge(orig as usize) {
+                out[faces + e as usize] = true;
+                for v in local.edge(e as usize) {
+                    out[faces + edges + v as usize] = true;
+                }
+            }
+        }
+    }
+    out
 }
 
 /// The spacing `scheme` needs on `base`: tuned when it has neighbourhood rules at a

@@ -8,13 +8,18 @@
 //!
 //! ## How
 //!
-//! [`Evaluator::new`] refines the mesh uniformly with the scheme until its irregular
-//! vertices (interior valence ≠ 4, boundary vertices with other than two faces, and
-//! one-face corners under the edge-only rule) each see nothing but regular quads within
-//! five rings. Every face of that level is then either a bicubic B-spline patch of its
-//! own 4 × 4 net (with phantom points beyond a boundary), or lies within two rings of
-//! one irregular vertex, where a precomputed template (Stam 1998, derived from the
-//! scheme's own refinement code; the source file `eval/template.rs` explains it) takes
+//! [`Evaluator::new`] refines the mesh with the scheme until its irregular vertices
+//! (interior valence ≠ 4, boundary vertices with other than two faces, and one-face
+//! corners under the edge-only rule) each see nothing but regular quads within five
+//! rings. On an untagged cage the refinement is feature-adaptive (`eval/adaptive.rs`):
+//! each level refines only the faces at the vertices still too close to others (and,
+//! under tuned rules, within three rings of them), so a quad far from every feature
+//! stays a patch of the base cage; with sharpness (the edge-and-corner rule's corners
+//! included), holes, the boundary rule `none` or smooth triangles the whole cage is refined uniformly ([`Isolation`]). Every face of
+//! every level is then either a bicubic B-spline patch of its own 4 × 4 net (with
+//! phantom points beyond a boundary), or lies within two rings of one irregular
+//! vertex, where a precomputed template (Stam 1998, derived from the scheme's own
+//! refinement code; the source file `eval/template.rs` explains it) takes
 //! the point down level by level, k = ⌊min(−log₂ u, −log₂ v)⌋ + O(1) steps of a sparse matrix on the 2-ring net,
 //! until it lands in a regular quad. The iteration runs on offsets from the limit point,
 //! re-centred after every step and rescaled by powers of two, so nothing cancels and
@@ -53,8 +58,12 @@
 //!   crease or corner vertex the normal is the face's own side's. Holes, and boundary
 //!   faces under `none`, have no surface (an error naming the face). For Catmull-Clark
 //!   they agree with OpenSubdiv's patch table (`tests/osd_creases.rs`).
-//! * **Cost**: building is one uniform refinement (×4 faces per isolation level) and
-//!   one template per distinct configuration; a query is O(1) on regular faces and
+//! * **Both isolations give the same surface**, to rounding (a patch evaluated one
+//!   level higher rounds differently): `tests/adaptive_isolation.rs` compares them on
+//!   the asset suite under Catmull-Clark and both bounded families.
+//! * **Cost**: building refines around each feature a bounded patch of faces per level
+//!   (feature-adaptive), or the whole cage ×4 per level (uniform), and builds one
+//!   template per distinct configuration; a query is O(1) on regular faces and
 //!   O(depth) near an irregular vertex, shared between points of the same vertex in
 //!   [`Evaluator::evaluate_many`].
 

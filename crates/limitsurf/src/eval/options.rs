@@ -15,8 +15,8 @@ pub struct EvalOptions {
     pub crease_method: CreaseMethod,
     /// Rule for triangles. Default: [`TriangleSubdivision::CatmullClark`].
     pub triangles: TriangleSubdivision,
-    /// Most faces the isolating refinement may make at its last level. Default:
-    /// [`EvalOptions::DEFAULT_MAX_FACES`].
+    /// Most faces the isolating refinement may make at its last level (uniform) or in
+    /// one level's cut (feature-adaptive). Default: [`EvalOptions::DEFAULT_MAX_FACES`].
     pub max_faces: u64,
     /// How irregular vertices are isolated. Default: [`Isolation::Adaptive`].
     pub isolation: Isolation,
@@ -28,7 +28,8 @@ pub struct EvalOptions {
 pub enum Isolation {
     /// Refine only around the features still being separated, level by level (memory
     /// grows with the number of features). Cages with sharpness, holes, the boundary
-    /// rule `none` or smooth triangles are isolated uniformly all the same.
+    /// rule `none` or smooth triangles (and one-face corners under the edge-and-corner
+    /// rule, which it makes sharp) are isolated uniformly all the same.
     #[default]
     Adaptive,
     /// Refine the whole cage until every irregular vertex is isolated (memory grows

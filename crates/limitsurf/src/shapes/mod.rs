@@ -14,7 +14,7 @@ mod tagged;
 pub use fan::{boundary_fan, fan, figure_one, pole};
 pub use folds::{folded_cube, folded_grid};
 pub use octagons::octagon_torus;
-pub use rotations::rotated_torus;
+pub use rotations::{rotated_grid, rotated_torus};
 pub use solids::{cube, grid, octahedron, prism, pyramid, tetrahedron, torus};
 pub use tagged::{creased_cube, creased_torus, tagged_suite};
 

@@ -1,7 +1,7 @@
-//! Tori with rotated edges: clusters of close extraordinary vertices on a regular cage,
+//! Tori and grids with rotated edges: clusters of close extraordinary vertices on a regular cage,
 //! the configuration that needs several isolation levels.
 
-use super::torus;
+use super::{grid, torus};
 use crate::mesh::PolyMesh;
 
 /// `torus(n, n)` with the shared edge of quads (i, j) and (i + 1, j) rotated for every
@@ -17,29 +17,63 @@ pub fn rotated_torus(n: usize, spacing: usize) -> PolyMesh {
         n >= 3 && spacing >= 3 && n % spacing == 0,
         "rotated_torus({n}, {spacing})"
     );
-    let base = torus(n, n);
-    let mut faces: Vec<Vec<u32>> = base.faces().map(<[u32]>::to_vec).collect();
+    let mut mesh = torus(n, n);
     let vertex = |i: usize, j: usize| ((i % n) * n + j % n) as u32;
+    // The torus numbers face (i, j) as i · n + j.
+    let face = |i: usize, j: usize| (i % n) * n + j;
     for i in (0..n).step_by(spacing) {
         for j in (0..n).step_by(spacing) {
-            let h = [
-                vertex(i, j),
-                vertex(i + 1, j),
-                vertex(i + 2, j),
-                vertex(i + 2, j + 1),
-                vertex(i + 1, j + 1),
-                vertex(i, j + 1),
-            ];
-            // The torus numbers face (i, j) as i · n + j, corners as above.
-            let (fa, fb) = (i * n + j, ((i + 1) % n) * n + j);
-            debug_assert_eq!(faces[fa], [h[0], h[1], h[4], h[5]]);
-            debug_assert_eq!(faces[fb], [h[1], h[2], h[3], h[4]]);
-            faces[fa] = vec![h[0], h[1], h[2], h[5]];
-            faces[fb] = vec![h[2], h[3], h[4], h[5]];
+            rotate(&mut mesh, vertex, face, i, j);
         }
     }
-    let positions: Vec<[f64; 3]> = (0..base.vertex_count()).map(|v| base.position(v)).collect();
-    PolyMesh::from_faces(&positions, &faces)
+    mesh
+}
+
+/// `grid(n, n)` with the shared edge of quads (i, j) and (i + 1, j) rotated at each
+/// (i, j) of `at` (i + 2 ≤ n, j < n; rotations must not share faces): close EVs
+/// anywhere, on the border included.
+pub fn rotated_grid(n: usize, at: &[(usize, usize)]) -> PolyMesh {
+    let mut mesh = grid(n, n);
+    let vertex = |i: usize, j: usize| (j * (n + 1) + i) as u32;
+    let face = |i: usize, j: usize| j * n + i;
+    for &(i, j) in at {
+        assert!(
+            i + 2 <= n && j < n,
+            "rotated_grid({n}): rotation at ({i}, {j})"
+        );
+        rotate(&mut mesh, vertex, face, i, j);
+    }
+    mesh
+}
+
+/// Rotate the edge shared by quads (i, j) and (i + 1, j), given the lattice's vertex
+/// and face numbering.
+fn rotate(
+    mesh: &mut PolyMesh,
+    vertex: impl Fn(usize, usize) -> u32,
+    face: impl Fn(usize, usize) -> usize,
+    i: usize,
+    j: usize,
+) {
+    let h = [
+        vertex(i, j),
+        vertex(i + 1, j),
+        vertex(i + 2, j),
+        vertex(i + 2, j + 1),
+        vertex(i + 1, j + 1),
+        vertex(i, j + 1),
+    ];
+    let (fa, fb) = (face(i, j), face(i + 1, j));
+    debug_assert_eq!(
+        mesh.face_vertices[4 * fa..4 * fa + 4],
+        [h[0], h[1], h[4], h[5]]
+    );
+    debug_assert_eq!(
+        mesh.face_vertices[4 * fb..4 * fb + 4],
+        [h[1], h[2], h[3], h[4]]
+    );
+    mesh.face_vertices[4 * fa..4 * fa + 4].copy_from_slice(&[h[0], h[1], h[2], h[5]]);
+    mesh.face_vertices[4 * fb..4 * fb + 4].copy_from_slice(&[h[2], h[3], h[4], h[5]]);
 }
 
 #[cfg(test)]
@@ -58,5 +92,16 @@ mod tests {
             .collect();
         valences.sort_unstable();
         assert_eq!(valences, [vec![3; 8], vec![5; 8]].concat());
+    }
+
+    #[test]
+    fn rotated_grids_stay_valid() {
+        let mesh = rotated_grid(8, &[(0, 0), (3, 4), (6, 7)]);
+        let t = Topology::new(&mesh).unwrap();
+        assert!(t.is_all_quads() && !t.is_closed());
+        let interior_evs = (0..t.vertex_count())
+            .filter(|&v| !t.is_boundary_vertex(v) && t.valence(v) != 4)
+            .count();
+        assert!(interior_evs >= 4, "{interior_evs}");
     }
 }
