@@ -1,5 +1,7 @@
 //! The command line of `bench_vs_osd`.
 
+use limitsurf::eval::Isolation;
+
 pub const DEFAULT_REPS: u32 = 5;
 
 /// A part of the comparison that `--only` can select.
@@ -47,15 +49,19 @@ pub struct Args {
     /// Internal: measure one memory case in this (fresh) process and print its JSON
     /// line; the memory section re-runs this program with `--memory-child CASE`.
     pub memory_child: Option<String>,
+    /// How limitsurf's evaluators isolate (`--isolation`, default adaptive).
+    pub isolation: Isolation,
 }
 
 pub fn usage() -> String {
     format!(
-        "usage: bench_vs_osd [--reps R] [--json] [--only SECTION[,SECTION]]\n  \
+        "usage: bench_vs_osd [--reps R] [--json] [--only SECTION[,SECTION]] \
+         [--isolation adaptive|uniform]\n  \
          --reps R   runs per measurement, medians reported (default {DEFAULT_REPS})\n  \
          --json     print every row as one JSON object instead of Markdown tables\n  \
          --only S   run only these sections: refine, eval, memory, tessellate \
-         (default: all)"
+         (default: all)\n  \
+         --isolation I   limitsurf's evaluators isolate adaptively (default) or uniformly"
     )
 }
 
@@ -66,6 +72,7 @@ pub fn parse() -> Result<Option<Args>, String> {
         json: false,
         only: Section::ALL.to_vec(),
         memory_child: None,
+        isolation: Isolation::Adaptive,
     };
     let mut it = std::env::args().skip(1);
     while let Some(a) = it.next() {
@@ -91,9 +98,41 @@ pub fn parse() -> Result<Option<Args>, String> {
                     .collect();
             }
             "--memory-child" => args.memory_child = Some(value("--memory-child")?),
+            "--isolation" => {
+                args.isolation = match value("--isolation")?.as_str() {
+                    "adaptive" => Isolation::Adaptive,
+                    "uniform" => Isolation::Uniform,
+                    v => {
+                        return Err(format!(
+                            "--isolation: expected adaptive or uniform, got {v:?}"
+                        ))
+                    }
+                };
+                set_isolation(args.isolation);
+            }
             "-h" | "--help" => return Ok(None),
             other => return Err(format!("unknown argument {other:?}\n{}", usage())),
         }
     }
     Ok(Some(args))
+}
+
+static ISOLATION: std::sync::OnceLock<Isolation> = std::sync::OnceLock::new();
+
+fn set_isolation(isolation: Isolation) {
+    // Parsed once per process; a repeated flag keeps the first value.
+    let _ = ISOLATION.set(isolation);
+}
+
+/// The isolation `--isolation` chose (adaptive without the flag).
+pub fn isolation() -> Isolation {
+    ISOLATION.get().copied().unwrap_or_default()
+}
+
+/// The flag that passes the chosen isolation on to a child process.
+pub fn isolation_flag() -> [&'static str; 2] {
+    match isolation() {
+        Isolation::Adaptive => ["--isolation", "adaptive"],
+        Isolation::Uniform => ["--isolation", "uniform"],
+    }
 }

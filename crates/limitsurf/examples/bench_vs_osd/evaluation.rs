@@ -59,7 +59,7 @@ fn measure_ours(set: &Set, reps: u32, one_thread: &rayon::ThreadPool) -> Result<
         None => Box::new(CatmullClark),
         Some(l) => Box::new(Bounded::new(l)?),
     };
-    let options = EvalOptions::default();
+    let options = EvalOptions::default().with_isolation(super::args::isolation());
     let mut build = Vec::new();
     let mut evaluator = None;
     for _ in 0..reps {

@@ -33,6 +33,7 @@ fn ours(index: usize, reps: u32) -> Result<Value, String> {
             "--reps",
             &reps.to_string(),
         ])
+        .args(super::args::isolation_flag())
         .output()
         .map_err(|e| format!("cannot run the memory child: {e}"))?;
     if !out.status.success() {

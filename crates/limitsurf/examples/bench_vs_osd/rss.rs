@@ -51,7 +51,8 @@ pub fn run_child(index: &str, reps: u32) -> Result<(), Error> {
     let options = match case.max_faces {
         Some(m) => EvalOptions::default().with_max_faces(m),
         None => EvalOptions::default(),
-    };
+    }
+    .with_isolation(super::args::isolation());
     // Start rayon's threads now, so their stacks are not counted as the build's.
     rayon::join(|| (), || ());
 
