@@ -1,5 +1,6 @@
 //! The evaluation rows: limitsurf's exact limit evaluator against OpenSubdiv on the
-//! same points, position and first and second derivatives at every point.
+//! same points: position and first derivatives at every point (what Bfr's `Evaluate`
+//! is asked for here), with limitsurf's unit normal on top (`Derivatives::First`).
 //!
 //! * **a** regular: 200 000 uniform points on the torus 64×64 (every face regular);
 //! * **b** EV faces, Catmull-Clark: 100 000 points on the 8 faces of `fan(8, 4)` at its
@@ -25,7 +26,7 @@ use super::common::{median, since, write_obj, Error, OSD_BOUNDARY};
 use super::eval_osd::{self, Method, Theirs, BFR_DEFAULT, EXACT_DEPTH};
 use super::points::{sets, Set};
 use super::report::{fixed, Row, Table};
-use limitsurf::eval::{EvalOptions, Evaluator, LimitSample};
+use limitsurf::eval::{Derivatives, EvalOptions, Evaluator, LimitSample};
 use limitsurf::scheme::{Bounded, CatmullClark, Scheme};
 use serde_json::json;
 use std::hint::black_box;
@@ -48,7 +49,7 @@ struct Ours {
 }
 
 fn finite(s: &LimitSample) -> bool {
-    [s.position, s.du, s.dv, s.duu, s.duv, s.dvv, s.normal]
+    [s.position, s.du, s.dv, s.normal]
         .iter()
         .flatten()
         .all(|x| x.is_finite())
@@ -59,7 +60,9 @@ fn measure_ours(set: &Set, reps: u32, one_thread: &rayon::ThreadPool) -> Result<
         None => Box::new(CatmullClark),
         Some(l) => Box::new(Bounded::new(l)?),
     };
-    let options = EvalOptions::default().with_isolation(super::args::isolation());
+    let options = EvalOptions::default()
+        .with_isolation(super::args::isolation())
+        .with_derivatives(Derivatives::First);
     let mut build = Vec::new();
     let mut evaluator = None;
     for _ in 0..reps {

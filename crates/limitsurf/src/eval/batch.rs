@@ -117,7 +117,7 @@ impl Evaluator {
                 let k = run.partition_point(|&n| n < need);
                 let (net, exponent) = &nets[k];
                 let inst = &self.instances[p.instance as usize];
-                (*i, finish_deep(inst, p, net, *exponent))
+                (*i, finish_deep(inst, p, net, *exponent, self.second))
             })
             .collect();
         for (i, s) in results {

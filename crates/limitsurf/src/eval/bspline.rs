@@ -30,14 +30,17 @@ fn basis(t: f64) -> [[f64; 4]; 3] {
 }
 
 /// Value and derivatives `[P, P_s, P_t, P_ss, P_st, P_tt]` of the patch with control
-/// points `net[4 j + i]` at (s, t) = (i − 1, j − 1) in units of the patch.
-pub(crate) fn evaluate(net: &[[f64; 3]; 16], s: f64, t: f64) -> [[f64; 3]; 6] {
+/// points `net[4 j + i]` at (s, t) = (i − 1, j − 1) in units of the patch. Without
+/// `second`, the last three are zero and cost nothing (about 40 % of the work).
+#[inline]
+pub(crate) fn evaluate(net: &[[f64; 3]; 16], s: f64, t: f64, second: bool) -> [[f64; 3]; 6] {
     let (bs, bt) = (basis(s), basis(t));
     // Separable: each row of the net weighted by the s-basis and its two derivatives.
     let mut rows = [[[0.0; 3]; 4]; 3];
+    let orders = if second { 3 } else { 2 };
     for j in 0..4 {
         let r = &net[4 * j..4 * j + 4];
-        for d in 0..3 {
+        for d in 0..orders {
             let w = &bs[d];
             for k in 0..3 {
                 rows[d][j][k] = w[0] * r[0][k] + w[1] * r[1][k] + w[2] * r[2][k] + w[3] * r[3][k];
@@ -51,10 +54,18 @@ pub(crate) fn evaluate(net: &[[f64; 3]; 16], s: f64, t: f64) -> [[f64; 3]; 6] {
         }
         out
     };
-    [
+    let (p, ps, pt) = (
         column(&rows[0], &bt[0]),
         column(&rows[1], &bt[0]),
         column(&rows[0], &bt[1]),
+    );
+    if !second {
+        return [p, ps, pt, [0.0; 3], [0.0; 3], [0.0; 3]];
+    }
+    [
+        p,
+        ps,
+        pt,
         column(&rows[2], &bt[0]),
         column(&rows[1], &bt[1]),
         column(&rows[0], &bt[2]),
@@ -93,7 +104,8 @@ mod tests {
     fn linear_net_gives_the_plane() {
         let net: [[f64; 3]; 16] =
             std::array::from_fn(|k| [(k % 4) as f64 - 1.0, (k / 4) as f64 - 1.0, 2.0]);
-        let v = evaluate(&net, 0.25, 0.75);
+        let v = evaluate(&net, 0.25, 0.75, true);
+        assert_eq!(evaluate(&net, 0.25, 0.75, false)[..3], v[..3]);
         let expected = [[0.25, 0.75, 2.0], [1.0, 0.0, 0.0], [0.0, 1.0, 0.0]];
         for (got, want) in v.iter().zip(expected.iter().chain([[0.0; 3]; 3].iter())) {
             for k in 0..3 {

@@ -8,7 +8,7 @@ use super::locate::Cells;
 use super::param::{Jacobian, QuadMap, SubFaces};
 use super::sampling::{finish_pending, finish_shallow, sample_from, vertex_sample, Pending};
 use super::template::{Step, Template, RINGS};
-use super::{EvalOptions, Isolation, LimitSample};
+use super::{Derivatives, EvalOptions, Isolation, LimitSample};
 use crate::limit::pow2;
 use crate::mesh::{PolyMesh, Topology};
 use crate::refine::internal::{is_semi_sharp, LevelSharpness};
@@ -46,6 +46,8 @@ pub struct Evaluator {
     /// With a uniform isolation, the paths to its level.
     pub(super) uniform: Option<UniformRoute>,
     pub(super) instances: Vec<Instance>,
+    /// Second derivatives wanted ([`Derivatives::Second`]).
+    pub(super) second: bool,
 }
 
 /// Paths to a uniformly isolated level from a base quad and from an n-gon's sub-face.
@@ -66,6 +68,7 @@ impl Evaluator {
         let smooth_triangles =
             options.triangles == crate::mesh::TriangleSubdivision::Smooth && !base.is_all_quads();
         let tagged = !state.is_plain(&base) || smooth_triangles;
+        let second = options.derivatives == Derivatives::Second;
         // Semi-sharp sharpness must run out before the surface is self-similar anywhere.
         // An all-quad cage may already be isolated as it is (a regular torus, or EVs five
         // rings apart): then no level is refined at all, a quarter of the memory and
@@ -99,6 +102,7 @@ impl Evaluator {
                     layers: a.layers,
                     uniform: None,
                     instances: a.instances,
+                    second,
                 });
             }
         }
@@ -132,6 +136,7 @@ impl Evaluator {
                         sub_cells: Cells::new(level.saturating_sub(1)),
                     }),
                     instances,
+                    second,
                 });
             }
         }
@@ -197,7 +202,7 @@ impl Evaluator {
             Descent::Done(sample) => Ok(sample),
             Descent::Pending(p) => {
                 let inst = &self.instances[p.instance as usize];
-                Ok(finish_pending(inst, &p))
+                Ok(finish_pending(inst, &p, self.second))
             }
         }
     }
@@ -229,12 +234,13 @@ impl Evaluator {
         Ok(Some(
             match self.descend_in(chart, instance, phi as usize, s, t, jac) {
                 Descent::Done(sample) => sample,
-                Descent::Pending(p) => finish_pending(chart, &p),
+                Descent::Pending(p) => finish_pending(chart, &p, self.second),
             },
         ))
     }
 
     /// Locate the point on its level and descend through its region.
+    #[inline]
     pub(super) fn descend(&self, point: &FacePoint) -> Result<Descent> {
         let (layer, f, s, t, jac) = self.locate(point)?;
         let layer = &self.layers[layer];
@@ -246,13 +252,14 @@ impl Evaluator {
             ));
         }
         let kind = layer.kinds[f];
-        if let Some(values) = layer.patch_values(kind, s.value(), t.value()) {
+        if let Some(values) = layer.patch_values(kind, s.value(), t.value(), self.second) {
             return Ok(Descent::Done(sample_from(
                 [0.0; 3],
                 &values,
                 jac,
                 0,
                 layer.level,
+                self.second,
             )));
         }
         match kind {
@@ -290,7 +297,13 @@ impl Evaluator {
         let mut steps = 0u32;
         loop {
             if tpl.face_ring[phi] == 1 && s == 0.0 && t == 0.0 || steps >= MAX_DEPTH {
-                return Descent::Done(vertex_sample(inst, phi, jac, inst.level + steps));
+                return Descent::Done(vertex_sample(
+                    inst,
+                    phi,
+                    jac,
+                    inst.level + steps,
+                    self.second,
+                ));
             }
             // A face that is its own child at the vertex: the k steps that stay there
             // at once (each doubles s and t exactly and keeps the Jacobian's matrix, so
@@ -327,7 +340,7 @@ impl Evaluator {
                         depth: inst.level + steps,
                     };
                     if steps == 1 {
-                        return Descent::Done(finish_shallow(inst, &pending));
+                        return Descent::Done(finish_shallow(inst, &pending, self.second));
                     }
                     return Descent::Pending(pending);
                 }

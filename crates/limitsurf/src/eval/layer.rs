@@ -27,6 +27,7 @@ pub(super) struct Layer {
 impl Layer {
     /// The 16 control points of a regular face (`Spline` or `Phantom`), or `None` for
     /// any other kind.
+    #[inline]
     pub fn patch_points(&self, kind: FaceKind) -> Option<[[f64; 3]; 16]> {
         let mut pts = [[0.0; 3]; 16];
         match kind {
@@ -54,10 +55,18 @@ impl Layer {
         Some(pts)
     }
 
-    /// Patch values (position, first and second derivatives) of a regular face.
-    pub fn patch_values(&self, kind: FaceKind, s: f64, t: f64) -> Option<[[f64; 3]; 6]> {
+    /// Patch values (position, first and, with `second`, second derivatives) of a
+    /// regular face.
+    #[inline]
+    pub fn patch_values(
+        &self,
+        kind: FaceKind,
+        s: f64,
+        t: f64,
+        second: bool,
+    ) -> Option<[[f64; 3]; 6]> {
         self.patch_points(kind)
-            .map(|pts| bspline::evaluate(&pts, s, t))
+            .map(|pts| bspline::evaluate(&pts, s, t, second))
     }
 
     /// True when face `f` is a hole.

@@ -89,7 +89,7 @@ mod template;
 
 pub use evaluator::{Evaluator, MAX_DEPTH, MAX_ISOLATION_LEVELS};
 pub use face_point::{Coord, FacePoint};
-pub use options::{EvalOptions, Isolation};
+pub use options::{Derivatives, EvalOptions, Isolation};
 pub use sample::LimitSample;
 
 use crate::mesh::PolyMesh;

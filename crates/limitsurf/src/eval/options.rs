@@ -20,6 +20,20 @@ pub struct EvalOptions {
     pub max_faces: u64,
     /// How irregular vertices are isolated. Default: [`Isolation::Adaptive`].
     pub isolation: Isolation,
+    /// Which derivatives each sample carries. Default: [`Derivatives::Second`].
+    pub derivatives: Derivatives,
+}
+
+/// The derivatives an [`super::Evaluator`] computes at each point.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum Derivatives {
+    /// Position, `du`, `dv` and the normal; `duu`, `duv` and `dvv` are NaN (so that
+    /// [`super::LimitSample::curvatures`] is NaN, not the flat answer zeros would give).
+    /// What a renderer or a tessellator needs, about a fifth faster on regular faces.
+    First,
+    /// Position, first and second derivatives and the normal.
+    #[default]
+    Second,
 }
 
 /// How an [`super::Evaluator`] isolates irregular vertices. Both give the same surface
@@ -46,6 +60,7 @@ impl Default for EvalOptions {
             triangles: refine.triangles,
             max_faces: Self::DEFAULT_MAX_FACES,
             isolation: Isolation::default(),
+            derivatives: Derivatives::default(),
         }
     }
 }
@@ -98,6 +113,12 @@ impl EvalOptions {
     /// These options with isolation `isolation`.
     pub fn with_isolation(mut self, isolation: Isolation) -> Self {
         self.isolation = isolation;
+        self
+    }
+
+    /// These options with derivatives `derivatives`.
+    pub fn with_derivatives(mut self, derivatives: Derivatives) -> Self {
+        self.derivatives = derivatives;
         self
     }
 

@@ -27,20 +27,20 @@ pub(super) struct Pending {
 }
 
 /// A waiting point on its own: its exit net from the instance's iterated levels.
-pub(super) fn finish_pending(inst: &Instance, p: &Pending) -> LimitSample {
+pub(super) fn finish_pending(inst: &Instance, p: &Pending, second: bool) -> LimitSample {
     let steps = p.steps.saturating_sub(2) as usize;
     let (wide, exponent) = inst.depths.widened(&inst.template, &inst.offsets, steps);
     let net = deep_net(inst, p.exit, &wide);
-    finish_deep(inst, p, &net, exponent)
+    finish_deep(inst, p, &net, exponent, second)
 }
 
 /// A point whose exit quad lies one level below the isolated level: its net straight
 /// from the level's points.
-pub(super) fn finish_shallow(inst: &Instance, p: &Pending) -> LimitSample {
+pub(super) fn finish_shallow(inst: &Instance, p: &Pending, second: bool) -> LimitSample {
     let exit = &inst.template.exits[p.exit as usize];
     let net = gather(&exit.from3, &inst.points);
-    let values = bspline::evaluate(&net, p.s, p.t);
-    sample_from([0.0; 3], &values, p.jac, 0, p.depth)
+    let values = bspline::evaluate(&net, p.s, p.t, second);
+    sample_from([0.0; 3], &values, p.jac, 0, p.depth, second)
 }
 
 /// The net offsets of a deeper point's exit quad from the widened offsets one level up.
@@ -54,22 +54,26 @@ pub(super) fn finish_deep(
     p: &Pending,
     net: &[[f64; 3]; 16],
     exponent: i32,
+    second: bool,
 ) -> LimitSample {
-    let values = bspline::evaluate(net, p.s, p.t);
-    sample_from(inst.limit, &values, p.jac, exponent, p.depth)
+    let values = bspline::evaluate(net, p.s, p.t, second);
+    sample_from(inst.limit, &values, p.jac, exponent, p.depth, second)
 }
 
 fn gather(rows: &[Row; 16], points: &[[f64; 3]]) -> [[f64; 3]; 16] {
     std::array::from_fn(|k| combine(&rows[k], points))
 }
 
-/// Sample from patch values of offsets scaled by 2^exponent, added to `origin`.
+/// Sample from patch values of offsets scaled by 2^exponent, added to `origin`; without
+/// `second`, its second derivatives are NaN ([`super::Derivatives::First`]).
+#[inline]
 pub(super) fn sample_from(
     origin: [f64; 3],
     values: &[[f64; 3]; 6],
     jac: Jacobian,
     exponent: i32,
     depth: u32,
+    second: bool,
 ) -> LimitSample {
     let down = pow2(-exponent);
     let position = std::array::from_fn(|k| origin[k] + values[0][k] * down);
@@ -77,10 +81,14 @@ pub(super) fn sample_from(
     // overflows only when the derivative itself exceeds f64.
     let first = jac.exponent - exponent;
     let [du, dv] = jac.first(values[1], values[2], pow2(first));
-    let second = jac.second(
-        [values[3], values[4], values[5]],
-        pow2(2 * jac.exponent - exponent),
-    );
+    let second = if second {
+        jac.second(
+            [values[3], values[4], values[5]],
+            pow2(2 * jac.exponent - exponent),
+        )
+    } else {
+        [[f64::NAN; 3]; 3]
+    };
     // The normal from unscaled derivatives: finite however deep the point.
     let [nu, nv] = jac.first(values[1], values[2], 1.0);
     LimitSample {
@@ -97,7 +105,13 @@ pub(super) fn sample_from(
 }
 
 /// The sample at the irregular vertex itself.
-pub(super) fn vertex_sample(inst: &Instance, phi: usize, jac: Jacobian, depth: u32) -> LimitSample {
+pub(super) fn vertex_sample(
+    inst: &Instance,
+    phi: usize,
+    jac: Jacobian,
+    depth: u32,
+    second: bool,
+) -> LimitSample {
     let corners = inst.template.corners[phi];
     let per_face = inst.template.per_face_normals;
     let tangents = inst.tangents.get_or_init(|| {
@@ -121,13 +135,14 @@ pub(super) fn vertex_sample(inst: &Instance, phi: usize, jac: Jacobian, depth: u
     } else {
         inst.normal
     };
+    let flat = if second { [0.0; 3] } else { [f64::NAN; 3] };
     LimitSample {
         position: inst.limit,
         du,
         dv,
-        duu: [0.0; 3],
-        duv: [0.0; 3],
-        dvv: [0.0; 3],
+        duu: flat,
+        duv: flat,
+        dvv: flat,
         normal,
         depth,
         at_irregular_vertex: true,

@@ -49,11 +49,14 @@ fn cross(a: &[f64], b: &[f64]) -> [f64; 3] {
 
 /// 2^e exactly, for any e (zero or infinity beyond f64's range); the integer `powi`
 /// of the standard library is a loop of multiplications and shows in profiles.
+#[inline]
 pub(crate) fn pow2(e: i32) -> f64 {
-    if (-1022..=1023).contains(&e) {
-        f64::from_bits(((e + 1023) as u64) << 52)
-    } else {
-        2f64.powi(e)
+    match e {
+        -1022..=1023 => f64::from_bits(((e + 1023) as u64) << 52),
+        // Subnormal: the one mantissa bit of 2^e.
+        -1074..=-1023 => f64::from_bits(1u64 << (e + 1074)),
+        ..-1074 => 0.0,
+        _ => f64::INFINITY,
     }
 }
 
@@ -70,4 +73,25 @@ pub(crate) fn power_scaled(v: &[f64]) -> [f64; 3] {
     let (h1, h2) = (e / 2, e - e / 2);
     let (s1, s2) = (pow2(-h1), pow2(-h2));
     v.map(|x| x * s1 * s2)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::pow2;
+
+    /// Every exponent, normal, subnormal and beyond both ends, gives the exact power:
+    /// the repeated halving or doubling of 1, which is exact until it rounds to 0 or ∞.
+    #[test]
+    fn pow2_is_exact_over_the_whole_range() {
+        let mut up = 1.0f64;
+        let mut down = 1.0f64;
+        for e in 0..1200 {
+            assert_eq!(pow2(e).to_bits(), up.to_bits(), "2^{e}");
+            assert_eq!(pow2(-e).to_bits(), down.to_bits(), "2^-{e}");
+            up *= 2.0;
+            down *= 0.5;
+        }
+        assert_eq!(pow2(i32::MAX), f64::INFINITY);
+        assert_eq!(pow2(i32::MIN), 0.0);
+    }
 }

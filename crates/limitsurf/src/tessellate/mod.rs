@@ -57,7 +57,7 @@ mod sharp_normals;
 
 pub use mesh::{EdgeCounts, Provenance, TriMesh};
 
-use crate::eval::{EvalOptions, Evaluator};
+use crate::eval::{Derivatives, EvalOptions, Evaluator};
 use crate::mesh::{CreaseMethod, PolyMesh, Topology, TriangleSubdivision};
 use crate::refine::internal::LevelSharpness;
 use crate::refine::{RefineOptions, RefinementPlan};
@@ -215,7 +215,10 @@ pub fn tessellate(
             format!("{n} levels: at most 12 uniform levels (each multiplies the triangles by 4)"),
         ));
     }
-    let eval_options = EvalOptions::default().with_rules(&options.refine_options());
+    // Positions, normals and tangents are all a polygonization reads.
+    let eval_options = EvalOptions::default()
+        .with_rules(&options.refine_options())
+        .with_derivatives(Derivatives::First);
     let evaluator = Evaluator::new(mesh, scheme, &eval_options)?;
     let mut cells = grid_cells(&domains, n);
     // Holes (and boundary faces under `none`) have no surface.
