@@ -149,6 +149,18 @@ fn main() -> ExitCode {
             }
         };
     }
+    if let Some(set) = &args.profile_eval {
+        return match evaluation::profile(set, args.reps) {
+            Ok(line) => {
+                println!("{line}");
+                ExitCode::SUCCESS
+            }
+            Err(e) => {
+                eprintln!("error: {e}");
+                ExitCode::from(2)
+            }
+        };
+    }
     match run(&args) {
         Ok(problems) if problems.is_empty() => ExitCode::SUCCESS,
         Ok(problems) => {

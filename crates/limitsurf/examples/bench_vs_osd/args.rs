@@ -51,6 +51,10 @@ pub struct Args {
     pub memory_child: Option<String>,
     /// How limitsurf's evaluators isolate (`--isolation`, default adaptive).
     pub isolation: Isolation,
+    /// `--profile-eval SET`: evaluate only this set (its label's first letter or the
+    /// pole's valence), with limitsurf alone, on one thread, `reps` times, for a
+    /// profiler (`perf record`, `valgrind --tool=callgrind`).
+    pub profile_eval: Option<String>,
 }
 
 pub fn usage() -> String {
@@ -61,7 +65,9 @@ pub fn usage() -> String {
          --json     print every row as one JSON object instead of Markdown tables\n  \
          --only S   run only these sections: refine, eval, memory, tessellate \
          (default: all)\n  \
-         --isolation I   limitsurf's evaluators isolate adaptively (default) or uniformly"
+         --isolation I   limitsurf's evaluators isolate adaptively (default) or uniformly\n  \
+         --profile-eval SET   only limitsurf's evaluation of one set (a, b, c, d, e, pole8, \
+         pole64, pole360), one thread, R times: for a profiler"
     )
 }
 
@@ -73,6 +79,7 @@ pub fn parse() -> Result<Option<Args>, String> {
         only: Section::ALL.to_vec(),
         memory_child: None,
         isolation: Isolation::Adaptive,
+        profile_eval: None,
     };
     let mut it = std::env::args().skip(1);
     while let Some(a) = it.next() {
@@ -98,6 +105,7 @@ pub fn parse() -> Result<Option<Args>, String> {
                     .collect();
             }
             "--memory-child" => args.memory_child = Some(value("--memory-child")?),
+            "--profile-eval" => args.profile_eval = Some(value("--profile-eval")?),
             "--isolation" => {
                 args.isolation = match value("--isolation")?.as_str() {
                     "adaptive" => Isolation::Adaptive,

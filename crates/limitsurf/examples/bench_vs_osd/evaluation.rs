@@ -55,7 +55,8 @@ fn finite(s: &LimitSample) -> bool {
         .all(|x| x.is_finite())
 }
 
-fn measure_ours(set: &Set, reps: u32, one_thread: &rayon::ThreadPool) -> Result<Ours, Error> {
+/// The set's scheme, and the evaluator options every limitsurf row uses.
+fn scheme_and_options(set: &Set) -> Result<(Box<dyn Scheme>, EvalOptions), Error> {
     let scheme: Box<dyn Scheme> = match set.bounded {
         None => Box::new(CatmullClark),
         Some(l) => Box::new(Bounded::new(l)?),
@@ -63,6 +64,11 @@ fn measure_ours(set: &Set, reps: u32, one_thread: &rayon::ThreadPool) -> Result<
     let options = EvalOptions::default()
         .with_isolation(super::args::isolation())
         .with_derivatives(Derivatives::First);
+    Ok((scheme, options))
+}
+
+fn measure_ours(set: &Set, reps: u32, one_thread: &rayon::ThreadPool) -> Result<Ours, Error> {
+    let (scheme, options) = scheme_and_options(set)?;
     let mut build = Vec::new();
     let mut evaluator = None;
     for _ in 0..reps {
@@ -261,8 +267,9 @@ pub fn table(reps: u32, osd: &Result<(), String>) -> Result<(Table, Vec<String>)
     let one_thread = rayon::ThreadPoolBuilder::new().num_threads(1).build()?;
     let mut table = Table::new(Section::Eval, "Evaluation: exact limit points");
     table.intro.push(format!(
-        "Every point with position, first and second derivatives (limitsurf; OpenSubdiv \
-         computes first derivatives), boundary {OSD_BOUNDARY}, double precision. limitsurf s \
+        "Every point with position and first derivatives on both sides (limitsurf: \
+         Derivatives::First, which adds the unit normal), boundary {OSD_BOUNDARY}, double \
+         precision. limitsurf s \
          = evaluate_many_into on one thread, into one reused buffer; OpenSubdiv runs \
          single-threaded. Mpts/s = points / median seconds of one evaluation of the whole \
          set. Build = Evaluator::new (isolating refinement + templates); OSD setup = refiner \
@@ -341,4 +348,39 @@ pub fn table(reps: u32, osd: &Result<(), String>) -> Result<(Table, Vec<String>)
          methods are exact B-spline patches too."
     ));
     Ok((table, problems))
+}
+
+/// `--profile-eval SET`: limitsurf's evaluation of one set alone, on one thread, `reps`
+/// times into one reused buffer (the build once, before), so that a profiler sees only
+/// the evaluation. `SET` is a set's letter (`a` … `e`) or `pole8`, `pole64`, `pole360`.
+pub fn profile(set: &str, reps: u32) -> Result<String, Error> {
+    let sets = sets();
+    let wanted = |s: &&Set| match set.strip_prefix("pole") {
+        Some(n) => s.label == format!("pole valence {n}"),
+        None => s.label.split('.').next() == Some(set),
+    };
+    let set = sets.iter().find(wanted).ok_or_else(|| {
+        format!("--profile-eval: no set {set:?} (a, b, c, d, e, pole8, pole64, pole360)")
+    })?;
+    let (scheme, options) = scheme_and_options(set)?;
+    let ev = Evaluator::new(&set.mesh, scheme.as_ref(), &options)?;
+    let one_thread = rayon::ThreadPoolBuilder::new().num_threads(1).build()?;
+    let mut out = Vec::new();
+    let mut times = Vec::new();
+    for _ in 0..reps.max(1) {
+        let t0 = Instant::now();
+        one_thread.install(|| ev.evaluate_many_into(black_box(&set.points), &mut out));
+        times.push(since(t0));
+    }
+    let errors = out.iter().filter(|r| r.is_err()).count();
+    let best = times.iter().copied().fold(f64::INFINITY, f64::min);
+    Ok(format!(
+        "{}: {} points × {} runs on one thread, median {:.4} s, fastest {:.4} s ({:.3} Mpts/s), {errors} errors",
+        set.label,
+        set.points.len(),
+        times.len(),
+        median(times.clone()),
+        best,
+        set.points.len() as f64 / best / 1e6,
+    ))
 }

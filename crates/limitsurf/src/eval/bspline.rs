@@ -34,10 +34,19 @@ fn basis(t: f64) -> [[f64; 4]; 3] {
 /// `second`, the last three are zero and cost nothing (about 40 % of the work).
 #[inline]
 pub(crate) fn evaluate(net: &[[f64; 3]; 16], s: f64, t: f64, second: bool) -> [[f64; 3]; 6] {
+    // Two copies with fixed loop bounds, so that each is fully unrolled.
+    if second {
+        evaluate_to::<true>(net, s, t)
+    } else {
+        evaluate_to::<false>(net, s, t)
+    }
+}
+
+fn evaluate_to<const SECOND: bool>(net: &[[f64; 3]; 16], s: f64, t: f64) -> [[f64; 3]; 6] {
     let (bs, bt) = (basis(s), basis(t));
     // Separable: each row of the net weighted by the s-basis and its two derivatives.
     let mut rows = [[[0.0; 3]; 4]; 3];
-    let orders = if second { 3 } else { 2 };
+    let orders = if SECOND { 3 } else { 2 };
     for j in 0..4 {
         let r = &net[4 * j..4 * j + 4];
         for d in 0..orders {
@@ -59,7 +68,7 @@ pub(crate) fn evaluate(net: &[[f64; 3]; 16], s: f64, t: f64, second: bool) -> [[
         column(&rows[1], &bt[0]),
         column(&rows[0], &bt[1]),
     );
-    if !second {
+    if !SECOND {
         return [p, ps, pt, [0.0; 3], [0.0; 3], [0.0; 3]];
     }
     [
