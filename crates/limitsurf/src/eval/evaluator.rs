@@ -32,7 +32,7 @@ pub const MAX_DEPTH: u32 = 1100;
 /// steps), and precomputes one template per distinct configuration (the module docs
 /// say what a template is). On an untagged cage the refinement is feature-adaptive:
 /// each level refines only the faces near features still being separated
-/// ([`super::adaptive`]), so memory grows with the features, not with the cage. With
+/// (`eval/adaptive.rs`), so memory grows with the features, not with the cage. With
 /// sharpness, holes, the boundary rule `none` or smooth triangles it is uniform (on a
 /// cage with semi-sharp creases or corners, first until their sharpness has run out).
 /// Queries never refine anything: regular faces are B-spline patches, and near an

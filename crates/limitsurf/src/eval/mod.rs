@@ -15,8 +15,8 @@
 //! each level refines only the faces at the vertices still too close to others (and,
 //! under tuned rules, within three rings of them), so a quad far from every feature
 //! stays a patch of the base cage; with sharpness (the edge-and-corner rule's corners
-//! included), holes, the boundary rule `none` or smooth triangles the whole cage is refined uniformly ([`Isolation`]). Every face of
-//! every level is then either a bicubic B-spline patch of its own 4 × 4 net (with
+//! included), holes, the boundary rule `none` or smooth triangles the whole cage is
+//! refined uniformly ([`Isolation`]). Every face of every level is then either a bicubic B-spline patch of its own 4 × 4 net (with
 //! phantom points beyond a boundary), or lies within two rings of one irregular
 //! vertex, where a precomputed template (Stam 1998, derived from the scheme's own
 //! refinement code; the source file `eval/template.rs` explains it) takes
@@ -58,6 +58,9 @@
 //!   crease or corner vertex the normal is the face's own side's. Holes, and boundary
 //!   faces under `none`, have no surface (an error naming the face). For Catmull-Clark
 //!   they agree with OpenSubdiv's patch table (`tests/osd_creases.rs`).
+//! * **First derivatives only** ([`Derivatives::First`]): position, `du`, `dv`, the
+//!   normal and the depth are the same bits as under [`Derivatives::Second`]; the
+//!   second derivatives are NaN, not computed (`tests/eval_derivatives.rs`).
 //! * **Both isolations give the same surface**, to rounding (a patch evaluated one
 //!   level higher rounds differently): `tests/adaptive_isolation.rs` compares them on
 //!   the asset suite under Catmull-Clark and both bounded families.
