@@ -63,6 +63,7 @@
 //! ```
 
 pub mod analysis;
+pub mod catalog;
 pub mod design;
 pub mod error;
 pub mod eval;
