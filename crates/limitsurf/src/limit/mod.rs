@@ -19,10 +19,12 @@
 //! vertex the tangents are those of the counter-clockwise side between its two sharp
 //! edges (OpenSubdiv's choice): the other side has its own tangent plane.
 
+mod cage;
 mod frame_stencils;
 mod plan;
 mod sharp;
 mod unit_normal;
 
+pub use cage::refine_cage;
 pub use plan::{limit_points, LimitFrame, LimitPlan, MAX_PRE_STEPS};
 pub(crate) use unit_normal::{pow2, power_scaled, unit_cross};

@@ -4,6 +4,7 @@
 //! All closed shapes are consistently oriented with outward normals (counter-clockwise
 //! faces seen from outside); open shapes face +z.
 
+mod by_name;
 mod fan;
 mod folds;
 mod octagons;
@@ -11,6 +12,7 @@ mod rotations;
 mod solids;
 mod tagged;
 
+pub use by_name::{named_shapes, shape};
 pub use fan::{boundary_fan, fan, figure_one, pole};
 pub use folds::{folded_cube, folded_grid};
 pub use octagons::octagon_torus;

@@ -1,0 +1,16 @@
+from ._limitsurf import (
+    Evaluator as Evaluator,
+    LimitsurfError as LimitsurfError,
+    Mesh as Mesh,
+    Scheme as Scheme,
+    __version__ as __version__,
+    compare as compare,
+    methods as methods,
+    read as read,
+    shape as shape,
+    tessellate as tessellate,
+)
+
+def from_trimesh(mesh: object) -> Mesh: ...
+def to_trimesh(mesh: Mesh) -> object: ...
+def to_pyvista(mesh: Mesh) -> object: ...

@@ -1,0 +1,114 @@
+"""Type stubs of the compiled module (`limitsurf._limitsurf`)."""
+
+from os import PathLike
+from typing import Dict, List, Optional, Sequence, Tuple, Union, overload
+
+import numpy as np
+import numpy.typing as npt
+
+__version__: str
+
+SchemeLike = Union["Scheme", str]
+IntArray = npt.NDArray[np.int64]
+FloatArray = npt.NDArray[np.float64]
+
+class LimitsurfError(ValueError):
+    """Bad input: the message is the one the command line prints."""
+
+class Scheme:
+    """A subdivision scheme by the command line's name: "catmull-clark" ("cc"),
+    "bounded", "bounded:lambda=X", "bounded-2ring", "bounded-2ring:lambda=X" or
+    "file:PATH"."""
+
+    def __init__(self, name: str) -> None: ...
+    @property
+    def name(self) -> str: ...
+
+class Mesh:
+    """A polygon mesh: (N, 3) float64 vertices and faces of any size."""
+
+    def __init__(
+        self,
+        vertices: FloatArray,
+        faces: Union[Sequence[Sequence[int]], IntArray],
+        face_sizes: Optional[IntArray] = None,
+    ) -> None: ...
+    @property
+    def vertices(self) -> FloatArray: ...
+    @property
+    def face_sizes(self) -> IntArray: ...
+    @property
+    def face_indices(self) -> IntArray: ...
+    @property
+    def faces(self) -> List[List[int]]: ...
+    @property
+    def normals(self) -> Optional[FloatArray]: ...
+    @property
+    def vertex_count(self) -> int: ...
+    @property
+    def face_count(self) -> int: ...
+    def info(self) -> Dict[str, object]: ...
+    def write(self, path: Union[str, PathLike]) -> None: ...
+    def refine(
+        self,
+        levels: int,
+        scheme: Optional[SchemeLike] = None,
+        boundary: Optional[str] = None,
+        crease_method: Optional[str] = None,
+        triangles: Optional[str] = None,
+        limit: bool = False,
+    ) -> "Mesh": ...
+    @staticmethod
+    def from_trimesh(mesh: object) -> "Mesh": ...
+    def to_trimesh(self) -> object: ...
+    def to_pyvista(self) -> object: ...
+
+class Evaluator:
+    """The exact limit surface of a mesh under a scheme."""
+
+    def __init__(
+        self,
+        mesh: Mesh,
+        scheme: Optional[SchemeLike] = None,
+        boundary: Optional[str] = None,
+        crease_method: Optional[str] = None,
+        triangles: Optional[str] = None,
+    ) -> None: ...
+    def evaluate(
+        self,
+        face: Union[int, IntArray],
+        u: Union[float, FloatArray],
+        v: Union[float, FloatArray],
+        derivatives: int = 1,
+    ) -> Dict[str, npt.NDArray]: ...
+    @property
+    def face_count(self) -> int: ...
+    @property
+    def irregular_vertex_count(self) -> int: ...
+
+def read(path: Union[str, PathLike]) -> Mesh: ...
+@overload
+def shape(name: str) -> Mesh: ...
+@overload
+def shape(name: None = None) -> Dict[str, Tuple[int, int]]: ...
+def tessellate(
+    mesh: Mesh,
+    method: str,
+    levels: int = 3,
+    scheme: Optional[SchemeLike] = None,
+    ring_density: int = 1,
+    boundary: Optional[str] = None,
+    crease_method: Optional[str] = None,
+    triangles: Optional[str] = None,
+) -> Dict[str, npt.NDArray]: ...
+def methods() -> List[str]: ...
+def compare(
+    mesh: Mesh,
+    levels: int = 3,
+    scheme: Optional[SchemeLike] = None,
+    ring_density: int = 1,
+    boundary: Optional[str] = None,
+    crease_method: Optional[str] = None,
+    triangles: Optional[str] = None,
+    methods: Optional[Sequence[str]] = None,
+) -> Dict[str, object]: ...
