@@ -29,3 +29,18 @@ def test_every_stubbed_method_exists_and_everything_has_a_docstring():
         assert getattr(_limitsurf, name).__doc__, name
     for name in ("from_trimesh", "to_trimesh", "to_pyvista"):
         assert getattr(limitsurf, name).__doc__
+
+
+def test_the_worked_example_prints_the_documented_table(capsys):
+    """docs/python.md quotes this example's output: the table must still be it."""
+    import importlib.util
+
+    path = Path(__file__).parents[1] / "examples" / "figure_one.py"
+    spec = importlib.util.spec_from_file_location("figure_one", path)
+    example = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(example)
+    example.main(["figure_one.py"])
+    printed = capsys.readouterr().out
+    docs = (Path(__file__).parents[3] / "docs" / "python.md").read_text()
+    for line in printed.splitlines():
+        assert line in docs, line
