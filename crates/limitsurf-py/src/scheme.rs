@@ -2,7 +2,10 @@
 
 use crate::errors::{argument, to_py};
 use limitsurf::mesh::FileRules;
+use limitsurf::metrics::scheme_report;
+use limitsurf::scheme::Reach;
 use limitsurf::scheme::Scheme;
+use numpy::{Complex64, PyArray1};
 use pyo3::prelude::*;
 use std::sync::Arc;
 
@@ -31,6 +34,61 @@ impl PyScheme {
     #[getter]
     fn name(&self) -> String {
         self.inner.name()
+    }
+
+    /// analyze(valence, reach=None): what `limitsurf scheme analyze --json` reports at
+    /// this valence, as a dict: "eigenvalues" (a complex128 array, by modulus), "lambda",
+    /// "mu", the limit and tangent stencils ("center", and "edge", "face", "outer"
+    /// weights as float64 arrays), the characteristic map's figures, the curvature of its
+    /// cup and saddles, and the curvature of real quadratic data ring by ring. `reach`:
+    /// "one-ring", "two-ring", or None for the 1-ring unless the rules read the 2-ring.
+    #[pyo3(signature = (valence, reach=None))]
+    fn analyze<'py>(
+        &self,
+        py: Python<'py>,
+        valence: usize,
+        reach: Option<&str>,
+    ) -> PyResult<Bound<'py, PyAny>> {
+        let reach = match reach {
+            None => None,
+            Some("one-ring") => Some(Reach::OneRing),
+            Some("two-ring") => Some(Reach::TwoRing),
+            Some(r) => {
+                return Err(argument(
+                    "reach",
+                    format!("unknown reach '{r}'; expected one-ring or two-ring"),
+                ))
+            }
+        };
+        let scheme = self.inner.clone();
+        let report = py
+            .detach(move || scheme_report(scheme.as_ref(), valence, reach))
+            .map_err(to_py)?;
+        let dict = py
+            .import("json")?
+            .call_method1("loads", (report.to_json().to_string(),))?;
+        let values: Vec<Complex64> = report
+            .analysis
+            .spectrum
+            .values
+            .iter()
+            .map(|z| Complex64::new(z.re, z.im))
+            .collect();
+        dict.set_item("eigenvalues", PyArray1::from_vec(py, values))?;
+        let asarray = py.import("numpy")?.getattr("asarray")?;
+        let mut stencils = vec![dict.get_item("limit_stencil")?];
+        for t in dict.get_item("tangent_stencils")?.try_iter()? {
+            stencils.push(t?);
+        }
+        for stencil in stencils {
+            for key in ["edge", "face", "outer"] {
+                if stencil.contains(key)? {
+                    let list = stencil.get_item(key)?;
+                    stencil.set_item(key, asarray.call1((list, "float64"))?)?;
+                }
+            }
+        }
+        Ok(dict)
     }
 
     fn __repr__(&self) -> String {

@@ -3,8 +3,8 @@
 use crate::scheme_arg::parse_scheme;
 use anyhow::Result;
 use clap::{Args, Subcommand};
-use limitsurf::analysis::{analyze, characteristic, tune, Analysis, Characteristic, Curvature};
-use limitsurf::metrics::{data_curvature_table, FanLayout, Quadratic, RingCurvature};
+use limitsurf::analysis::{tune, Analysis, Characteristic, Curvature};
+use limitsurf::metrics::{data_sign, scheme_report, FanLayout, Quadratic, RingCurvature};
 use limitsurf::scheme::Reach;
 use serde_json::{json, Value};
 
@@ -104,78 +104,27 @@ pub fn run(args: &SchemeArgs) -> Result<()> {
 
 fn analyze_command(args: &AnalyzeArgs) -> Result<()> {
     let scheme = parse_scheme(&args.scheme)?;
-    if !(3..=limitsurf::mesh::TopologyOptions::DEFAULT_MAX_VALENCE).contains(&args.valence) {
-        return Err(limitsurf::Error::invalid(
-            "--valence",
-            format!(
-                "valence {} is out of range; analysis covers 3 to {}",
-                args.valence,
-                limitsurf::mesh::TopologyOptions::DEFAULT_MAX_VALENCE
-            ),
-        )
-        .into());
-    }
+    let reach = match args.reach.as_str() {
+        "auto" => None,
+        r => Some(parse_reach(r)?),
+    };
     crate::progress::phase(format!(
         "analysing {} at valence {}",
         scheme.name(),
         args.valence
     ));
-    let a = if args.reach == "auto" {
-        match analyze(scheme.as_ref(), args.valence, Reach::OneRing) {
-            Err(limitsurf::Error::Unsupported(_)) => {
-                analyze(scheme.as_ref(), args.valence, Reach::TwoRing)?
-            }
-            other => other?,
-        }
-    } else {
-        analyze(scheme.as_ref(), args.valence, parse_reach(&args.reach)?)?
-    };
-    // The 2-ring analysis and the ring sampler are shared (and cached): built once
-    // here (the sampler builds its refined fan alongside the analysis), then the
-    // characteristic map and the real-data rows run side by side. A failure here is
-    // reported by the characteristic map, which asks for both again.
-    // (Running the two analyses side by side too was measured slower: both build
-    // refinement plans on the shared pool.)
-    let _ = limitsurf::analysis::RingSampler::of(scheme.as_ref(), args.valence);
-    let (c, data) = rayon::join(
-        || characteristic(scheme.as_ref(), args.valence),
-        || data_curvature_table(scheme.as_ref(), args.valence, DATA_RINGS),
-    );
-    let c = c?;
-    let data: Vec<_> = data?
-        .into_iter()
-        .map(|d| (d.layout, d.data, d.rings))
-        .collect();
+    let report = scheme_report(scheme.as_ref(), args.valence, reach)?;
     crate::progress::finish();
     if args.json {
-        let mut v = to_json(&a, &scheme.name());
-        v["characteristic_map"] = json!({
-            "regular": c.regular,
-            "injective": c.injective,
-            "winding": c.winding,
-            "jacobian_range": c.jacobian_range,
-            "ring_shape": c.ring_shape,
-            "samples_per_patch_side": limitsurf::analysis::SAMPLES,
-        });
-        v["curvature"] = json!({ "cup": c.cup, "saddles": c.saddles });
-        v["data_curvature"] = json!(data
-            .iter()
-            .map(|(layout, q, rings)| json!({
-                "layout": layout,
-                "data": q.name(),
-                "rings": rings,
-                "sign": data_sign(rings),
-            }))
-            .collect::<Vec<_>>());
-        crate::say!("{}", serde_json::to_string(&v)?)?;
+        crate::say!("{}", serde_json::to_string(&report.to_json())?)?;
     } else {
         crate::outputs::print(&format!(
             "{}{}",
-            text(&a, &scheme.name()),
-            characteristic_text(&c)
+            text(&report.analysis, &scheme.name()),
+            characteristic_text(&report.characteristic)
         ))?;
-        for (layout, q, rings) in &data {
-            crate::say!("  {}", data_text(*layout, q, rings))?;
+        for d in &report.data {
+            crate::say!("  {}", data_text(d.layout, &d.data, &d.rings))?;
         }
     }
     if let Some(path) = &args.plot {
@@ -188,20 +137,6 @@ fn analyze_command(args: &AnalyzeArgs) -> Result<()> {
         eprintln!("limitsurf: wrote {}", path.display());
     }
     Ok(())
-}
-
-/// The rings of real data `scheme analyze` measures.
-const DATA_RINGS: std::ops::RangeInclusive<u32> = 3..=20;
-
-/// `positive`, `negative` or `changes` over every ring.
-fn data_sign(rings: &[RingCurvature]) -> &'static str {
-    if rings.iter().all(|r| r.k_min > 0.0) {
-        "positive"
-    } else if rings.iter().all(|r| r.k_max < 0.0) {
-        "negative"
-    } else {
-        "changes"
-    }
 }
 
 fn data_text(layout: FanLayout, q: &Quadratic, rings: &[RingCurvature]) -> String {
@@ -229,38 +164,6 @@ fn data_text(layout: FanLayout, q: &Quadratic, rings: &[RingCurvature]) -> Strin
         max_abs(last),
         last.ring,
     )
-}
-
-/// A stencil split into the EV's own weight, edge and face neighbours (and the outer
-/// 2-ring points, four per sector, for the 2-ring).
-fn stencil_json(w: &[f64], n: usize) -> Value {
-    let mut out = json!({
-        "center": w[0],
-        "edge": &w[1..=n],
-        "face": &w[n + 1..2 * n + 1],
-    });
-    if w.len() > 2 * n + 1 {
-        out["outer"] = json!(&w[2 * n + 1..]);
-    }
-    out
-}
-
-fn to_json(a: &Analysis, scheme: &str) -> Value {
-    let n = a.valence;
-    json!({
-        "scheme": scheme,
-        "valence": n,
-        "reach": if a.reach == Reach::OneRing { "one-ring" } else { "two-ring" },
-        "eigenvalues": a.spectrum.values,
-        "lambda": a.lambda,
-        "mu": a.mu,
-        "mu_over_lambda_squared": a.mu / (a.lambda * a.lambda),
-        "limit_stencil": stencil_json(&a.stencils.limit, n),
-        "tangent_stencils": [
-            stencil_json(&a.stencils.tangents[0], n),
-            stencil_json(&a.stencils.tangents[1], n),
-        ],
-    })
 }
 
 fn text(a: &Analysis, scheme: &str) -> String {

@@ -19,6 +19,7 @@
 
 mod data_curvature;
 mod rays;
+mod scheme_report;
 mod spokes;
 
 pub use data_curvature::{
@@ -26,6 +27,7 @@ pub use data_curvature::{
     Quadratic, RingCurvature,
 };
 pub use rays::{curvature_along_ray, RayDirection, RaySample};
+pub use scheme_report::{data_sign, scheme_report, SchemeReport, DATA_RINGS};
 pub use spokes::{spoke_ratios, SpokeRatio};
 
 use crate::eval::Evaluator;
