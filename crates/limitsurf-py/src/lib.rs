@@ -12,6 +12,7 @@ mod arrays;
 mod errors;
 mod evaluator;
 mod mesh;
+mod plan;
 mod scheme;
 mod tessellate;
 
@@ -26,6 +27,7 @@ fn _limitsurf(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<mesh::PyMesh>()?;
     m.add_class::<scheme::PyScheme>()?;
     m.add_class::<evaluator::PyEvaluator>()?;
+    m.add_class::<plan::PyPlan>()?;
     m.add_function(wrap_pyfunction!(mesh::read, m)?)?;
     m.add_function(wrap_pyfunction!(mesh::shape, m)?)?;
     m.add_function(wrap_pyfunction!(tessellate::tessellate, m)?)?;

@@ -75,3 +75,33 @@ def test_bad_rules_raise_the_clis_message(kwargs, message):
 def test_absurd_levels_are_refused_not_attempted():
     with pytest.raises(limitsurf.LimitsurfError):
         limitsurf.shape("cube").refine(40)
+
+
+def test_a_plan_re_applies_to_new_positions_and_any_width():
+    cage = limitsurf.shape("figure-1")
+    plan = limitsurf.RefinementPlan(cage, 2, scheme="bounded:lambda=0.9")
+    fine = cage.refine(2, scheme="bounded:lambda=0.9")
+    assert plan.levels == 2 and plan.vertex_count == fine.vertex_count
+    np.testing.assert_array_equal(plan.apply(cage.vertices), fine.vertices)
+    # Animation: moved positions give the refinement of the moved cage.
+    moved = cage.vertices * [1.0, 2.0, 0.5] + [0.0, 0.0, 1.0]
+    again = limitsurf.Mesh(moved, cage.faces).refine(2, scheme="bounded:lambda=0.9")
+    np.testing.assert_array_equal(plan.apply(moved), again.vertices)
+    assert plan.mesh(moved).faces == again.faces
+    # Primvars of any width: each column on its own.
+    data = np.column_stack([cage.vertices, cage.vertices[:, :2] ** 2])
+    out = plan.apply(data)
+    assert out.shape == (fine.vertex_count, 5)
+    np.testing.assert_array_equal(out[:, :3], fine.vertices)
+    np.testing.assert_array_equal(out[:, 3:4], plan.apply(np.ascontiguousarray(data[:, 3:4])))
+    # A constant stays constant (the rules are affine).
+    np.testing.assert_allclose(plan.apply(np.ones((cage.vertex_count, 1))), 1.0, atol=1e-14)
+
+
+def test_a_plan_checks_its_input():
+    cage = limitsurf.shape("cube")
+    plan = limitsurf.RefinementPlan(cage, 1)
+    with pytest.raises(limitsurf.LimitsurfError, match=r"values: expected shape \(8, k\)"):
+        plan.apply(np.zeros((7, 3)))
+    with pytest.raises(limitsurf.LimitsurfError, match="values: expected a 2-D float64"):
+        plan.apply(np.zeros(8))

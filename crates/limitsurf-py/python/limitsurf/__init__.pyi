@@ -2,6 +2,7 @@ from ._limitsurf import (
     Evaluator as Evaluator,
     LimitsurfError as LimitsurfError,
     Mesh as Mesh,
+    RefinementPlan as RefinementPlan,
     Scheme as Scheme,
     __version__ as __version__,
     compare as compare,
