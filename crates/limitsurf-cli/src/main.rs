@@ -10,7 +10,6 @@ mod cage_arg;
 mod commands;
 mod exit;
 mod outputs;
-mod pictures;
 mod progress;
 mod scheme_arg;
 

@@ -13,6 +13,7 @@ mod errors;
 mod evaluator;
 mod mesh;
 mod plan;
+mod render;
 mod scheme;
 mod tessellate;
 
@@ -33,6 +34,7 @@ fn _limitsurf(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(tessellate::tessellate, m)?)?;
     m.add_function(wrap_pyfunction!(tessellate::methods, m)?)?;
     m.add_function(wrap_pyfunction!(tessellate::compare, m)?)?;
+    m.add_function(wrap_pyfunction!(render::render, m)?)?;
     m.add("__version__", env!("CARGO_PKG_VERSION"))?;
     Ok(())
 }

@@ -21,6 +21,7 @@ mod figure;
 pub mod font;
 pub mod image;
 mod normalise;
+pub mod pictures;
 pub mod png_out;
 mod raster;
 pub mod scene;

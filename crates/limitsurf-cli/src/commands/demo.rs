@@ -13,7 +13,6 @@
 //!   spoke/edge ratio against (λ/½)ⁿ.
 
 use crate::commands::tessellate::fidelity_markdown;
-use crate::pictures;
 use anyhow::{Context, Result};
 use clap::Args;
 use limitsurf::design::BoundedTwoRing;
@@ -87,7 +86,7 @@ pub fn run(args: &DemoArgs) -> Result<()> {
     })?;
     written.push(shape_path);
     let topology = Topology::new(&mesh)?;
-    let ev = pictures::focus_vertex(&topology);
+    let ev = limitsurf_render::pictures::focus_vertex(&topology);
     let mut runs = Vec::new();
     for (slug, scheme, title) in schemes()? {
         progress.say(&format!("polygonizing with all six methods under {title}"));
@@ -216,10 +215,20 @@ struct Views {
 
 impl Views {
     fn of(mesh: &PolyMesh, topology: &Topology, run: &Run, ev: usize) -> Result<Views> {
-        let scheme = run.scheme.as_ref();
+        let at = |zoom| {
+            limitsurf_render::pictures::close_up(
+                mesh,
+                topology,
+                run.scheme.as_ref(),
+                &run.surface,
+                ev,
+                LEVELS,
+                zoom,
+            )
+        };
         Ok(Views {
-            around: pictures::close_up(mesh, topology, scheme, &run.surface, ev, LEVELS, 4.5)?,
-            close: pictures::close_up(mesh, topology, scheme, &run.surface, ev, LEVELS, 2.0)?,
+            around: at(4.5)?,
+            close: at(2.0)?,
         })
     }
 }
@@ -229,7 +238,7 @@ impl Views {
 /// polygons shows: smooth shading with normals averaged from the triangles around each
 /// vertex (given the exact limit normals, every method would shade alike).
 fn method_panels(t: &TriMesh, views: &Views, w: u32, h: u32) -> Result<[Image; 3]> {
-    let scene = pictures::polygonization(t);
+    let scene = limitsurf_render::pictures::polygonization(t);
     let base = RenderOptions::default().with_size(w, h);
     let polygons_only = limitsurf_render::Scene {
         normals: None,
@@ -271,8 +280,12 @@ fn deviation_figure(dir: &Path, run: &Run, views: &Views) -> Result<PathBuf> {
     };
     let mut panels = Vec::new();
     for (method, t) in &run.polygons {
-        let (values, _) = pictures::colour_values(pictures::Colouring::Deviation, t, &run.surface)?;
-        let mut scene = pictures::polygonization(t);
+        let (values, _) = limitsurf_render::pictures::colour_values(
+            limitsurf_render::pictures::Colouring::Deviation,
+            t,
+            &run.surface,
+        )?;
+        let mut scene = limitsurf_render::pictures::polygonization(t);
         scene.values = values;
         let options = RenderOptions::default()
             .with_size(460, 300)

@@ -2,13 +2,12 @@
 //! [--shading flat|smooth] [--edges] [--color deviation|curvature] -o OUT.png`.
 
 use crate::commands::tessellate::SurfaceArgs;
-use crate::pictures::{self, Colouring};
 use crate::scheme_arg::{parse_scheme, warn_about_shape};
 use anyhow::Result;
 use clap::Args;
-use limitsurf::eval::{EvalOptions, Evaluator};
-use limitsurf::tessellate::{tessellate, TessellateOptions};
-use limitsurf_render::{render, RenderOptions, Shading, View};
+use limitsurf::tessellate::TessellateOptions;
+use limitsurf_render::pictures::{picture, Colouring, Picture};
+use limitsurf_render::Shading;
 use std::path::PathBuf;
 
 /// Arguments of `render`.
@@ -55,22 +54,7 @@ pub struct RenderArgs {
 
 /// Run `render`.
 pub fn run(args: &RenderArgs) -> Result<()> {
-    let default_shading = if args.method.is_some() {
-        "smooth"
-    } else {
-        "flat"
-    };
-    let shading = match args.shading.as_deref().unwrap_or(default_shading) {
-        "flat" => Shading::Flat,
-        "smooth" => Shading::Smooth,
-        s => {
-            return Err(limitsurf::Error::invalid(
-                "--shading",
-                format!("unknown shading {s:?}; flat or smooth"),
-            )
-            .into())
-        }
-    };
+    let shading = args.shading.as_deref().map(parse_shading).transpose()?;
     let png = args
         .output
         .extension()
@@ -95,7 +79,6 @@ pub fn run(args: &RenderArgs) -> Result<()> {
         return Err(limitsurf::Error::invalid("--color", "a colour map needs --method").into());
     }
     let scheme = parse_scheme(&args.surface.scheme)?;
-    let name = args.mesh.display().to_string();
     let crate::cage_arg::Cage {
         mesh,
         topology,
@@ -109,86 +92,26 @@ pub fn run(args: &RenderArgs) -> Result<()> {
     } else if needs_surface {
         crate::budget::check_evaluator(&mesh)?;
     }
-    if needs_surface {
-        crate::progress::phase("building the exact evaluator");
-    }
-    let surface = needs_surface
-        .then(|| {
-            Evaluator::new(
-                &mesh,
-                scheme.as_ref(),
-                &EvalOptions::default().with_rules(&rules),
-            )
-        })
-        .transpose()
-        .map_err(|e| e.in_file(&name))?;
-    let view = match (args.view.as_str(), &surface) {
-        ("three-quarter", _) => View::ThreeQuarter,
-        ("top", _) => View::Top,
-        ("side", _) => View::Side,
-        ("close-up", Some(s)) => {
-            let v = match args.focus {
-                Some(v) if v >= topology.vertex_count() => {
-                    return Err(limitsurf::Error::invalid(
-                        "--focus",
-                        format!(
-                            "vertex {v} does not exist; the mesh has {}",
-                            topology.vertex_count()
-                        ),
-                    )
-                    .into())
-                }
-                Some(v) => v,
-                None => pictures::focus_vertex(&topology),
-            };
-            let levels = args.surface.levels;
-            pictures::close_up(&mesh, &topology, scheme.as_ref(), s, v, levels, 2.5)?
-        }
-        (v, _) => {
-            return Err(limitsurf::Error::invalid(
-                "--view",
-                format!("unknown view {v:?}; one of {}", View::NAMES.join(", ")),
-            )
-            .into())
-        }
+    let request = Picture {
+        method,
+        tessellation: TessellateOptions::default()
+            .with_levels(args.surface.levels)
+            .with_rules(&rules)
+            .with_ring_density(args.surface.ring_density),
+        view: args.view.clone(),
+        focus: args.focus,
+        shading,
+        edges: args.edges,
+        colouring,
+        width: args.width,
+        height: args.height,
+        supersample: args.supersample,
     };
-    let tessellation = TessellateOptions::default()
-        .with_levels(args.surface.levels)
-        .with_rules(&rules)
-        .with_ring_density(args.surface.ring_density);
-    if let Some(m) = method {
-        crate::progress::phase(format!(
-            "polygonizing by {} at level {}",
-            m.name(),
-            args.surface.levels
-        ));
-    }
-    let polygons = method
-        .map(|m| tessellate(&mesh, scheme.as_ref(), m, &tessellation))
-        .transpose()?;
-    let mut scene = match &polygons {
-        None => pictures::control_mesh(&mesh),
-        Some(t) => pictures::polygonization(t),
-    };
-    let mut options = RenderOptions::default()
-        .with_size(args.width, args.height)
-        .with_supersample(args.supersample)
-        .with_shading(shading)
-        .with_edges(args.edges)
-        .with_view(view);
-    if let (Some(c), Some(t), Some(s)) = (colouring, &polygons, &surface) {
-        let (values, scale) = pictures::colour_values(c, t, s)?;
-        scene.values = values;
-        options = options.with_scale(scale);
-    }
     crate::progress::phase(format!(
-        "rendering {} triangles at {}×{}, {}² samples per pixel",
-        scene.triangles.len(),
-        args.width,
-        args.height,
-        args.supersample
+        "rendering {}×{}, {}² samples per pixel",
+        args.width, args.height, args.supersample
     ));
-    let image = render(&scene, &options)?;
+    let (image, triangles) = picture(&mesh, scheme.as_ref(), &request)?;
     crate::outputs::file(&args.output, |temp| Ok(image.save(temp)?))?;
     crate::progress::finish();
     eprintln!(
@@ -196,10 +119,23 @@ pub fn run(args: &RenderArgs) -> Result<()> {
         args.output.display(),
         image.width,
         image.height,
-        scene.triangles.len(),
+        triangles,
         method
             .map(|m| format!(", {}", m.name()))
             .unwrap_or_default()
     );
     Ok(())
+}
+
+/// `--shading`: flat or smooth.
+fn parse_shading(text: &str) -> Result<Shading> {
+    match text {
+        "flat" => Ok(Shading::Flat),
+        "smooth" => Ok(Shading::Smooth),
+        s => Err(limitsurf::Error::invalid(
+            "--shading",
+            format!("unknown shading {s:?}; flat or smooth"),
+        )
+        .into()),
+    }
 }

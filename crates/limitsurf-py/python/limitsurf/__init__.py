@@ -23,6 +23,7 @@ from ._limitsurf import (
     compare,
     methods,
     read,
+    render,
     shape,
     tessellate,
 )
@@ -38,6 +39,7 @@ __all__ = [
     "from_trimesh",
     "methods",
     "read",
+    "render",
     "shape",
     "tessellate",
     "to_pyvista",

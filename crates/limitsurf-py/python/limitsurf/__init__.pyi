@@ -8,6 +8,7 @@ from ._limitsurf import (
     compare as compare,
     methods as methods,
     read as read,
+    render as render,
     shape as shape,
     tessellate as tessellate,
 )

@@ -132,3 +132,22 @@ def compare(
     triangles: Optional[str] = None,
     methods: Optional[Sequence[str]] = None,
 ) -> Dict[str, object]: ...
+def render(
+    mesh: Mesh,
+    method: Optional[str] = None,
+    levels: int = 3,
+    scheme: Optional[SchemeLike] = None,
+    view: str = "three-quarter",
+    focus: Optional[int] = None,
+    shading: Optional[str] = None,
+    edges: bool = False,
+    color: Optional[str] = None,
+    width: int = 800,
+    height: int = 600,
+    supersample: int = 3,
+    ring_density: int = 1,
+    boundary: Optional[str] = None,
+    crease_method: Optional[str] = None,
+    triangles: Optional[str] = None,
+    output: Optional[Union[str, PathLike]] = None,
+) -> npt.NDArray[np.uint8]: ...

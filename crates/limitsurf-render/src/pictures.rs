@@ -1,15 +1,16 @@
-//! From limitsurf's meshes and surfaces to limitsurf-render's scenes: the control mesh,
-//! a polygonization with its polygon edges, colour values (normal deviation, Gaussian
-//! curvature) and the close-up view of an extraordinary vertex.
+//! From limitsurf's meshes and surfaces to pictures: the control mesh, a polygonization
+//! with its polygon edges, colour values (normal deviation, Gaussian curvature), the
+//! close-up view of an extraordinary vertex, and [`picture`], the whole of
+//! `limitsurf render` (which the Python package's `render` calls too).
 
-use anyhow::Result;
-use limitsurf::eval::Evaluator;
+use crate::{render, ColorScale, Image, RenderOptions, Scene, Shading, Values, View};
+use limitsurf::eval::{EvalOptions, Evaluator};
 use limitsurf::limit::LimitPlan;
 use limitsurf::mesh::{PolyMesh, Topology};
 use limitsurf::refine::RefineOptions;
 use limitsurf::scheme::Scheme;
-use limitsurf::tessellate::TriMesh;
-use limitsurf_render::{ColorScale, Scene, Values, View};
+use limitsurf::tessellate::{tessellate, Method, TessellateOptions, TriMesh};
+use limitsurf::Result;
 
 /// What a colour map shows.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -28,8 +29,7 @@ impl Colouring {
             _ => Err(limitsurf::Error::invalid(
                 "--color",
                 format!("unknown colour map {text:?}; one of deviation, curvature"),
-            )
-            .into()),
+            )),
         }
     }
 }
@@ -189,4 +189,115 @@ pub fn close_up(
         direction,
         radius: zoom * reach.max(f64::MIN_POSITIVE),
     })
+}
+
+/// What [`picture`] draws: the control mesh, or a polygonization (optionally coloured),
+/// from a view, at a size. The defaults are `limitsurf render`'s.
+#[derive(Debug, Clone)]
+pub struct Picture {
+    /// The polygonization to draw; `None` draws the control mesh.
+    pub method: Option<Method>,
+    /// Its levels, rules and ring density.
+    pub tessellation: TessellateOptions,
+    /// `three-quarter`, `top`, `side` or `close-up` (on `focus`).
+    pub view: String,
+    /// The base vertex a close-up looks at; `None`: the first extraordinary vertex.
+    pub focus: Option<usize>,
+    /// `None`: smooth for a polygonization, flat for the control mesh.
+    pub shading: Option<Shading>,
+    pub edges: bool,
+    /// A colour map (needs a method).
+    pub colouring: Option<Colouring>,
+    pub width: u32,
+    pub height: u32,
+    pub supersample: u32,
+}
+
+impl Default for Picture {
+    fn default() -> Self {
+        Picture {
+            method: None,
+            tessellation: TessellateOptions::default(),
+            view: "three-quarter".into(),
+            focus: None,
+            shading: None,
+            edges: false,
+            colouring: None,
+            width: 800,
+            height: 600,
+            supersample: 3,
+        }
+    }
+}
+
+/// The picture of `mesh` under `scheme` that `request` describes, with the number of
+/// triangles drawn.
+pub fn picture(mesh: &PolyMesh, scheme: &dyn Scheme, request: &Picture) -> Result<(Image, usize)> {
+    if request.colouring.is_some() && request.method.is_none() {
+        return Err(limitsurf::Error::invalid(
+            "--color",
+            "a colour map needs --method",
+        ));
+    }
+    let topology = Topology::new(mesh)?;
+    let rules = request.tessellation.refine_options();
+    let needs_surface = request.method.is_some() || request.view == "close-up";
+    let surface = needs_surface
+        .then(|| Evaluator::new(mesh, scheme, &EvalOptions::default().with_rules(&rules)))
+        .transpose()?;
+    let view = match (request.view.as_str(), &surface) {
+        ("three-quarter", _) => View::ThreeQuarter,
+        ("top", _) => View::Top,
+        ("side", _) => View::Side,
+        ("close-up", Some(s)) => {
+            let v = match request.focus {
+                Some(v) if v >= topology.vertex_count() => {
+                    return Err(limitsurf::Error::invalid(
+                        "--focus",
+                        format!(
+                            "vertex {v} does not exist; the mesh has {}",
+                            topology.vertex_count()
+                        ),
+                    ))
+                }
+                Some(v) => v,
+                None => focus_vertex(&topology),
+            };
+            let levels = request.tessellation.levels;
+            close_up(mesh, &topology, scheme, s, v, levels, 2.5)?
+        }
+        (v, _) => {
+            return Err(limitsurf::Error::invalid(
+                "--view",
+                format!("unknown view {v:?}; one of {}", View::NAMES.join(", ")),
+            ))
+        }
+    };
+    let polygons = request
+        .method
+        .map(|m| tessellate(mesh, scheme, m, &request.tessellation))
+        .transpose()?;
+    let mut scene = match &polygons {
+        None => control_mesh(mesh),
+        Some(t) => polygonization(t),
+    };
+    let shading = request.shading.unwrap_or(if polygons.is_some() {
+        Shading::Smooth
+    } else {
+        Shading::Flat
+    });
+    let mut options = RenderOptions::default()
+        .with_size(request.width, request.height)
+        .with_supersample(request.supersample)
+        .with_shading(shading)
+        .with_edges(request.edges)
+        .with_view(view);
+    if let (Some(c), Some(t), Some(s)) = (request.colouring, &polygons, &surface) {
+        let (values, scale) = colour_values(c, t, s)?;
+        scene.values = values;
+        options = options.with_scale(scale);
+    }
+    let image =
+        render(&scene, &options).map_err(|e| limitsurf::Error::invalid("render", e.to_string()))?;
+    Ok((image, scene.triangles.len()))
 }
