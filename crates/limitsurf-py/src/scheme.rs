@@ -123,3 +123,70 @@ pub fn rules_of(
 ) -> PyResult<FileRules> {
     limitsurf::catalog::rules(boundary, crease_method, triangles).map_err(to_py)
 }
+
+/// tune(valences, family="bounded", two_ring=False, lambda_=None, evaluations=None):
+/// `limitsurf scheme tune --json` as a dict. `valences`: a list of ints or the CLI's
+/// "3-16" / "3,5,8" (valence 4 skipped). `family`: "bounded" (the 1-ring family's λ)
+/// or "bounded-2ring" (20–40 s per valence); `two_ring` with `lambda_`: the 2-ring rules
+/// tuned at that fixed λ, `evaluations` objective evaluations per valence.
+#[pyfunction]
+#[pyo3(signature = (valences, family="bounded", two_ring=false, lambda_=None, evaluations=None))]
+pub fn tune<'py>(
+    py: Python<'py>,
+    valences: &Bound<'py, PyAny>,
+    family: &str,
+    two_ring: bool,
+    lambda_: Option<f64>,
+    evaluations: Option<usize>,
+) -> PyResult<Bound<'py, PyAny>> {
+    let text = match valences.extract::<String>() {
+        Ok(t) => t,
+        Err(_) => {
+            let list: Vec<i64> = valences.extract().map_err(|_| {
+                argument(
+                    "valences",
+                    "expected a list of valences or a range like \"3-16\"",
+                )
+            })?;
+            let parts: Vec<String> = list.iter().map(i64::to_string).collect();
+            parts.join(",")
+        }
+    };
+    let valences = limitsurf::metrics::parse_valences(&text).map_err(to_py)?;
+    let report = match (two_ring, lambda_, family) {
+        (true, None, _) => return Err(argument("lambda_", "two_ring needs lambda_")),
+        (true, Some(lambda), _) => {
+            let budget = evaluations.unwrap_or(limitsurf::analysis::MAX_EVALUATIONS);
+            py.detach(|| {
+                let rows = valences
+                    .iter()
+                    .map(|&n| limitsurf::analysis::tune_ring_reporting(n, lambda, budget, &|| ()))
+                    .collect::<limitsurf::Result<Vec<_>>>()?;
+                Ok(limitsurf::metrics::ring_rules_json(&rows))
+            })
+        }
+        (false, _, "bounded") => py.detach(|| {
+            let rows = valences
+                .iter()
+                .map(|&n| limitsurf::analysis::tune(n))
+                .collect::<limitsurf::Result<Vec<_>>>()?;
+            Ok(limitsurf::metrics::bounded_json(&rows))
+        }),
+        (false, _, "bounded-2ring") => py.detach(|| {
+            let rows = valences
+                .iter()
+                .map(|&n| limitsurf::design::tune_two_ring(n))
+                .collect::<limitsurf::Result<Vec<_>>>()?;
+            Ok(limitsurf::metrics::two_ring_family_json(&rows))
+        }),
+        (false, _, other) => {
+            return Err(argument(
+                "family",
+                format!("unknown family '{other}'; expected bounded or bounded-2ring"),
+            ))
+        }
+    }
+    .map_err(to_py)?;
+    py.import("json")?
+        .call_method1("loads", (report.to_string(),))
+}

@@ -37,3 +37,30 @@ def test_bad_analysis_requests():
         limitsurf.Scheme("cc").analyze(2)
     with pytest.raises(limitsurf.LimitsurfError, match="reach: unknown reach 'three-ring'"):
         limitsurf.Scheme("cc").analyze(5, reach="three-ring")
+
+
+def test_tune_equals_scheme_tune_json(cli):
+    theirs = json.loads(run(cli, "scheme", "tune", "--valences", "3,5", "--json"))
+    assert limitsurf.tune([3, 5]) == theirs
+    assert limitsurf.tune("3,5") == theirs
+
+
+def test_tune_the_two_ring_rules_at_a_fixed_lambda(cli):
+    args = ["scheme", "tune", "--valences", "5", "--two-ring", "--lambda", "0.8", "--evaluations", "12", "--json"]
+    theirs = json.loads(run(cli, *args))
+    assert limitsurf.tune([5], two_ring=True, lambda_=0.8, evaluations=12) == theirs
+
+
+@pytest.mark.parametrize(
+    "kwargs, message",
+    [
+        (dict(valences=[2]), "--valences: '2' is not a valence range"),
+        (dict(valences="3-99"), "each 3 to 64"),
+        (dict(valences=3.5), "valences: expected a list of valences"),
+        (dict(valences=[5], family="loop"), "family: unknown family 'loop'"),
+        (dict(valences=[5], two_ring=True), "lambda_: two_ring needs lambda_"),
+    ],
+)
+def test_bad_tune_requests(kwargs, message):
+    with pytest.raises(limitsurf.LimitsurfError, match=message):
+        limitsurf.tune(**kwargs)

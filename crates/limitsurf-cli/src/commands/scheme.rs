@@ -6,7 +6,6 @@ use clap::{Args, Subcommand};
 use limitsurf::analysis::{tune, Analysis, Characteristic, Curvature};
 use limitsurf::metrics::{data_sign, scheme_report, FanLayout, Quadratic, RingCurvature};
 use limitsurf::scheme::Reach;
-use serde_json::{json, Value};
 
 /// Arguments of `scheme`.
 #[derive(Debug, Args)]
@@ -225,29 +224,8 @@ fn characteristic_text(c: &Characteristic) -> String {
     )
 }
 
-/// Parse `3-16` or `3,5,8` (valence 4 is skipped: it is regular).
 fn parse_valences(text: &str) -> Result<Vec<usize>> {
-    let bad = || {
-        limitsurf::Error::invalid(
-            "--valences",
-            format!(
-                "'{text}' is not a valence range like 3-16 or a list like 3,5,8 (each 3 to 64)"
-            ),
-        )
-    };
-    let mut out = Vec::new();
-    for part in text.split(',') {
-        let (a, b) = match part.split_once('-') {
-            Some((a, b)) => (a.trim().parse::<usize>(), b.trim().parse::<usize>()),
-            None => (part.trim().parse::<usize>(), part.trim().parse::<usize>()),
-        };
-        let (a, b) = (a.map_err(|_| bad())?, b.map_err(|_| bad())?);
-        if a < 3 || b > 64 || a > b {
-            return Err(bad().into());
-        }
-        out.extend((a..=b).filter(|&n| n != 4));
-    }
-    Ok(out)
+    Ok(limitsurf::metrics::parse_valences(text)?)
 }
 
 fn tune_command(args: &TuneArgs) -> Result<()> {
@@ -277,26 +255,8 @@ fn tune_command(args: &TuneArgs) -> Result<()> {
         .collect::<Result<Vec<_>, _>>()?;
     crate::progress::finish();
     if args.json {
-        let rows: Vec<Value> = results
-            .iter()
-            .map(|t| {
-                json!({
-                    "valence": t.valence,
-                    "lambda": t.lambda,
-                    "cup_ratio": finite(t.cup_ratio),
-                    "cup_convex": t.cup_ratio.is_finite(),
-                    "saddle_ratios": [finite(t.saddle_ratios[0]), finite(t.saddle_ratios[1])],
-                    "regular": t.regular,
-                    "largest_convex_lambda": t.largest_convex_lambda,
-                })
-            })
-            .collect();
-        crate::say!(
-            "{}",
-            serde_json::to_string(
-                &json!({ "scheme": "bounded", "objective": "cup max|K|/min|K| over the characteristic ring", "valences": rows })
-            )?
-        )?;
+        let v = limitsurf::metrics::bounded_json(&results);
+        crate::say!("{}", serde_json::to_string(&v)?)?;
         return Ok(());
     }
     let ratio = |x: f64| {
@@ -344,22 +304,7 @@ fn tune_two_ring_command(valences: &[usize], as_json: bool) -> Result<()> {
         );
     }
     if as_json {
-        let rows: Vec<Value> = results
-            .iter()
-            .map(|t| {
-                json!({
-                    "valence": t.valence,
-                    "lambda": t.lambda,
-                    "cup_ratio": finite(t.cup_ratio),
-                    "largest_convex_lambda": t.largest_convex_lambda,
-                })
-            })
-            .collect();
-        let v = json!({
-            "scheme": "bounded-2ring",
-            "objective": "cup max|K|/min|K| over the characteristic ring",
-            "valences": rows,
-        });
+        let v = limitsurf::metrics::two_ring_family_json(&results);
         crate::say!("{}", serde_json::to_string(&v)?)?;
         return Ok(());
     }
@@ -380,15 +325,6 @@ fn tune_two_ring_command(valences: &[usize], as_json: bool) -> Result<()> {
         )?;
     }
     Ok(())
-}
-
-/// A number for JSON: null where it is not finite.
-fn finite(x: f64) -> Value {
-    if x.is_finite() {
-        json!(x)
-    } else {
-        Value::Null
-    }
 }
 
 fn parse_reach(text: &str) -> Result<Reach> {
@@ -439,18 +375,8 @@ fn tune_ring_command(valences: &[usize], lambda: f64, budget: usize, as_json: bo
         .collect::<Result<Vec<_>, _>>()?;
     crate::progress::finish();
     if as_json {
-        let rows: Vec<Value> = results
-            .iter()
-            .map(|t| {
-                json!({
-                    "valence": t.valence, "lambda": t.lambda, "params": t.params,
-                    "cup_ratio": finite(t.cup_ratio), "objective": finite(t.objective),
-                    "objective_one_ring": finite(t.objective_one_ring),
-                    "largest_other_eigenvalue": t.largest_other,
-                })
-            })
-            .collect();
-        crate::say!("{}", serde_json::to_string(&json!({ "valences": rows }))?)?;
+        let v = limitsurf::metrics::ring_rules_json(&results);
+        crate::say!("{}", serde_json::to_string(&v)?)?;
         return Ok(());
     }
     crate::say!("| valence | λ | 2-ring parameters | cup max/min K | −K_min/K_max, tuned | −K_min/K_max, 1-ring family | largest other eigenvalue |")?;

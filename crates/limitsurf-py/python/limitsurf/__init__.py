@@ -26,6 +26,7 @@ from ._limitsurf import (
     render,
     shape,
     tessellate,
+    tune,
 )
 
 __all__ = [
@@ -44,6 +45,7 @@ __all__ = [
     "tessellate",
     "to_pyvista",
     "to_trimesh",
+    "tune",
 ]
 
 

@@ -11,6 +11,7 @@ from ._limitsurf import (
     render as render,
     shape as shape,
     tessellate as tessellate,
+    tune as tune,
 )
 
 def from_trimesh(mesh: object) -> Mesh: ...

@@ -151,3 +151,10 @@ def render(
     triangles: Optional[str] = None,
     output: Optional[Union[str, PathLike]] = None,
 ) -> npt.NDArray[np.uint8]: ...
+def tune(
+    valences: Union[str, Sequence[int]],
+    family: str = "bounded",
+    two_ring: bool = False,
+    lambda_: Optional[float] = None,
+    evaluations: Optional[int] = None,
+) -> Dict[str, object]: ...

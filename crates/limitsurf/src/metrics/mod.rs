@@ -21,6 +21,7 @@ mod data_curvature;
 mod rays;
 mod scheme_report;
 mod spokes;
+mod tune_report;
 
 pub use data_curvature::{
     data_curvature, data_curvature_evaluated, data_curvature_table, DataCurvature, FanLayout,
@@ -29,6 +30,7 @@ pub use data_curvature::{
 pub use rays::{curvature_along_ray, RayDirection, RaySample};
 pub use scheme_report::{data_sign, scheme_report, SchemeReport, DATA_RINGS};
 pub use spokes::{spoke_ratios, SpokeRatio};
+pub use tune_report::{bounded_json, parse_valences, ring_rules_json, two_ring_family_json};
 
 use crate::eval::Evaluator;
 use crate::tessellate::TriMesh;
