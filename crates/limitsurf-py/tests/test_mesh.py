@@ -129,3 +129,16 @@ def test_pyvista_conversion_or_a_clear_message():
     else:
         poly = cube.to_pyvista()
         assert isinstance(poly, pyvista.PolyData) and poly.n_cells == cube.face_count
+
+
+def test_the_vtk_cell_array_keeps_every_polygon():
+    # What to_pyvista hands to pyvista.PolyData (tested here without VTK installed).
+    from limitsurf import _vtk_cells
+
+    prism = limitsurf.shape("prism-5")
+    cells = _vtk_cells(prism).tolist()
+    at, faces = 0, []
+    while at < len(cells):
+        faces.append(cells[at + 1 : at + 1 + cells[at]])
+        at += 1 + cells[at]
+    assert faces == prism.faces

@@ -88,11 +88,10 @@ def to_trimesh(mesh: Mesh):
     return trimesh.Trimesh(vertices=mesh.vertices, faces=_triangles(mesh), process=False)
 
 
-def to_pyvista(mesh: Mesh):
-    """The mesh as a `pyvista.PolyData`, with its polygons kept as they are."""
+def _vtk_cells(mesh: Mesh):
+    """The faces as VTK's flat cell array: each face's size, then its indices."""
     import numpy as np
 
-    pv = _require("pyvista", "to_pyvista")
     sizes = mesh.face_sizes
     cells = np.empty(len(sizes) + len(mesh.face_indices), dtype=np.int64)
     at = 0
@@ -100,7 +99,13 @@ def to_pyvista(mesh: Mesh):
         cells[at] = size
         cells[at + 1 : at + 1 + size] = f
         at += 1 + size
-    return pv.PolyData(mesh.vertices, cells)
+    return cells
+
+
+def to_pyvista(mesh: Mesh):
+    """The mesh as a `pyvista.PolyData`, with its polygons kept as they are."""
+    pv = _require("pyvista", "to_pyvista")
+    return pv.PolyData(mesh.vertices, _vtk_cells(mesh))
 
 
 Mesh.from_trimesh = staticmethod(from_trimesh)
