@@ -3,9 +3,8 @@
 use crate::arrays::{to_points, vector};
 use crate::errors::{argument, to_py};
 use crate::mesh::PyMesh;
-use crate::scheme::{rules_of, scheme_of};
+use crate::scheme::{cage_rules, scheme_of};
 use limitsurf::eval::{Derivatives, EvalOptions, Evaluator, LimitSample};
-use limitsurf::refine::RefineOptions;
 use numpy::PyArray1;
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
@@ -35,9 +34,7 @@ impl PyEvaluator {
         triangles: Option<&str>,
     ) -> PyResult<Self> {
         let scheme = scheme_of(scheme)?;
-        let rules = RefineOptions::default()
-            .with_file_rules(&mesh.inner.tags.rules)
-            .with_file_rules(&rules_of(boundary, crease_method, triangles)?);
+        let rules = cage_rules(&mesh.inner, boundary, crease_method, triangles)?;
         let options = EvalOptions::default().with_rules(&rules);
         let (cage, s, o) = (mesh.inner.clone(), scheme.clone(), options.clone());
         let first = py

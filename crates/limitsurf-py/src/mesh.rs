@@ -2,9 +2,8 @@
 
 use crate::arrays::{points, to_points, vector};
 use crate::errors::{argument, to_py};
-use crate::scheme::{rules_of, scheme_of};
+use crate::scheme::{cage_rules, scheme_of};
 use limitsurf::mesh::{MeshInfo, PolyMesh, Topology};
-use limitsurf::refine::RefineOptions;
 use numpy::{PyArray1, PyArray2};
 use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyList};
@@ -137,9 +136,7 @@ impl PyMesh {
         limit: bool,
     ) -> PyResult<PyMesh> {
         let scheme = scheme_of(scheme)?;
-        let options = RefineOptions::default()
-            .with_file_rules(&self.inner.tags.rules)
-            .with_file_rules(&rules_of(boundary, crease_method, triangles)?);
+        let options = cage_rules(&self.inner, boundary, crease_method, triangles)?;
         let mesh = self.inner.clone();
         let out = py
             .detach(move || {

@@ -3,9 +3,9 @@
 
 use crate::errors::{argument, to_py};
 use crate::mesh::PyMesh;
-use crate::scheme::{rules_of, scheme_of};
+use crate::scheme::{cage_rules, scheme_of};
 use limitsurf::mesh::Topology;
-use limitsurf::refine::{RefineOptions, RefinementPlan};
+use limitsurf::refine::RefinementPlan;
 use numpy::ndarray::Array2;
 use numpy::{PyArray2, PyArrayMethods, PyUntypedArrayMethods};
 use pyo3::prelude::*;
@@ -34,9 +34,7 @@ impl PyPlan {
         triangles: Option<&str>,
     ) -> PyResult<Self> {
         let scheme = scheme_of(scheme)?;
-        let options = RefineOptions::default()
-            .with_file_rules(&mesh.inner.tags.rules)
-            .with_file_rules(&rules_of(boundary, crease_method, triangles)?);
+        let options = cage_rules(&mesh.inner, boundary, crease_method, triangles)?;
         let cage = &mesh.inner;
         let plan = py
             .detach(|| {

@@ -2,9 +2,8 @@
 
 use crate::errors::{argument, to_py};
 use crate::mesh::PyMesh;
-use crate::scheme::{rules_of, scheme_of};
-use limitsurf::refine::RefineOptions;
-use limitsurf::tessellate::{Method, TessellateOptions};
+use crate::scheme::{cage_rules, scheme_of};
+use limitsurf::tessellate::TessellateOptions;
 use limitsurf_render::pictures::{picture, Colouring, Picture};
 use limitsurf_render::Shading;
 use numpy::ndarray::Array3;
@@ -45,17 +44,7 @@ pub fn render<'py>(
     triangles: Option<&str>,
     output: Option<PathBuf>,
 ) -> PyResult<Bound<'py, PyArray3<u8>>> {
-    let method = method
-        .map(|m| {
-            Method::parse(m).ok_or_else(|| {
-                let names: Vec<&str> = Method::ALL.iter().map(|m| m.name()).collect();
-                argument(
-                    "method",
-                    format!("unknown method '{m}'; expected one of {}", names.join(", ")),
-                )
-            })
-        })
-        .transpose()?;
+    let method = method.map(crate::tessellate::method_of).transpose()?;
     let shading = match shading {
         None => None,
         Some("flat") => Some(Shading::Flat),
@@ -69,9 +58,7 @@ pub fn render<'py>(
     };
     let colouring = color.map(Colouring::parse).transpose().map_err(to_py)?;
     let scheme = scheme_of(scheme)?;
-    let rules = RefineOptions::default()
-        .with_file_rules(&mesh.inner.tags.rules)
-        .with_file_rules(&rules_of(boundary, crease_method, triangles)?);
+    let rules = cage_rules(&mesh.inner, boundary, crease_method, triangles)?;
     let request = Picture {
         method,
         tessellation: TessellateOptions::default()

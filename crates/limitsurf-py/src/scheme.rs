@@ -114,6 +114,19 @@ pub fn scheme_of(scheme: Option<&Bound<'_, PyAny>>) -> PyResult<Arc<dyn Scheme>>
         .map_err(to_py)
 }
 
+/// The rules a call refines `cage` with: `boundary=`, `crease_method=` and
+/// `triangles=` where given, else the cage's file tags, else the defaults.
+pub fn cage_rules(
+    cage: &limitsurf::mesh::PolyMesh,
+    boundary: Option<&str>,
+    crease_method: Option<&str>,
+    triangles: Option<&str>,
+) -> PyResult<limitsurf::refine::RefineOptions> {
+    Ok(limitsurf::refine::RefineOptions::default()
+        .with_file_rules(&cage.tags.rules)
+        .with_file_rules(&rules_of(boundary, crease_method, triangles)?))
+}
+
 /// The rules of `boundary=`, `crease_method=` and `triangles=` (each None when not
 /// given).
 pub fn rules_of(

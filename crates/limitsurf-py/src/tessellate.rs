@@ -3,7 +3,7 @@
 use crate::arrays::{to_points, to_rows};
 use crate::errors::{argument, to_py};
 use crate::mesh::PyMesh;
-use crate::scheme::{rules_of, scheme_of};
+use crate::scheme::{cage_rules, scheme_of};
 use limitsurf::refine::RefineOptions;
 use limitsurf::tessellate::{Method, TessellateOptions};
 use numpy::PyArray1;
@@ -32,9 +32,7 @@ pub fn tessellate<'py>(
 ) -> PyResult<Bound<'py, PyDict>> {
     let method = method_of(method)?;
     let scheme = scheme_of(scheme)?;
-    let rules = RefineOptions::default()
-        .with_file_rules(&mesh.inner.tags.rules)
-        .with_file_rules(&rules_of(boundary, crease_method, triangles)?);
+    let rules = cage_rules(&mesh.inner, boundary, crease_method, triangles)?;
     let options = TessellateOptions::default()
         .with_levels(levels)
         .with_ring_density(ring_density)
@@ -91,9 +89,7 @@ pub fn compare<'py>(
             .collect::<PyResult<_>>()?,
     };
     let scheme = scheme_of(scheme)?;
-    let rules = RefineOptions::default()
-        .with_file_rules(&mesh.inner.tags.rules)
-        .with_file_rules(&rules_of(boundary, crease_method, triangles)?);
+    let rules = cage_rules(&mesh.inner, boundary, crease_method, triangles)?;
     let options = TessellateOptions::default()
         .with_levels(levels)
         .with_ring_density(ring_density)
@@ -147,7 +143,7 @@ fn compare_all(
     }))
 }
 
-fn method_of(name: &str) -> PyResult<Method> {
+pub(crate) fn method_of(name: &str) -> PyResult<Method> {
     Method::parse(name).ok_or_else(|| {
         let names: Vec<&str> = Method::ALL.iter().map(|m| m.name()).collect();
         argument(
