@@ -20,6 +20,7 @@ fn refine_all(mesh: &PolyMesh, levels: usize, options: &RefineOptions) -> Vec<Ve
 fn tagged(mesh: &PolyMesh, tags: SubdivisionTags) -> PolyMesh {
     PolyMesh {
         tags,
+        uvs: None,
         ..mesh.clone()
     }
 }

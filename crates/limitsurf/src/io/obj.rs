@@ -210,6 +210,7 @@ impl ObjReader {
             face_vertices: self.face_vertices,
             normals,
             tags: self.tags,
+            uvs: None,
         })
     }
 

@@ -6,6 +6,7 @@
 //! builds the adjacency once. Everything downstream takes a `Topology`, so nothing
 //! downstream needs to re-check the mesh.
 
+mod face_varying;
 mod info;
 mod non_manifold;
 mod polymesh;
@@ -18,6 +19,7 @@ mod topology;
 mod unglue;
 mod validate;
 
+pub use face_varying::{FaceVarying, FvarInterpolation};
 pub use info::MeshInfo;
 pub use non_manifold::NonManifoldReport;
 pub use polymesh::PolyMesh;

@@ -19,6 +19,8 @@ pub struct PolyMesh {
     pub normals: Option<Vec<f64>>,
     /// Creases, corners, holes and the rules the file names (empty by default).
     pub tags: super::SubdivisionTags,
+    /// Optional texture coordinates, one value per face corner (OBJ `vt`).
+    pub uvs: Option<super::FaceVarying>,
 }
 
 impl PolyMesh {
@@ -30,6 +32,7 @@ impl PolyMesh {
             face_vertices: faces.iter().flatten().copied().collect(),
             normals: None,
             tags: Default::default(),
+            uvs: None,
         }
     }
 

@@ -55,7 +55,7 @@ pub(crate) mod internal {
     pub(crate) use super::sharpness::LevelSharpness;
 }
 
-use crate::mesh::{CreaseMethod, PolyMesh, Topology, TriangleSubdivision};
+use crate::mesh::{CreaseMethod, FvarInterpolation, PolyMesh, Topology, TriangleSubdivision};
 use crate::scheme::{BoundaryInterpolation, Scheme};
 use crate::Result;
 
@@ -71,6 +71,10 @@ pub struct RefineOptions {
     pub crease_method: CreaseMethod,
     /// The edge rule next to triangles. Default: [`TriangleSubdivision::CatmullClark`].
     pub triangles: TriangleSubdivision,
+    /// How face-varying values (texture coordinates) are interpolated along seams,
+    /// UV corners and boundaries. Default: [`FvarInterpolation::Boundaries`], as in
+    /// OpenSubdiv's `Sdc::Options`.
+    pub fvar: FvarInterpolation,
     /// Largest number of faces a plan may produce at its last level, checked before any
     /// work starts so that an absurd level count fails at once instead of exhausting
     /// memory. Default: [`RefineOptions::DEFAULT_MAX_FACES`].
@@ -83,6 +87,7 @@ impl Default for RefineOptions {
             boundary: BoundaryInterpolation::default(),
             crease_method: CreaseMethod::default(),
             triangles: TriangleSubdivision::default(),
+            fvar: FvarInterpolation::default(),
             max_faces: Self::DEFAULT_MAX_FACES,
         }
     }

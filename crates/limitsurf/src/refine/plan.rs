@@ -331,6 +331,7 @@ pub(crate) fn mesh_of(topology: &Topology, positions: Vec<f64>) -> PolyMesh {
         face_vertices: topology.face_vertices().to_vec(),
         normals: None,
         tags: Default::default(),
+        uvs: None,
     }
 }
 

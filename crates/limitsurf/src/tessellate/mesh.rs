@@ -44,6 +44,10 @@ pub struct TriMesh {
     /// infinitely sharp crease or at a corner, one per face, so that each side has its
     /// own normal (same position; [`TriMesh::edge_counts`] counts them as one vertex).
     pub same_point: Vec<u32>,
+    /// Texture coordinates, u, v per vertex, when the cage has them: each vertex takes
+    /// the limit of the cage's face-varying values at its (face, u, v), and vertices
+    /// on a seam are copied, one per side, so that each side keeps its own values.
+    pub uvs: Option<Vec<f64>>,
 }
 
 /// Counts of a triangle mesh's edges by the number of triangles using them.
@@ -121,6 +125,7 @@ impl TriMesh {
             near_ev,
             triangle_polygon: param.triangle_polygon.clone(),
             same_point: (0..param.vertices.len() as u32).collect(),
+            uvs: None,
         }
     }
 
@@ -146,6 +151,7 @@ impl TriMesh {
             face_vertices: self.triangles.iter().flatten().copied().collect(),
             normals: Some(self.normals.clone()),
             tags: Default::default(),
+            uvs: None,
         }
     }
 
