@@ -1,5 +1,5 @@
-//! Wavefront OBJ: `v`, `vn`, `f` and OpenSubdiv's `t` tag lines (`io/obj_tags.rs`) are
-//! read; every other keyword (`vt`, `g`, `o`, `s`, `mtllib`, `usemtl`, `l`, `p`) is
+//! Wavefront OBJ: `v`, `vt`, `vn`, `f` and OpenSubdiv's `t` tag lines (`io/obj_tags.rs`)
+//! are read; every other keyword (`g`, `o`, `s`, `mtllib`, `usemtl`, `l`, `p`) is
 //! ignored.
 //!
 //! Faces take indices as `i`, `i/t`, `i//n` or `i/t/n`; positive indices are 1-based and
@@ -7,6 +7,12 @@
 //! count back from the vertices defined so far. Lines ending in `\` continue on the next
 //! line. Per-vertex normals are kept only when every face corner names a `vn` and each
 //! vertex gets a single normal; otherwise [`PolyMesh::normals`] is `None`.
+//!
+//! Texture coordinates (`vt u [v [w]]`, `v` 0 when absent, `w` ignored) become
+//! [`PolyMesh::uvs`], one value per face corner as the `f v/vt` indices name them. Either
+//! every face corner names a `vt` or none does: a file that mixes the two is refused,
+//! naming the first face that differs, since guessing would put a seam where there is
+//! none.
 
 use super::{usable_normals, Num};
 use crate::mesh::PolyMesh;
@@ -20,27 +26,36 @@ pub fn read_obj(text: &str) -> Result<PolyMesh> {
     reader.finish()
 }
 
-/// Write `mesh` as OBJ: `v` lines, then `vn` lines and `f a//a ...` faces when the mesh
-/// has one normal per vertex, else `f a b c ...` faces. Indices are 1-based.
+/// Write `mesh` as OBJ: `v` lines, `vt` lines when the mesh has texture coordinates,
+/// `vn` lines when it has one normal per vertex, then the faces as `f a`, `f a/t`,
+/// `f a//a` or `f a/t/a`. Indices are 1-based.
 pub fn write_obj(mesh: &PolyMesh, w: &mut impl Write) -> std::io::Result<()> {
     let mut w = BufWriter::new(w);
     writeln!(w, "# limitsurf")?;
     for p in mesh.positions.chunks_exact(3) {
         writeln!(w, "v {} {} {}", Num(p[0]), Num(p[1]), Num(p[2]))?;
     }
+    let uvs = mesh.usable_uvs();
+    for t in uvs.map_or(&[][..], |t| &t.values).chunks_exact(2) {
+        writeln!(w, "vt {} {}", Num(t[0]), Num(t[1]))?;
+    }
     let normals = usable_normals(mesh);
     for n in normals.unwrap_or(&[]).chunks_exact(3) {
         writeln!(w, "vn {} {} {}", Num(n[0]), Num(n[1]), Num(n[2]))?;
     }
+    let mut corner = 0usize;
     for face in mesh.faces() {
         w.write_all(b"f")?;
         for &v in face {
             // u64 so that index u32::MAX still prints as a (wrong but harmless) number.
             let i = u64::from(v) + 1;
-            if normals.is_some() {
-                write!(w, " {i}//{i}")?;
-            } else {
-                write!(w, " {i}")?;
+            let t = uvs.map(|t| u64::from(t.indices[corner]) + 1);
+            corner += 1;
+            match (t, normals.is_some()) {
+                (None, false) => write!(w, " {i}")?,
+                (None, true) => write!(w, " {i}//{i}")?,
+                (Some(t), false) => write!(w, " {i}/{t}")?,
+                (Some(t), true) => write!(w, " {i}/{t}/{i}")?,
             }
         }
         w.write_all(b"\n")?;
@@ -87,10 +102,16 @@ struct Pending {
 struct ObjReader {
     positions: Vec<f64>,
     vn: Vec<f64>,
+    vt: Vec<f64>,
     face_sizes: Vec<u32>,
     face_vertices: Vec<u32>,
     /// The `vn` index named by each corner, parallel to `face_vertices`.
     corner_normals: Vec<Option<u32>>,
+    /// The `vt` index named by each corner, parallel to `face_vertices`.
+    corner_uvs: Vec<u32>,
+    /// The first line of a face with texture coordinates, and of one without.
+    faces_with_uvs: Option<usize>,
+    faces_without_uvs: Option<usize>,
     pending: Vec<Pending>,
     tags: crate::mesh::SubdivisionTags,
 }
@@ -104,6 +125,10 @@ impl ObjReader {
             Some("v") => {
                 let p = parse_triple(n, tokens, "vertex coordinate", "a vertex")?;
                 self.positions.extend_from_slice(&p);
+            }
+            Some("vt") => {
+                let t = parse_texture(n, tokens)?;
+                self.vt.extend_from_slice(&t);
             }
             Some("vn") => {
                 let p = parse_triple(n, tokens, "normal component", "a normal")?;
@@ -121,13 +146,26 @@ impl ObjReader {
         let start = self.face_vertices.len();
         let vertex_count = self.positions.len() / 3;
         let normal_count = self.vn.len() / 3;
+        let texture_count = self.vt.len() / 2;
+        let mut with_uvs = 0usize;
         for token in tokens {
             let mut parts = token.split('/');
             let v_raw = parts.next().unwrap_or("");
-            let _texture = parts.next();
+            let t_raw = parts.next().filter(|s| !s.is_empty());
             let n_raw = parts.next().filter(|s| !s.is_empty());
             let v = self.resolve(n, v_raw, vertex_count, "face index", "vertices")?;
             self.face_vertices.push(v);
+            if let Some(raw) = t_raw {
+                let t = self.resolve(
+                    n,
+                    raw,
+                    texture_count,
+                    "texture index",
+                    "texture coordinates",
+                )?;
+                self.corner_uvs.push(t);
+                with_uvs += 1;
+            }
             let normal = match n_raw {
                 Some(raw) => Some(self.resolve(n, raw, normal_count, "normal index", "normals")?),
                 None => None,
@@ -135,6 +173,7 @@ impl ObjReader {
             self.corner_normals.push(normal);
         }
         let size = self.face_vertices.len() - start;
+        self.check_uvs(n, with_uvs, size)?;
         if size < 3 {
             return Err(Error::invalid(
                 format!("line {n}"),
@@ -145,6 +184,34 @@ impl ObjReader {
             .map_err(|_| Error::invalid(format!("line {n}"), "face has too many vertices"))?;
         self.face_sizes.push(size);
         Ok(())
+    }
+
+    /// Refuse a face whose corners name texture coordinates if an earlier face's did
+    /// not, or the other way round (or a face that names them at some corners only).
+    fn check_uvs(&mut self, n: usize, with_uvs: usize, size: usize) -> Result<()> {
+        let err = |msg: String| Err(Error::invalid(format!("line {n}"), msg));
+        if with_uvs != 0 && with_uvs != size {
+            return err(format!(
+                "{with_uvs} of this face's {size} corners name a texture coordinate (vt); \
+                 either all corners name one or none does"
+            ));
+        }
+        let slot = if with_uvs == 0 {
+            &mut self.faces_without_uvs
+        } else {
+            &mut self.faces_with_uvs
+        };
+        slot.get_or_insert(n);
+        match (self.faces_with_uvs, self.faces_without_uvs) {
+            (Some(a), Some(b)) => err(format!(
+                "this face {} texture coordinates (vt) but the face on line {} {}; \
+                 either every face names them or none does",
+                if with_uvs == 0 { "names no" } else { "names" },
+                a.min(b),
+                if with_uvs == 0 { "does" } else { "does not" },
+            )),
+            _ => Ok(()),
+        }
     }
 
     /// Turn an OBJ index (1-based, or negative = relative to the `count` defined so far)
@@ -186,11 +253,12 @@ impl ObjReader {
     fn finish(self) -> Result<PolyMesh> {
         let vertex_count = self.positions.len() / 3;
         let normal_count = self.vn.len() / 3;
+        let texture_count = self.vt.len() / 2;
         for p in &self.pending {
-            let (count, of) = if p.what == "face index" {
-                (vertex_count, "vertices")
-            } else {
-                (normal_count, "normals")
+            let (count, of) = match p.what {
+                "face index" => (vertex_count, "vertices"),
+                "texture index" => (texture_count, "texture coordinates"),
+                _ => (normal_count, "normals"),
             };
             // `raw` is positive here, so `raw - 1` is the 0-based index.
             if usize::try_from(p.raw - 1).map_or(true, |i| i >= count) {
@@ -204,13 +272,17 @@ impl ObjReader {
             }
         }
         let normals = self.vertex_normals();
+        let uvs = self.faces_with_uvs.map(|_| crate::mesh::FaceVarying {
+            values: self.vt,
+            indices: self.corner_uvs,
+        });
         Ok(PolyMesh {
             positions: self.positions,
             face_sizes: self.face_sizes,
             face_vertices: self.face_vertices,
             normals,
             tags: self.tags,
-            uvs: None,
+            uvs,
         })
     }
 
@@ -275,6 +347,31 @@ fn parse_triple<'a>(
     Ok(out)
 }
 
+/// The `u [v [w]]` of a `vt` line: `v` is 0 when absent, `w` is ignored.
+fn parse_texture<'a>(n: usize, mut tokens: impl Iterator<Item = &'a str>) -> Result<[f64; 2]> {
+    let mut out = [0.0; 2];
+    for (k, slot) in out.iter_mut().enumerate() {
+        match tokens.next() {
+            Some(token) => {
+                *slot = token.parse().map_err(|_| {
+                    Error::invalid(
+                        format!("line {n}"),
+                        format!("texture coordinate '{token}' is not a number"),
+                    )
+                })?
+            }
+            None if k == 0 => {
+                return Err(Error::invalid(
+                    format!("line {n}"),
+                    "a texture coordinate needs at least 1 number, this line has 0",
+                ))
+            }
+            None => {}
+        }
+    }
+    Ok(out)
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -289,7 +386,7 @@ mod tests {
     #[test]
     fn reads_all_index_forms() {
         let text = "v 0 0 0\nv 1 0 0 1\nv 1 1 0\nv 0 1 0\nvt 0 0\nvn 0 0 1\n\
-                    f 1 2/1 3//1 4/1/1\nf -4 -3 -2\n";
+                    f 1 2 3//1 4//1\nf -4 -3 -2\n";
         let mesh = read_obj(text).ok();
         let mesh = mesh.as_ref();
         assert_eq!(mesh.map(|m| m.face_sizes.clone()), Some(vec![4, 3]));
@@ -338,6 +435,43 @@ mod tests {
         assert!(err("v 0 0 0\nvn 0 0 0\nf 1//2 1 1").contains("normal index 2 out of range"));
         assert!(err("f 99999999999 1 1").contains("too large"));
         assert!(err("f -9223372036854775808 1 1").contains("out of range"));
+    }
+
+    #[test]
+    fn texture_coordinates_per_corner() {
+        let base = "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nvt 0 0\nvt 1 0 7\nvt 1 1\nvt 0.5\n";
+        let mesh = read_obj(&format!("{base}f 1/1 2/2/1 3/3 4/-1\nvn 0 0 1\n")).ok();
+        let uvs = mesh.and_then(|m| m.uvs);
+        assert_eq!(
+            uvs.as_ref().map(|t| (t.values.clone(), t.indices.clone())),
+            Some((
+                vec![0.0, 0.0, 1.0, 0.0, 1.0, 1.0, 0.5, 0.0],
+                vec![0, 1, 2, 3]
+            ))
+        );
+        assert!(err(&format!("{base}f 1/1 2 3/3\n")).contains("2 of this face's 3 corners"));
+        let mixed = err(&format!("{base}f 1 2 3\nf 1/1 3/3 4/4\n"));
+        assert_eq!(
+            mixed,
+            "line 10: this face names texture coordinates (vt) but the face on line 9 does \
+             not; either every face names them or none does"
+        );
+        assert!(err(&format!("{base}f 1/5 2/1 3/1\n")).contains("texture index 5 out of range"));
+        assert!(err("vt x\n").contains("texture coordinate 'x' is not a number"));
+        assert!(err("vt\n").contains("at least 1 number"));
+    }
+
+    #[test]
+    fn texture_coordinates_round_trip() {
+        let text = "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nvt 0.1 0.2\nvt 1 0\nvt 1 1\n\
+                    f 1/1 2/2 3/3\nf 1/1 3/3 4/2\n";
+        let mesh = read_obj(text).unwrap_or_default();
+        let mut out = Vec::new();
+        assert!(write_obj(&mesh, &mut out).is_ok());
+        let back = read_obj(&String::from_utf8_lossy(&out)).unwrap_or_default();
+        assert!(back.uvs.is_some());
+        assert_eq!(back.uvs, mesh.uvs);
+        assert!(String::from_utf8_lossy(&out).contains("f 1/1 3/3 4/2"));
     }
 
     #[test]

@@ -36,6 +36,16 @@ impl PolyMesh {
         }
     }
 
+    /// The texture coordinates if they name one value per face corner, every index in
+    /// range (writers ignore inconsistent ones rather than emit a contradictory file).
+    pub fn usable_uvs(&self) -> Option<&super::FaceVarying> {
+        self.uvs.as_ref().filter(|t| {
+            let count = t.value_count();
+            t.indices.len() == self.face_vertices.len()
+                && t.indices.iter().all(|&i| (i as usize) < count)
+        })
+    }
+
     /// Number of vertices.
     pub fn vertex_count(&self) -> usize {
         self.positions.len() / 3

@@ -26,6 +26,7 @@
 
 mod config;
 mod creasing;
+mod face_varying;
 mod glued;
 mod layout;
 mod level;
@@ -39,6 +40,7 @@ mod stencil;
 
 pub use config::vertex_config;
 pub use creasing::Rule as SharpRule;
+pub use face_varying::ValueMesh;
 pub use glued::GluedPlan;
 pub use layout::ChildLayout;
 pub use level::child_topology;

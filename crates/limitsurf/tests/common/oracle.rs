@@ -1041,3 +1041,102 @@ pub fn same_faces(ours: &[Vec<u32>], theirs: &[Vec<u32>], map: &[usize]) -> Resu
         None => Ok(()),
     }
 }
+
+// ------------------------------------------------------------- face-varying ---
+
+/// One level of `osd_oracle fvar`: per refined face (holes included, flagged in
+/// `hole`), its corners' positions, face-varying values and their
+/// `LimitFaceVarying`.
+#[derive(Debug, Clone, Default)]
+pub struct OracleFvarLevel {
+    pub positions: Vec<Vec<[f64; 3]>>,
+    pub values: Vec<Vec<[f64; 2]>>,
+    pub limit: Vec<Vec<[f64; 2]>>,
+    pub hole: Vec<bool>,
+}
+
+fn parse_pairs(fields: &[&str], line: usize, width: usize) -> Result<Vec<Vec<f64>>, String> {
+    let n: usize = fields
+        .get(1)
+        .and_then(|s| s.parse().ok())
+        .ok_or_else(|| format!("oracle fvar line {line}: no corner count"))?;
+    let nums = parse_nums::<f64>(&fields[2..], n * width, line)?;
+    Ok(nums.chunks(width).map(<[f64]>::to_vec).collect())
+}
+
+/// The levels of `osd_oracle fvar`, and its patch evaluation at the points
+/// (`[u, v, du_u, du_v, dv_u, dv_v]`, `None` on a hole).
+pub type FvarOutput = (Vec<OracleFvarLevel>, Vec<Option<[f64; 6]>>);
+
+/// Runs `osd_oracle fvar` on an OBJ file with `vt` corners (and `t` lines), `levels`
+/// levels under face-varying rule `fvar` (CLI spelling) and `options`; with `points`,
+/// also the channel's patch evaluation there: `[u, v, du_u, du_v, dv_u, dv_v]` or
+/// `None` on a hole.
+pub fn oracle_fvar_file(
+    mesh_obj: &Path,
+    levels: u32,
+    fvar: &str,
+    options: &OracleOptions,
+    points: &[(usize, f64, f64)],
+) -> Result<FvarOutput, String> {
+    let mut args: Vec<OsString> = vec![
+        mesh_obj.into(),
+        "--levels".into(),
+        levels.to_string().into(),
+    ];
+    args.push("--fvar".into());
+    args.push(fvar.into());
+    args.extend(options.flags());
+    let file = write_points(points)?;
+    if !points.is_empty() {
+        args.push("--points".into());
+        args.push(file.0.clone().into());
+    }
+    let text = run_oracle_args("fvar", &args)?;
+    let mut out: Vec<OracleFvarLevel> = Vec::new();
+    let mut evals = Vec::new();
+    for (i, line) in text.lines().enumerate() {
+        let fields: Vec<&str> = line.split_whitespace().collect();
+        let level = out.last_mut();
+        match (fields.first().copied(), level) {
+            (Some("fvlevel"), _) => out.push(OracleFvarLevel::default()),
+            (Some("fp"), Some(l)) => l.positions.push(
+                parse_pairs(&fields, i + 1, 3)?
+                    .iter()
+                    .map(|p| [p[0], p[1], p[2]])
+                    .collect(),
+            ),
+            (Some("fv"), Some(l)) => l.values.push(
+                parse_pairs(&fields, i + 1, 2)?
+                    .iter()
+                    .map(|p| [p[0], p[1]])
+                    .collect(),
+            ),
+            (Some("fl"), Some(l)) => l.limit.push(
+                parse_pairs(&fields, i + 1, 2)?
+                    .iter()
+                    .map(|p| [p[0], p[1]])
+                    .collect(),
+            ),
+            (Some("holes"), Some(l)) => {
+                let nf = l.values.len();
+                l.hole = parse_holes(&fields[1..], i + 1, nf)?;
+            }
+            (Some("none"), _) => evals.push(None),
+            (Some(_), _) => {
+                let v = parse_nums::<f64>(&fields, 6, i + 1)?;
+                evals.push(Some([v[0], v[1], v[2], v[3], v[4], v[5]]));
+            }
+            (None, _) => {}
+        }
+    }
+    if out.len() != levels as usize || evals.len() != points.len() {
+        return Err(format!(
+            "oracle fvar printed {} levels and {} points, expected {levels} and {}",
+            out.len(),
+            evals.len(),
+            points.len()
+        ));
+    }
+    Ok((out, evals))
+}

@@ -6,9 +6,11 @@
 //                     [--level N] [--reps R]
 //   osd_oracle memory MESH.obj [SCHEME] [--level N] [--reps R]
 //   osd_oracle param  N
+//   osd_oracle fvar   MESH.obj --levels N [SCHEME] [--points FILE]
 //
 //   SCHEME: [--boundary none|edge-only|edge-and-corner]
 //           [--crease-method uniform|chaikin] [--triangles catmark|smooth]
+//           [--fvar none|corners-only|corners-plus1|corners-plus2|boundaries|all]
 //
 // MESH.obj holds "v x y z" and "f i j k ..." lines (1-based, "i/t/n" and
 // negative indices allowed) and optionally OpenSubdiv's regression-shape
@@ -45,6 +47,13 @@
 // table is built with useInfSharpPatch, which makes it exact on infinitely
 // sharp features; Bfr is the weaker reference with Chaikin creases (about
 // 1e-3 off even at level 10) and next to darts.
+//
+// "fvar" refines the file's texture coordinates ("vt" lines, "f v/t"
+// corners) as OpenSubdiv's face-varying channel 0 under --fvar (default
+// OpenSubdiv's, boundaries), and prints per level the values of every face
+// corner and their PrimvarRefiner::LimitFaceVarying (see runFvar); with
+// --points, the channel's limit at "face u v" points from a Far patch table
+// with face-varying patches (see evalFvarPatch).
 //
 // Build: g++ -O2 -std=c++14 osd_oracle.cpp -o osd_oracle -losdCPU
 
@@ -108,6 +117,8 @@ struct SchemeChoice {
     Sdc::Options::VtxBoundaryInterpolation boundary = Sdc::Options::VTX_BOUNDARY_EDGE_ONLY;
     Sdc::Options::CreasingMethod creaseMethod = Sdc::Options::CREASE_UNIFORM;
     Sdc::Options::TriangleSubdivision triangles = Sdc::Options::TRI_SUB_CATMARK;
+    bool hasFvar = false;
+    Sdc::Options::FVarLinearInterpolation fvar = Sdc::Options::FVAR_LINEAR_BOUNDARIES;
 };
 
 // Sharpness tags, in the form Far::TopologyDescriptor takes them.
@@ -126,6 +137,8 @@ struct ObjMesh {
     std::vector<Point3> positions;
     std::vector<int> vertsPerFace;
     std::vector<Far::Index> faceVerts;
+    std::vector<Point3> uvs;           // "vt u v" (z = 0), channel 0's values
+    std::vector<Far::Index> faceUvs;   // one per corner, or empty
     MeshTags tags;
 };
 
@@ -164,6 +177,8 @@ void onOsdWarning(const char *message) {
 
 // Face tokens may be "i", "i/t" or "i/t/n"; only the vertex index matters.
 // Negative indices are OBJ's "relative to the end" form.
+std::string lineRef(int lineNo);
+
 Far::Index parseFaceIndex(const std::string &tok, size_t numVerts, int lineNo) {
     char *end = nullptr;
     long idx = std::strtol(tok.c_str(), &end, 10);
@@ -183,13 +198,28 @@ void parseVertexLine(std::istringstream &ls, ObjMesh &mesh, int lineNo) {
     mesh.positions.push_back(v);
 }
 
+void parseTextureLine(std::istringstream &ls, ObjMesh &mesh, int lineNo) {
+    Point3 t;
+    t.p[1] = t.p[2] = 0.0;
+    if (!(ls >> t.p[0])) throw OracleError(lineRef(lineNo) + "expected 'vt u [v]'");
+    if (!(ls >> t.p[1])) t.p[1] = 0.0;
+    mesh.uvs.push_back(t);
+}
+
 void parseFaceLine(std::istringstream &ls, ObjMesh &mesh, int lineNo) {
     std::string tok;
-    int n = 0;
+    int n = 0, withUv = 0;
     while (ls >> tok) {
         mesh.faceVerts.push_back(parseFaceIndex(tok, mesh.positions.size(), lineNo));
+        const size_t slash = tok.find('/');
+        if (slash != std::string::npos && slash + 1 < tok.size() && tok[slash + 1] != '/') {
+            mesh.faceUvs.push_back(parseFaceIndex(tok.substr(slash + 1), mesh.uvs.size(), lineNo));
+            ++withUv;
+        }
         ++n;
     }
+    if (withUv != 0 && withUv != n)
+        throw OracleError(lineRef(lineNo) + "some corners name a texture coordinate, some not");
     if (n < 3)
         throw OracleError("line " + std::to_string(lineNo) + ": face with fewer than 3 vertices");
     mesh.vertsPerFace.push_back(n);
@@ -393,9 +423,12 @@ ObjMesh readObj(const std::string &path) {
         if (!(ls >> kind)) continue;
         if (kind == "v") parseVertexLine(ls, mesh, lineNo);
         else if (kind == "f") parseFaceLine(ls, mesh, lineNo);
+        else if (kind == "vt") parseTextureLine(ls, mesh, lineNo);
         else if (kind == "t") applyTag(parseTagLine(ls, lineNo), mesh.tags, lineNo);
     }
     if (mesh.vertsPerFace.empty()) throw OracleError("'" + path + "' has no faces");
+    if (!mesh.faceUvs.empty() && mesh.faceUvs.size() != mesh.faceVerts.size())
+        throw OracleError("'" + path + "': some faces name texture coordinates, some not");
     validateTags(mesh);
     return mesh;
 }
@@ -441,6 +474,19 @@ void parseTriangles(const std::string &s, SchemeChoice &c) {
     c.hasTriangles = true;
 }
 
+void parseFvar(const std::string &s, SchemeChoice &c) {
+    typedef Sdc::Options O;
+    if (s == "none") c.fvar = O::FVAR_LINEAR_NONE;
+    else if (s == "corners-only") c.fvar = O::FVAR_LINEAR_CORNERS_ONLY;
+    else if (s == "corners-plus1") c.fvar = O::FVAR_LINEAR_CORNERS_PLUS1;
+    else if (s == "corners-plus2") c.fvar = O::FVAR_LINEAR_CORNERS_PLUS2;
+    else if (s == "boundaries") c.fvar = O::FVAR_LINEAR_BOUNDARIES;
+    else if (s == "all") c.fvar = O::FVAR_LINEAR_ALL;
+    else throw OracleError("--fvar expects none, corners-only, corners-plus1, corners-plus2, "
+                           "boundaries or all, got '" + s + "'");
+    c.hasFvar = true;
+}
+
 const char *USAGE =
     "usage: osd_oracle refine MESH.obj --levels N [SCHEME]\n"
     "       osd_oracle bench  MESH.obj --levels N --reps R [SCHEME]\n"
@@ -448,6 +494,7 @@ const char *USAGE =
     "                         [--level N] [--reps R]\n"
     "       osd_oracle memory MESH.obj [SCHEME] [--level N] [--reps R]\n"
     "       osd_oracle param  N\n"
+    "       osd_oracle fvar   MESH.obj --levels N [SCHEME] [--fvar RULE] [--points FILE]\n"
     "SCHEME: [--boundary none|edge-only|edge-and-corner] [--crease-method uniform|chaikin]\n"
     "        [--triangles catmark|smooth]  (override the file's t tags)";
 
@@ -458,6 +505,7 @@ bool flagAllowed(const std::string &mode, const std::string &flag) {
     if (mode == "refine") return flag == "--levels";
     if (mode == "bench") return flag == "--levels" || flag == "--reps";
     if (mode == "memory") return flag == "--level" || flag == "--reps";
+    if (mode == "fvar") return flag == "--levels" || flag == "--fvar" || flag == "--points";
     return flag == "--points" || flag == "--method" || flag == "--level" || flag == "--reps";
 }
 
@@ -471,7 +519,8 @@ Args parseArgs(int argc, char **argv) {
         return a;
     }
     a.path = argv[2];
-    if (a.mode != "refine" && a.mode != "bench" && a.mode != "eval" && a.mode != "memory")
+    if (a.mode != "refine" && a.mode != "bench" && a.mode != "eval" && a.mode != "memory" &&
+        a.mode != "fvar")
         throw OracleError(USAGE);
     for (int i = 3; i < argc; i += 2) {
         std::string flag = argv[i];
@@ -485,6 +534,7 @@ Args parseArgs(int argc, char **argv) {
         else if (flag == "--boundary") parseBoundary(argv[i + 1], a.scheme);
         else if (flag == "--crease-method") parseCreaseMethod(argv[i + 1], a.scheme);
         else if (flag == "--triangles") parseTriangles(argv[i + 1], a.scheme);
+        else if (flag == "--fvar") parseFvar(argv[i + 1], a.scheme);
         else if (flag == "--points") a.pointsPath = argv[i + 1];
         else if (flag == "--method") a.method = parseMethod(argv[i + 1]);
         // PatchParam packs a patch's depth in 4 bits and its (u,v) index in
@@ -515,6 +565,7 @@ Sdc::Options schemeOptions(const ObjMesh &mesh, const Args &args) {
     sdc.SetVtxBoundaryInterpolation(cli.hasBoundary ? cli.boundary : file.boundary);
     sdc.SetCreasingMethod(cli.hasCreaseMethod ? cli.creaseMethod : file.creaseMethod);
     sdc.SetTriangleSubdivision(cli.hasTriangles ? cli.triangles : file.triangles);
+    sdc.SetFVarLinearInterpolation(cli.hasFvar ? cli.fvar : file.fvar);
     return sdc;
 }
 
@@ -537,6 +588,13 @@ RefinerPtr createRefiner(const ObjMesh &mesh, const Args &args) {
     desc.cornerWeights = tags.cornerWeights.data();
     desc.numHoles = static_cast<int>(tags.holes.size());
     desc.holeIndices = tags.holes.data();
+    Far::TopologyDescriptor::FVarChannel channel;
+    if (!mesh.faceUvs.empty()) {
+        channel.numValues = static_cast<int>(mesh.uvs.size());
+        channel.valueIndices = mesh.faceUvs.data();
+        desc.numFVarChannels = 1;
+        desc.fvarChannels = &channel;
+    }
 
     typedef Far::TopologyRefinerFactory<Far::TopologyDescriptor> Factory;
     g_warnings.clear();
@@ -1180,6 +1238,153 @@ int runEval(const ObjMesh &mesh, const Args &args) {
     return printResults(out);
 }
 
+// ------------------------------------------------------------------ fvar ---
+//
+// Per level L = 1..N (each from a refiner refined exactly L levels, since
+// LimitFaceVarying only works on the last level):
+//   fvlevel L NF
+//   fp n x0 y0 z0 .. x(n-1) ..     then for each refined face its corners' positions
+//   fv n u0 v0 .. u(n-1) v(n-1)    and their values (NF pairs of lines)
+//   fl n u0 v0 ..                  NF lines: LimitFaceVarying of those values
+//   holes K f1 .. fK               the refined faces that are holes
+// With --points, after the levels, one "u v du_u du_v dv_u dv_v" line per
+// point (or "none" on a hole), from face-varying patches of an adaptive patch
+// table (isolation 10, smooth face-varying patches, not the legacy linear ones).
+
+void requireUvs(const ObjMesh &mesh) {
+    if (mesh.faceUvs.empty()) throw OracleError("fvar needs texture coordinates (f v/t corners)");
+}
+
+std::vector<std::vector<Point3> > fvarLevels(const Far::TopologyRefiner &r, const ObjMesh &mesh) {
+    std::vector<std::vector<Point3> > values(r.GetMaxLevel() + 1);
+    values[0] = mesh.uvs;
+    Far::PrimvarRefinerReal<double> primvar(r);
+    for (int level = 1; level <= r.GetMaxLevel(); ++level) {
+        values[level].resize(r.GetLevel(level).GetNumFVarValues(0));
+        primvar.InterpolateFaceVarying(level, values[level - 1], values[level], 0);
+    }
+    return values;
+}
+
+void printFaceValues(const char *tag, const Far::TopologyLevel &tl, int f,
+                     const std::vector<Point3> &values) {
+    Far::ConstIndexArray fv = tl.GetFaceFVarValues(f, 0);
+    std::printf("%s %d", tag, fv.size());
+    for (int k = 0; k < fv.size(); ++k)
+        std::printf(" %.17g %.17g", values[fv[k]].p[0], values[fv[k]].p[1]);
+    std::printf("\n");
+}
+
+void printFvarLevel(const Far::TopologyRefiner &r, const std::vector<Point3> &values,
+                    const std::vector<Point3> &positions) {
+    const int level = r.GetMaxLevel();
+    const Far::TopologyLevel &tl = r.GetLevel(level);
+    std::printf("fvlevel %d %d\n", level, tl.GetNumFaces());
+    for (int f = 0; f < tl.GetNumFaces(); ++f) {
+        Far::ConstIndexArray fv = tl.GetFaceVertices(f);
+        std::printf("fp %d", fv.size());
+        for (int k = 0; k < fv.size(); ++k)
+            std::printf(" %.17g %.17g %.17g", positions[fv[k]].p[0], positions[fv[k]].p[1],
+                        positions[fv[k]].p[2]);
+        std::printf("\n");
+        printFaceValues("fv", tl, f, values);
+    }
+    std::vector<Point3> limit(values.size());
+    Far::PrimvarRefinerReal<double>(r).LimitFaceVarying(values, limit, 0);
+    for (int f = 0; f < tl.GetNumFaces(); ++f) printFaceValues("fl", tl, f, limit);
+    std::vector<int> holes;
+    for (int f = 0; f < tl.GetNumFaces(); ++f)
+        if (tl.IsFaceHole(f)) holes.push_back(f);
+    std::printf("holes %d", static_cast<int>(holes.size()));
+    for (int f : holes) std::printf(" %d", f);
+    std::printf("\n");
+}
+
+void evalFvarPatch(const ObjMesh &mesh, const Args &args, const std::vector<EvalPoint> &pts,
+                   std::vector<EvalResult> &out) {
+    RefinerPtr refiner = createRefiner(mesh, args);
+    Far::PatchTableFactory::Options po = patchOptions(args);
+    po.generateFVarTables = true;
+    po.generateFVarLegacyLinearPatches = false;
+    po.SetFVarPatchPrecision<double>();
+    Far::TopologyRefiner::AdaptiveOptions ao = po.GetRefineAdaptiveOptions();
+    ao.considerFVarChannels = true;
+    refiner->RefineAdaptive(ao);
+    std::unique_ptr<Far::PatchTable> table(Far::PatchTableFactory::Create(*refiner, po));
+    if (!table) throw OracleError("PatchTableFactory::Create returned null");
+    Far::PatchMap patchMap(*table);
+    Far::PtexIndices ptex(*refiner);
+    const std::vector<bool> holes = baseHoles(*refiner);
+    // All levels' values in one buffer, then the face-varying local points.
+    std::vector<std::vector<Point3> > levels = fvarLevels(*refiner, mesh);
+    std::vector<Point3> values;
+    for (const std::vector<Point3> &l : levels) values.insert(values.end(), l.begin(), l.end());
+    const size_t refined = values.size();
+    values.resize(refined + table->GetNumLocalPointsFaceVarying(0));
+    if (table->GetNumLocalPointsFaceVarying(0) > 0) {
+        const Far::StencilTableReal<double> *local =
+            table->GetLocalPointFaceVaryingStencilTable<double>(0);
+        if (!local) throw OracleError("patch table has face-varying local points but no stencils");
+        local->UpdateValues(values.data(), values.data() + refined);
+    }
+    for (size_t i = 0; i < pts.size(); ++i) {
+        const EvalPoint &p = pts[i];
+        if (holes[p.face]) {
+            setNone(out[i]);
+            continue;
+        }
+        Bfr::Parameterization param(Sdc::SCHEME_CATMARK, mesh.vertsPerFace[p.face]);
+        const SubFacePoint s = locatePoint(param, p, args.pointsPath);
+        const Far::PatchTable::PatchHandle *h =
+            patchMap.FindPatch(ptex.GetFaceId(p.face) + s.subFace, s.st[0], s.st[1]);
+        if (!h) throw OracleError("no patch for point " + describePoint(p));
+        double wP[20], wDs[20], wDt[20];
+        table->EvaluateBasisFaceVarying(*h, s.st[0], s.st[1], wP, wDs, wDt, 0, 0, 0, 0);
+        Far::ConstIndexArray cvs = table->GetPatchFVarValues(*h, 0);
+        if (cvs.size() > 20) throw OracleError("unexpected face-varying patch of more than 20 points");
+        const double dScale = table->GetPatchFVarPatchParam(*h, 0).NonQuadRoot() ? 0.5 : 1.0;
+        double P[2] = {0, 0}, Ds[2] = {0, 0}, Dt[2] = {0, 0};
+        for (int k = 0; k < cvs.size(); ++k) {
+            const double *c = values[cvs[k]].p;
+            for (int j = 0; j < 2; ++j) {
+                P[j] += wP[k] * c[j];
+                Ds[j] += wDs[k] * c[j] * dScale;
+                Dt[j] += wDt[k] * c[j] * dScale;
+            }
+        }
+        EvalResult &r = out[i];
+        std::fill(r.v, r.v + 9, 0.0);
+        for (int j = 0; j < 2; ++j) {
+            r.v[j] = P[j];
+            r.v[3 + j] = Ds[j] * s.duv[0][0] + Dt[j] * s.duv[1][0];
+            r.v[6 + j] = Ds[j] * s.duv[0][1] + Dt[j] * s.duv[1][1];
+        }
+        r.none = false;
+    }
+}
+
+int runFvar(const ObjMesh &mesh, const Args &args) {
+    requireUvs(mesh);
+    for (int level = 1; level <= args.levels; ++level) {
+        RefinerPtr refiner = buildRefiner(mesh, args, level);
+        LevelPositions lp = allocateLevels(*refiner, mesh);
+        interpolateAllLevels(*refiner, lp);
+        printFvarLevel(*refiner, fvarLevels(*refiner, mesh)[level], lp[level]);
+    }
+    if (!args.pointsPath.empty()) {
+        const std::vector<EvalPoint> pts = readPoints(args.pointsPath);
+        checkPoints(mesh, pts, args.pointsPath);
+        std::vector<EvalResult> out(pts.size());
+        evalFvarPatch(mesh, args, pts, out);
+        for (const EvalResult &r : out) {
+            if (r.none) std::printf("none\n");
+            else std::printf("%.17g %.17g %.17g %.17g %.17g %.17g\n", r.v[0], r.v[1], r.v[3], r.v[4],
+                             r.v[6], r.v[7]);
+        }
+    }
+    return std::fflush(stdout) == 0 ? 0 : 2;
+}
+
 // ---------------------------------------------------------------- memory ---
 //
 // What building the patch table of "eval --method patch" costs in memory:
@@ -1302,6 +1507,7 @@ int main(int argc, char **argv) {
         ObjMesh mesh = readObj(args.path);
         if (args.mode == "eval") return runEval(mesh, args);
         if (args.mode == "memory") return runMemory(mesh, args);
+        if (args.mode == "fvar") return runFvar(mesh, args);
         return args.mode == "refine" ? runRefine(mesh, args) : runBench(mesh, args);
     } catch (const std::exception &e) {
         std::fflush(stdout);
