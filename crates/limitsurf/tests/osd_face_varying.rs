@@ -258,3 +258,103 @@ fn texture_coordinates_refine_as_in_opensubdiv() {
         failures.join("\n")
     );
 }
+
+/// The value mesh's exact limit at (face, u, v) against OpenSubdiv's face-varying
+/// patches, inside faces of the cube's islands (its EVs on seams) and the slit grid.
+#[test]
+fn texture_coordinates_evaluate_as_opensubdivs_patches() {
+    if require_oracle().is_none() {
+        return;
+    }
+    use limitsurf::eval::{EvalOptions, Evaluator};
+    let mut worst = 0.0f64;
+    for c in cases().into_iter().filter(|c| {
+        c.mesh.face_sizes.iter().all(|&n| n == 4) && c.boundary != BoundaryInterpolation::None
+    }) {
+        let points: Vec<(usize, f64, f64)> = (0..c.mesh.face_count())
+            .flat_map(|f| [(f, 0.5, 0.5), (f, 0.25, 0.75), (f, 0.9, 0.1)])
+            .collect();
+        for fvar in [
+            FvarInterpolation::None,
+            FvarInterpolation::CornersOnly,
+            FvarInterpolation::Boundaries,
+        ] {
+            let file = scratch_file("fvar-eval", "obj").expect("scratch file");
+            limitsurf::io::write_mesh(&file.0, &c.mesh).expect("write cage");
+            let (_, osd) = oracle_fvar_file(&file.0, 1, fvar.name(), &oracle_options(&c), &points)
+                .unwrap_or_else(|e| panic!("{}: {e}", c.name));
+            let opts = options(&c, fvar);
+            let topology = limitsurf::mesh::Topology::new(&c.mesh).expect("topology");
+            let values = limitsurf::refine::ValueMesh::new(&c.mesh, &topology, &opts)
+                .expect("value mesh")
+                .expect("has uvs");
+            let eval = Evaluator::new(
+                &values.mesh,
+                &CatmullClark,
+                &EvalOptions::default().with_rules(&values.options),
+            )
+            .expect("evaluator");
+            for (&(f, u, v), o) in points.iter().zip(&osd) {
+                let o = o.expect("not a hole");
+                let s = eval.evaluate(f, u, v).expect("evaluate");
+                let d = [
+                    s.position[0] - o[0],
+                    s.position[1] - o[1],
+                    s.du[0] - o[2],
+                    s.du[1] - o[3],
+                    s.dv[0] - o[4],
+                    s.dv[1] - o[5],
+                ]
+                .iter()
+                .fold(0.0f64, |m, x| m.max(x.abs()));
+                // Semi-sharp values: OpenSubdiv's patches there are approximate.
+                if !c.name.starts_with("creased") {
+                    worst = worst.max(d);
+                    assert!(
+                        d < 1e-10,
+                        "{} / {} at ({f}, {u}, {v}): {d:.3e}",
+                        c.name,
+                        fvar.name()
+                    );
+                }
+            }
+        }
+    }
+    println!("largest difference from OpenSubdiv's face-varying patches: {worst:.2e}");
+}
+
+/// Tessellations carry texture coordinates: one per vertex, seams split.
+#[test]
+fn tessellations_carry_texture_coordinates() {
+    use limitsurf::tessellate::{tessellate, Method, TessellateOptions};
+    let cube = with_islands(shapes::cube(), |f, _| f as u32);
+    let plain = tessellate(
+        &shapes::cube(),
+        &CatmullClark,
+        Method::Exact,
+        &TessellateOptions::default(),
+    )
+    .expect("tessellate");
+    for method in [Method::Uniform, Method::Limit, Method::Exact] {
+        let out = tessellate(&cube, &CatmullClark, method, &TessellateOptions::default())
+            .expect("tessellate");
+        let uvs = out.uvs.as_ref().expect("uvs");
+        assert_eq!(uvs.len(), 2 * out.vertex_count());
+        assert!(uvs.iter().all(|x| x.is_finite()));
+        if method == Method::Exact {
+            // Every cube edge is a seam: its vertices are copied once per face.
+            assert!(out.vertex_count() > plain.vertex_count());
+        }
+        // Each face's island is offset by 3 in u: a triangle's corners stay in one island.
+        for (t, tri) in out.triangles.iter().enumerate() {
+            let island = f64::from(out.triangle_face[t]) * 3.0;
+            for &v in tri {
+                let u = uvs[2 * v as usize] - island;
+                assert!(
+                    (-1.0..1.0).contains(&u),
+                    "{method:?}: triangle {t} has u {u} outside its island"
+                );
+            }
+        }
+    }
+}

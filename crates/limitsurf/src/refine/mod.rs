@@ -126,6 +126,12 @@ impl RefineOptions {
         self
     }
 
+    /// These options with face-varying rule `fvar`.
+    pub fn with_fvar(mut self, fvar: FvarInterpolation) -> Self {
+        self.fvar = fvar;
+        self
+    }
+
     /// These options with the rules `mesh`'s file names taking the place of the
     /// defaults: what a caller wants when the command line named none.
     pub fn with_file_rules(mut self, rules: &crate::mesh::FileRules) -> Self {

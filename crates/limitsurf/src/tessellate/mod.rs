@@ -54,6 +54,7 @@ mod exact;
 mod fast_hash;
 mod mesh;
 mod sharp_normals;
+mod uvs;
 
 pub use mesh::{EdgeCounts, Provenance, TriMesh};
 
@@ -128,6 +129,9 @@ pub struct TessellateOptions {
     /// Default: 1 (TR-689's steps of γ); more follows surfaces that turn within one
     /// level, at more triangles.
     pub ring_density: u32,
+    /// Face-varying rule for the cage's texture coordinates. Default:
+    /// [`crate::mesh::FvarInterpolation::Boundaries`], OpenSubdiv's.
+    pub fvar: crate::mesh::FvarInterpolation,
 }
 
 /// Most rings per step of γ.
@@ -141,6 +145,7 @@ impl Default for TessellateOptions {
             crease_method: CreaseMethod::default(),
             triangles: TriangleSubdivision::default(),
             ring_density: 1,
+            fvar: Default::default(),
         }
     }
 }
@@ -169,6 +174,7 @@ impl TessellateOptions {
         self.boundary = refine.boundary;
         self.crease_method = refine.crease_method;
         self.triangles = refine.triangles;
+        self.fvar = refine.fvar;
         self
     }
 
@@ -178,6 +184,7 @@ impl TessellateOptions {
             .with_boundary(self.boundary)
             .with_crease_method(self.crease_method)
             .with_triangles(self.triangles)
+            .with_fvar(self.fvar)
     }
 }
 
@@ -262,6 +269,7 @@ pub fn tessellate(
     if let Some(features) = SharpFeatures::of(&topology, &state) {
         sharp_normals::split(&mut out, &domains, &param, &features, &evaluator)?;
     }
+    uvs::attach(&mut out, mesh, &topology, scheme, &options.refine_options())?;
     Ok(out)
 }
 
