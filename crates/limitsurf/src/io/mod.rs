@@ -1,4 +1,5 @@
-//! Reading and writing polygon meshes as Wavefront OBJ, PLY and OFF.
+//! Reading and writing polygon meshes as Wavefront OBJ, PLY and OFF, and writing them
+//! as glTF 2.0.
 //!
 //! # What is read
 //!
@@ -29,6 +30,14 @@
 //! encodings, and [`write_ply_with`] adds extra per-vertex properties (a tessellation's
 //! provenance `face u v`: `TriMesh::write`).
 //!
+//! **glTF 2.0** ([`encode_gltf`], and [`write_mesh`] for a `.glb` or `.gltf` path):
+//! positions, normals and texture coordinates rounded to f32, polygons as triangle
+//! fans, and for a tessellation ([`write_gltf_trimesh`]) its provenance as the custom
+//! attributes `_FACE` and `_UV`; `.glb` is the binary container, `.gltf` JSON with the
+//! buffer embedded, each one self-contained file. Its module docs say exactly what is
+//! rounded, how texture coordinates are flipped and split, and what is refused.
+//! Reading glTF is [`Error::Unsupported`].
+//!
 //! # Robustness
 //!
 //! The readers never panic and never allocate more than a small multiple of the input
@@ -36,12 +45,14 @@
 //! follows before anything is reserved. Errors are [`Error::InvalidInput`] naming the
 //! line, or the element and its index, or the byte offset at fault.
 
+mod gltf;
 mod obj;
 mod obj_tags;
 mod off;
 mod ply;
 mod points;
 
+pub use gltf::{encode_gltf, encode_gltf_trimesh, write_gltf_trimesh, GltfForm};
 pub use obj::{read_obj, write_obj};
 pub use off::{read_off, write_off};
 pub use ply::{read_ply, write_ply, write_ply_with, PlyEncoding, PropertyValues, VertexProperty};
@@ -62,6 +73,10 @@ pub enum MeshFormat {
     Ply,
     /// Geomview OFF (`.off`).
     Off,
+    /// glTF 2.0 as JSON with the buffer embedded (`.gltf`); written, not read.
+    Gltf,
+    /// glTF 2.0's binary container (`.glb`); written, not read.
+    Glb,
 }
 
 impl MeshFormat {
@@ -78,10 +93,22 @@ impl MeshFormat {
             Some("obj") => Ok(MeshFormat::Obj),
             Some("ply") => Ok(MeshFormat::Ply),
             Some("off") => Ok(MeshFormat::Off),
+            Some("gltf") => Ok(MeshFormat::Gltf),
+            Some("glb") => Ok(MeshFormat::Glb),
             _ => Err(Error::Unsupported(format!(
-                "cannot tell the mesh format of '{}': supported extensions are .obj, .ply and .off",
+                "cannot tell the mesh format of '{}': supported extensions are .obj, .ply \
+                 and .off, and for writing also .gltf and .glb",
                 path.display()
             ))),
+        }
+    }
+
+    /// The glTF form this format writes, or `None` for OBJ, PLY and OFF.
+    pub fn gltf_form(self) -> Option<GltfForm> {
+        match self {
+            MeshFormat::Gltf => Some(GltfForm::Embedded),
+            MeshFormat::Glb => Some(GltfForm::Binary),
+            MeshFormat::Obj | MeshFormat::Ply | MeshFormat::Off => None,
         }
     }
 }
@@ -92,6 +119,9 @@ impl MeshFormat {
 /// [`Error::InvalidInput`] with the path prefixed to the location (`cube.obj:line 12`).
 pub fn read_mesh(path: &Path) -> Result<PolyMesh> {
     let format = MeshFormat::from_path(path)?;
+    if format.gltf_form().is_some() {
+        return Err(gltf_not_read(&path.display().to_string()));
+    }
     let bytes = std::fs::read(path).map_err(|source| Error::Io {
         path: path.display().to_string(),
         source,
@@ -111,7 +141,14 @@ pub fn read_mesh_bytes(bytes: &[u8], format: MeshFormat) -> Result<PolyMesh> {
         MeshFormat::Obj => read_obj(&String::from_utf8_lossy(bytes)),
         MeshFormat::Ply => read_ply(bytes),
         MeshFormat::Off => read_off(&String::from_utf8_lossy(bytes)),
+        MeshFormat::Gltf | MeshFormat::Glb => Err(gltf_not_read("the mesh")),
     }
+}
+
+fn gltf_not_read(what: &str) -> Error {
+    Error::Unsupported(format!(
+        "{what}: glTF is written, not read; read the cage from .obj, .ply or .off"
+    ))
 }
 
 /// Write a mesh file, choosing the format by extension (PLY is written as
@@ -119,6 +156,11 @@ pub fn read_mesh_bytes(bytes: &[u8], format: MeshFormat) -> Result<PolyMesh> {
 /// [`write_atomically`].
 pub fn write_mesh(path: &Path, mesh: &PolyMesh) -> Result<()> {
     let format = MeshFormat::from_path(path)?;
+    if let Some(form) = format.gltf_form() {
+        // Encoded first, so that a refused mesh is an error naming what is wrong.
+        let bytes = encode_gltf(mesh, form)?;
+        return write_atomically(path, |w| w.write_all(&bytes));
+    }
     write_atomically(path, |w| write_mesh_to(w, mesh, format))
 }
 
@@ -187,6 +229,13 @@ pub fn write_mesh_to(
         MeshFormat::Obj => write_obj(mesh, w),
         MeshFormat::Ply => write_ply(mesh, w, PlyEncoding::BinaryLittleEndian),
         MeshFormat::Off => write_off(mesh, w),
+        MeshFormat::Gltf | MeshFormat::Glb => {
+            let form = format.gltf_form().unwrap_or(GltfForm::Binary);
+            let bytes = encode_gltf(mesh, form).map_err(|e| {
+                std::io::Error::new(std::io::ErrorKind::InvalidInput, e.to_string())
+            })?;
+            w.write_all(&bytes)
+        }
     }
 }
 
@@ -244,6 +293,15 @@ mod tests {
             }
             let msg = msg.unwrap_or_default();
             assert!(msg.contains(".obj, .ply and .off"), "{msg}");
+        }
+        for (name, format) in [("a.GLB", MeshFormat::Glb), ("a.gltf", MeshFormat::Gltf)] {
+            assert_eq!(MeshFormat::from_path(Path::new(name)).ok(), Some(format));
+            let read = read_mesh_bytes(b"glTF", format)
+                .err()
+                .map(|e| e.to_string());
+            assert!(read
+                .unwrap_or_default()
+                .contains("glTF is written, not read"));
         }
     }
 

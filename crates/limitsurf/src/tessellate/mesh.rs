@@ -157,8 +157,15 @@ impl TriMesh {
 
     /// Write the mesh by the path's extension (OBJ, PLY or OFF), with its normals. PLY
     /// also carries each vertex's provenance as the vertex properties `face` (`uint`),
-    /// `u` and `v` (`double`); OBJ and OFF have no place for it.
+    /// `u` and `v` (`double`); OBJ and OFF have no place for it. glTF (`.glb`, `.gltf`)
+    /// carries it as the attributes `_FACE` and `_UV` ([`crate::io::write_gltf_trimesh`]).
     pub fn write(&self, path: &Path) -> Result<()> {
+        if crate::io::MeshFormat::from_path(path)?
+            .gltf_form()
+            .is_some()
+        {
+            return crate::io::write_gltf_trimesh(path, self);
+        }
         let mesh = self.to_polymesh();
         if crate::io::MeshFormat::from_path(path)? != crate::io::MeshFormat::Ply {
             return crate::io::write_mesh(path, &mesh);
