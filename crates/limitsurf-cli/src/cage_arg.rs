@@ -22,6 +22,12 @@ pub struct RuleArgs {
     /// `t smoothtriangles` tag, else catmull-clark.
     #[arg(long)]
     pub triangles: Option<String>,
+    /// How texture coordinates (OBJ `vt`) are interpolated along seams and
+    /// boundaries, OpenSubdiv's face-varying rules: none, corners-only,
+    /// corners-plus1, corners-plus2, boundaries or all. Default: boundaries
+    /// (OpenSubdiv's).
+    #[arg(long)]
+    pub fvar: Option<String>,
 }
 
 impl RuleArgs {
@@ -31,6 +37,7 @@ impl RuleArgs {
             self.boundary.as_deref(),
             self.crease_method.as_deref(),
             self.triangles.as_deref(),
+            self.fvar.as_deref(),
         )
     }
 }

@@ -36,11 +36,13 @@ pub fn parse_rules(
     boundary: Option<&str>,
     crease_method: Option<&str>,
     triangles: Option<&str>,
+    fvar: Option<&str>,
 ) -> Result<limitsurf::mesh::FileRules> {
     Ok(limitsurf::catalog::rules(
         boundary,
         crease_method,
         triangles,
+        fvar,
     )?)
 }
 

@@ -134,7 +134,7 @@ pub fn rules_of(
     crease_method: Option<&str>,
     triangles: Option<&str>,
 ) -> PyResult<FileRules> {
-    limitsurf::catalog::rules(boundary, crease_method, triangles).map_err(to_py)
+    limitsurf::catalog::rules(boundary, crease_method, triangles, None).map_err(to_py)
 }
 
 /// tune(valences, family="bounded", two_ring=False, lambda_=None, evaluations=None):

@@ -9,7 +9,7 @@
 
 use crate::analysis::{load_scheme, ValenceReport};
 use crate::design::{BoundedTwoRing, LimitChoice};
-use crate::mesh::{CreaseMethod, FileRules, TriangleSubdivision};
+use crate::mesh::{CreaseMethod, FileRules, FvarInterpolation, TriangleSubdivision};
 use crate::scheme::{BoundaryInterpolation, Bounded, CatmullClark, Scheme};
 use crate::{Error, Result};
 use std::path::Path;
@@ -104,6 +104,7 @@ pub fn rules(
     boundary_rule: Option<&str>,
     crease_method: Option<&str>,
     triangles: Option<&str>,
+    fvar: Option<&str>,
 ) -> Result<FileRules> {
     let bad = |flag: &str, text: &str, expected: &str| {
         Error::invalid(flag, format!("unknown value '{text}'; expected {expected}"))
@@ -120,6 +121,17 @@ pub fn rules(
             .map(|t| {
                 TriangleSubdivision::parse(t)
                     .ok_or_else(|| bad("--triangles", t, "catmull-clark or smooth"))
+            })
+            .transpose()?,
+        fvar: fvar
+            .map(|t| {
+                FvarInterpolation::parse(t).ok_or_else(|| {
+                    bad(
+                        "--fvar",
+                        t,
+                        "none, corners-only, corners-plus1, corners-plus2, boundaries or all",
+                    )
+                })
             })
             .transpose()?,
     })

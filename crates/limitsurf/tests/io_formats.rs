@@ -636,6 +636,7 @@ fn tags_round_trip_through_obj_and_ply() {
             boundary: Some(BoundaryInterpolation::None),
             crease_method: Some(CreaseMethod::Chaikin),
             triangles: Some(TriangleSubdivision::Smooth),
+            ..FileRules::default()
         },
     };
     let mut text = Vec::new();

@@ -1,8 +1,11 @@
-//! `limitsurf eval MESH --points FILE|- [--scheme S] [--boundary B] [--normals] [-o FILE|-]`.
+//! `limitsurf eval MESH --points FILE|- [--scheme S] [--boundary B] [--normals]
+//! [--texture [--fvar F]] [-o FILE|-]`.
 //!
 //! Input: one point per line, `face u v` (0-based base face; `#` starts a comment, blank
 //! lines are skipped). Output: one line per point, `x y z dux duy duz dvx dvy dvz`
-//! (`nx ny nz` appended with `--normals`), each number with 17 significant digits.
+//! (`nx ny nz` appended with `--normals`; with `--texture`, the limit of the cage's
+//! texture coordinates and their derivatives `s t ds/du dt/du ds/dv dt/dv`), each
+//! number with 17 significant digits.
 
 use crate::scheme_arg::parse_scheme;
 use anyhow::{Context, Result};
@@ -28,6 +31,10 @@ pub struct EvalArgs {
     /// Append the unit normal to each line.
     #[arg(long)]
     pub normals: bool,
+    /// Append the texture coordinates' limit and derivatives, `s t ds/du dt/du ds/dv
+    /// dt/dv` (the cage's `vt`, under `--fvar`).
+    #[arg(long)]
+    pub texture: bool,
     /// Output file, or `-` (the default) for standard output.
     #[arg(long, short = 'o', default_value = "-")]
     pub output: PathBuf,
@@ -56,13 +63,42 @@ pub fn run(args: &EvalArgs) -> Result<()> {
     ));
     let evaluator =
         Evaluator::new(&mesh, scheme.as_ref(), &options).map_err(|e| e.in_file(&mesh_name))?;
+    let texture = if args.texture {
+        Some(texture_evaluator(
+            &mesh,
+            &topology,
+            scheme.as_ref(),
+            &rules,
+            &mesh_name,
+        )?)
+    } else {
+        None
+    };
     crate::progress::phase(format!("evaluating {} points", points.len()));
+    let mut texture_samples = texture
+        .as_ref()
+        .map(|t| t.evaluate_many(&points).into_iter());
     // Every point is checked before anything is written: a bad point leaves no partial
     // output behind.
     let mut text = String::with_capacity(200 * points.len());
     for (sample, line) in evaluator.evaluate_many(&points).into_iter().zip(&lines) {
-        let s = sample.map_err(|e| e.in_file(&format!("{name}: line {line}")))?;
+        let at = |e: Error| e.in_file(&format!("{name}: line {line}"));
+        let s = sample.map_err(at)?;
         text.push_str(&format_sample(&s, args.normals));
+        if let Some(t) = texture_samples.as_mut().and_then(Iterator::next) {
+            let t = t.map_err(at)?;
+            for x in [
+                t.position[0],
+                t.position[1],
+                t.du[0],
+                t.du[1],
+                t.dv[0],
+                t.dv[1],
+            ] {
+                text.push(' ');
+                text.push_str(&g17(x));
+            }
+        }
         text.push('\n');
     }
     crate::progress::finish();
@@ -71,6 +107,26 @@ pub fn run(args: &EvalArgs) -> Result<()> {
     } else {
         crate::outputs::bytes(&args.output, text.as_bytes())
     }
+}
+
+/// The exact evaluator of the cage's texture coordinates (its value mesh).
+fn texture_evaluator(
+    mesh: &limitsurf::mesh::PolyMesh,
+    topology: &limitsurf::mesh::Topology,
+    scheme: &dyn limitsurf::scheme::Scheme,
+    rules: &limitsurf::refine::RefineOptions,
+    mesh_name: &str,
+) -> Result<Evaluator> {
+    let values = limitsurf::refine::ValueMesh::new(mesh, topology, rules)
+        .map_err(|e| e.in_file(mesh_name))?
+        .ok_or_else(|| {
+            Error::invalid(
+                mesh_name,
+                "--texture: the cage has no texture coordinates (OBJ vt with f v/vt)",
+            )
+        })?;
+    let options = EvalOptions::default().with_rules(&values.options);
+    Ok(Evaluator::new(&values.mesh, scheme, &options).map_err(|e| e.in_file(mesh_name))?)
 }
 
 fn read_points_text(path: &Path) -> Result<String> {

@@ -1,5 +1,6 @@
 //! `limitsurf refine MESH --levels N [--scheme S] [--boundary B] [--crease-method M]
-//! [--triangles T] [--limit] -o OUT`.
+//! [--triangles T] [--fvar F] [--limit] -o OUT`. Texture coordinates (OBJ `vt`) are
+//! refined with the positions, under the face-varying rule F.
 
 use crate::cage_arg::RuleArgs;
 use crate::scheme_arg::parse_scheme;
@@ -7,7 +8,7 @@ use anyhow::Result;
 use clap::Args;
 use limitsurf::limit::LimitPlan;
 use limitsurf::mesh::Topology;
-use limitsurf::refine::{GluedPlan, RefineOptions, RefinementPlan};
+use limitsurf::refine::{GluedPlan, RefineOptions, RefinementPlan, ValueMesh};
 use std::path::PathBuf;
 
 /// Arguments of `refine`.
@@ -26,7 +27,7 @@ pub struct RefineArgs {
     /// Push the output vertices to their limit positions and write limit normals.
     #[arg(long)]
     pub limit: bool,
-    /// Output mesh file (.obj, .ply, .off).
+    /// Output mesh file (.obj, .ply, .off, .gltf, .glb).
     #[arg(long, short = 'o')]
     pub output: PathBuf,
 }
@@ -48,6 +49,13 @@ pub fn run(args: &RefineArgs) -> Result<()> {
         Ok(t) => t,
         // A non-manifold cage is refined through its manifold copy, as OpenSubdiv would.
         Err(e) => match GluedPlan::new(&mesh, scheme.as_ref(), args.levels, &options) {
+            Ok(Some(_)) if mesh.uvs.is_some() => {
+                return Err(limitsurf::Error::Unsupported(format!(
+                    "{name}: texture coordinates on a non-manifold cage ({e}); \
+                     remove its vt lines to refine it without them"
+                ))
+                .into())
+            }
             Ok(Some(plan)) => {
                 return refine_non_manifold(args, &plan, &mesh, scheme.as_ref(), &options)
             }
@@ -71,6 +79,13 @@ pub fn run(args: &RefineArgs) -> Result<()> {
             .apply(&plan.refine_positions(&mesh.positions)?)?;
         out.positions = frame.positions;
         out.normals = Some(frame.normals);
+    }
+    if let Some(values) = ValueMesh::new(&mesh, &topology, &options)? {
+        crate::progress::phase(format!(
+            "refining the texture coordinates (face-varying rule {})",
+            options.fvar.name()
+        ));
+        out.uvs = Some(values.refine(scheme.as_ref(), args.levels, args.limit)?);
     }
     crate::progress::phase(format!("writing {}", args.output.display()));
     crate::outputs::file(&args.output, |temp| {

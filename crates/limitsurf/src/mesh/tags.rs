@@ -162,6 +162,8 @@ pub struct FileRules {
     pub crease_method: Option<CreaseMethod>,
     /// The triangle rule.
     pub triangles: Option<TriangleSubdivision>,
+    /// The face-varying rule (given on the command line; no file format names it).
+    pub fvar: Option<super::FvarInterpolation>,
 }
 
 /// Everything a cage says beyond its faces: sharp edges and vertices, holes, rules.

@@ -144,6 +144,9 @@ impl RefineOptions {
         if let Some(t) = rules.triangles {
             self.triangles = t;
         }
+        if let Some(f) = rules.fvar {
+            self.fvar = f;
+        }
         self
     }
 }
