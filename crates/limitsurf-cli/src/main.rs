@@ -50,6 +50,9 @@ enum Command {
     Render(commands::render::RenderArgs),
     /// Write one of the built-in procedural test meshes.
     Shape(commands::shape::ShapeArgs),
+    /// Write an interactive viewer page (one self-contained HTML file) of every
+    /// polygonization of the limit surface.
+    View(commands::view::ViewArgs),
     /// Analyse a subdivision scheme at an extraordinary vertex.
     Scheme(commands::scheme::SchemeArgs),
 }
@@ -70,6 +73,7 @@ fn main() -> ExitCode {
         Command::Refine(args) => commands::refine::run(&args),
         Command::Eval(args) => commands::eval::run(&args),
         Command::Shape(args) => commands::shape::run(&args),
+        Command::View(args) => commands::view::run(&args),
         Command::Render(args) => commands::render::run(&args),
         Command::Demo(args) => commands::demo::run(&args),
         Command::Tessellate(args) => commands::tessellate::run_tessellate(&args),

@@ -29,6 +29,7 @@ mod shade;
 pub mod text;
 mod triangle;
 mod vec3;
+pub mod viewer;
 
 pub use camera::{Camera, View};
 pub use colormap::ColorScale;

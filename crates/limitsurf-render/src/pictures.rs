@@ -5,7 +5,7 @@
 
 use crate::{render, ColorScale, Image, RenderOptions, Scene, Shading, Values, View};
 use limitsurf::eval::{EvalOptions, Evaluator};
-use limitsurf::limit::LimitPlan;
+use limitsurf::limit::{LimitFrame, LimitPlan};
 use limitsurf::mesh::{PolyMesh, Topology};
 use limitsurf::refine::RefineOptions;
 use limitsurf::scheme::Scheme;
@@ -133,8 +133,28 @@ pub fn close_up(
     levels: u32,
     zoom: f64,
 ) -> Result<View> {
-    let frame =
-        LimitPlan::new(topology, scheme, &RefineOptions::default())?.apply(&mesh.positions)?;
+    let frame = limit_frame(mesh, topology, scheme)?;
+    close_up_in(&frame, topology, surface, v, levels, zoom)
+}
+
+/// The limit positions and normals of `mesh`'s vertices, what [`close_up_in`] frames.
+pub fn limit_frame(
+    mesh: &PolyMesh,
+    topology: &Topology,
+    scheme: &dyn Scheme,
+) -> Result<LimitFrame> {
+    LimitPlan::new(topology, scheme, &RefineOptions::default())?.apply(&mesh.positions)
+}
+
+/// [`close_up`] in a [`limit_frame`] computed once, for many vertices.
+pub fn close_up_in(
+    frame: &LimitFrame,
+    topology: &Topology,
+    surface: &Evaluator,
+    v: usize,
+    levels: u32,
+    zoom: f64,
+) -> Result<View> {
     let at = |i: usize| {
         [
             frame.positions[3 * i],

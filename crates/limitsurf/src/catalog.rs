@@ -167,8 +167,13 @@ mod tests {
             .unwrap_err()
             .to_string()
             .contains("expected none"));
-        let r = rules(Some("none"), Some("chaikin"), None).unwrap();
+        let r = rules(Some("none"), Some("chaikin"), None, Some("corners-plus2")).unwrap();
         assert_eq!(r.boundary, Some(BoundaryInterpolation::None));
-        assert!(rules(None, Some("fast"), None).is_err());
+        assert_eq!(r.fvar, Some(FvarInterpolation::CornersPlus2));
+        assert!(rules(None, Some("fast"), None, None).is_err());
+        assert!(rules(None, None, None, Some("linear"))
+            .unwrap_err()
+            .to_string()
+            .contains("corners-only"));
     }
 }

@@ -9,3 +9,4 @@ pub mod render;
 pub mod scheme;
 pub mod shape;
 pub mod tessellate;
+pub mod view;

@@ -48,8 +48,9 @@ pub struct TessellateArgs {
     pub method: String,
     #[command(flatten)]
     pub surface: SurfaceArgs,
-    /// Output triangle mesh with normals (.obj, .ply, .off). PLY also carries each
-    /// vertex's provenance as the vertex properties `face`, `u` and `v`.
+    /// Output triangle mesh with normals (.obj, .ply, .off, .gltf, .glb). PLY also
+    /// carries each vertex's provenance as the vertex properties `face`, `u` and `v`,
+    /// glTF as the attributes `_FACE` and `_UV`.
     #[arg(long, short = 'o')]
     pub output: PathBuf,
     /// Also write the fidelity metrics as JSON.
@@ -77,16 +78,18 @@ pub struct CompareArgs {
     pub plot: Option<PathBuf>,
 }
 
-/// What both commands read: the mesh, its name, the scheme and the options.
-struct Input {
-    mesh: PolyMesh,
-    open: bool,
-    scheme: Box<dyn Scheme>,
-    options: TessellateOptions,
-    surface: Evaluator,
+/// What both commands (and `view`) read: the mesh, its topology, the scheme and the
+/// options.
+pub(crate) struct Input {
+    pub mesh: PolyMesh,
+    pub topology: limitsurf::mesh::Topology,
+    pub open: bool,
+    pub scheme: Box<dyn Scheme>,
+    pub options: TessellateOptions,
+    pub surface: Evaluator,
 }
 
-fn read_input(mesh: &Path, args: &SurfaceArgs) -> Result<Input> {
+pub(crate) fn read_input(mesh: &Path, args: &SurfaceArgs) -> Result<Input> {
     let scheme = parse_scheme(&args.scheme)?;
     let name = mesh.display().to_string();
     let Cage {
@@ -113,6 +116,7 @@ fn read_input(mesh: &Path, args: &SurfaceArgs) -> Result<Input> {
     .map_err(|e| e.in_file(&name))?;
     Ok(Input {
         open: !topology.is_closed(),
+        topology,
         mesh,
         scheme,
         options,
@@ -120,7 +124,7 @@ fn read_input(mesh: &Path, args: &SurfaceArgs) -> Result<Input> {
     })
 }
 
-fn run_method(input: &Input, method: Method) -> Result<(TriMesh, Fidelity)> {
+pub(crate) fn run_method(input: &Input, method: Method) -> Result<(TriMesh, Fidelity)> {
     crate::progress::phase(format!(
         "polygonizing by {} at level {}",
         method.name(),
@@ -244,7 +248,7 @@ pub fn run_compare(args: &CompareArgs) -> Result<()> {
 }
 
 /// Whether `e` is the library refusing the input (the user's to act on).
-fn is_refusal(e: &anyhow::Error) -> bool {
+pub(crate) fn is_refusal(e: &anyhow::Error) -> bool {
     e.downcast_ref::<Error>().is_some_and(|e| e.is_user_error())
 }
 
