@@ -112,3 +112,32 @@ fn texture_options_are_checked() {
     assert_bad_input(&o, &["texture coordinate 0", "finite"]);
     assert!(!out.exists(), "a failed refine leaves no output");
 }
+
+#[test]
+fn tessellate_writes_texture_coordinates_in_every_format() {
+    let dir = scratch("texture-tessellate");
+    let cage = seam_cage(&dir);
+    for ext in ["obj", "ply"] {
+        let out = dir.join(format!("t.{ext}"));
+        let o = limitsurf(&[
+            "tessellate",
+            s(&cage),
+            "--method",
+            "exact",
+            "-n",
+            "2",
+            "-o",
+            s(&out),
+        ]);
+        assert!(o.status.success(), "{}", stderr(&o));
+        let mesh = limitsurf::io::read_mesh(&out).expect("reads back");
+        let uvs = mesh.uvs.expect("texture coordinates written");
+        assert_eq!(uvs.indices.len(), mesh.face_vertices.len(), "{ext}");
+        assert!(uvs.values.iter().all(|x| x.is_finite()), "{ext}");
+    }
+    let out = dir.join("t.off");
+    let o = limitsurf(&["tessellate", s(&cage), "--method", "exact", "-o", s(&out)]);
+    assert_eq!(o.status.code(), Some(2), "{}", stderr(&o));
+    assert!(stderr(&o).contains("texture coordinates"), "{}", stderr(&o));
+    assert!(!out.exists());
+}

@@ -672,3 +672,55 @@ fn tags_round_trip_through_obj_and_ply() {
         &["line 3", "vertexedit"],
     );
 }
+
+/// Texture coordinates survive PLY in every encoding (per-corner `texcoord` lists,
+/// shared values rebuilt), are read from per-vertex `s t`, and make OFF refuse.
+#[test]
+fn texture_coordinates_round_trip_through_ply() {
+    use limitsurf::mesh::FaceVarying;
+    let mut mesh = PolyMesh::from_faces(
+        &[
+            [0.0, 0.0, 0.0],
+            [1.0, 0.0, 0.0],
+            [1.0, 1.0, 0.0],
+            [0.0, 1.0, 0.0],
+            [2.0, 0.5, 0.0],
+        ],
+        &[vec![0, 1, 2, 3], vec![1, 4, 2]],
+    );
+    // A seam along edge 1-2: the triangle has its own values there.
+    mesh.uvs = Some(FaceVarying {
+        values: vec![
+            0.0, 0.0, 0.5, 0.0, 0.5, 0.5, 0.0, 0.5, 0.6, 0.0, 0.9, 0.2, 0.6, 0.5,
+        ],
+        indices: vec![0, 1, 2, 3, 4, 5, 6],
+    });
+    for encoding in [
+        PlyEncoding::Ascii,
+        PlyEncoding::BinaryLittleEndian,
+        PlyEncoding::BinaryBigEndian,
+    ] {
+        let mut bytes = Vec::new();
+        write_ply(&mesh, &mut bytes, encoding).unwrap();
+        let back = read_ply(&bytes).unwrap();
+        assert_eq!(back.uvs, mesh.uvs, "{encoding:?}");
+    }
+    let per_vertex =
+        "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n\
+                      property float z\nproperty float s\nproperty float t\nelement face 1\n\
+                      property list uchar int vertex_indices\nend_header\n\
+                      0 0 0 0 0\n1 0 0 1 0\n0 1 0 0 1\n3 0 1 2\n";
+    let back = read_ply(per_vertex.as_bytes()).unwrap();
+    let uvs = back.uvs.expect("s t read");
+    assert_eq!(uvs.indices, vec![0, 1, 2]);
+    assert_eq!(uvs.values, vec![0.0, 0.0, 1.0, 0.0, 0.0, 1.0]);
+    let mut out = Vec::new();
+    let e =
+        limitsurf::io::write_mesh_to(&mut out, &mesh, limitsurf::io::MeshFormat::Off).unwrap_err();
+    assert!(e.to_string().contains("texture coordinates"), "{e}");
+    let short = "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n\
+                 property float z\nelement face 1\nproperty list uchar int vertex_indices\n\
+                 property list uchar float texcoord\nend_header\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2 4 0 0 1 0\n";
+    let e = read_ply(short.as_bytes()).unwrap_err().to_string();
+    assert!(e.contains("face 0") && e.contains("texcoord"), "{e}");
+}

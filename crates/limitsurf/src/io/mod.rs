@@ -5,7 +5,8 @@
 //!
 //! * **OBJ** ([`read_obj`]): `v` positions and `f` faces of any size (indices in the
 //!   `i`, `i/t`, `i//n` and `i/t/n` forms, 1-based or negative), plus `vn` normals when
-//!   every face corner names one and each vertex ends up with a single normal.
+//!   every face corner names one and each vertex ends up with a single normal, and `vt`
+//!   texture coordinates per face corner (`f v/vt`; all corners or none).
 //! * **PLY** ([`read_ply`]): `ascii`, `binary_little_endian` and `binary_big_endian`
 //!   1.0; the `vertex` element's `x y z` (and `nx ny nz` when all three exist) of any
 //!   scalar type, and the `face` element's `vertex_indices` (or `vertex_index`) list.
@@ -15,8 +16,8 @@
 //!
 //! # What is ignored
 //!
-//! Texture coordinates, groups, objects, smoothing groups, materials, lines, points and
-//! OpenSubdiv tags in OBJ; every other PLY element and property; colours in OFF;
+//! Groups, objects, smoothing groups, materials, lines and points in OBJ; every other
+//! PLY element and property (texture coordinates are read: `io/ply`); colours in OFF;
 //! comments everywhere. Nothing here checks the mesh itself (repeated vertices,
 //! manifoldness, non-finite coordinates): that is [`crate::mesh::Topology::new`]'s job.
 //! The readers only guarantee well-formed syntax and in-range face indices.
@@ -25,7 +26,9 @@
 //!
 //! Positions in Rust's shortest round-trip notation (so reading back is bit-exact), the
 //! faces, and the per-vertex normals when [`PolyMesh::normals`] holds one per vertex
-//! (a normals array of the wrong length is not written). [`write_mesh`] writes PLY as
+//! (a normals array of the wrong length is not written), and the texture coordinates
+//! ([`PolyMesh::uvs`]: OBJ `vt` with `f v/vt`, PLY `texcoord` face lists; OFF, which
+//! has no place for them, refuses such a mesh). [`write_mesh`] writes PLY as
 //! `binary_little_endian` with `double` coordinates; [`write_ply`] offers all three
 //! encodings, and [`write_ply_with`] adds extra per-vertex properties (a tessellation's
 //! provenance `face u v`: `TriMesh::write`).
@@ -223,6 +226,13 @@ pub fn write_mesh_to(
         return Err(std::io::Error::new(
             std::io::ErrorKind::InvalidInput,
             "OFF cannot carry creases, corners, holes or rule tags; write .obj or .ply",
+        ));
+    }
+    if mesh.uvs.is_some() && format == MeshFormat::Off {
+        return Err(std::io::Error::new(
+            std::io::ErrorKind::InvalidInput,
+            "OFF cannot carry texture coordinates; write .obj, .ply, .glb or .gltf \
+             (or drop the cage's vt lines)",
         ));
     }
     match format {

@@ -143,19 +143,26 @@ impl TriMesh {
         ]
     }
 
-    /// The mesh as a [`PolyMesh`] with normals, for writing.
+    /// The mesh as a [`PolyMesh`] with normals (and texture coordinates, one value per
+    /// vertex), for writing.
     pub fn to_polymesh(&self) -> PolyMesh {
+        let face_vertices: Vec<u32> = self.triangles.iter().flatten().copied().collect();
+        let uvs = self.uvs.as_ref().map(|values| crate::mesh::FaceVarying {
+            values: values.clone(),
+            indices: face_vertices.clone(),
+        });
         PolyMesh {
             positions: self.positions.clone(),
             face_sizes: vec![3; self.triangles.len()],
-            face_vertices: self.triangles.iter().flatten().copied().collect(),
+            face_vertices,
             normals: Some(self.normals.clone()),
             tags: Default::default(),
-            uvs: None,
+            uvs,
         }
     }
 
-    /// Write the mesh by the path's extension (OBJ, PLY or OFF), with its normals. PLY
+    /// Write the mesh by the path's extension (OBJ, PLY or OFF), with its normals and
+    /// texture coordinates (OBJ `vt`, PLY vertex properties `s t`; OFF has none). PLY
     /// also carries each vertex's provenance as the vertex properties `face` (`uint`),
     /// `u` and `v` (`double`); OBJ and OFF have no place for it. glTF (`.glb`, `.gltf`)
     /// carries it as the attributes `_FACE` and `_UV` ([`crate::io::write_gltf_trimesh`]).
@@ -166,13 +173,28 @@ impl TriMesh {
         {
             return crate::io::write_gltf_trimesh(path, self);
         }
-        let mesh = self.to_polymesh();
+        let mut mesh = self.to_polymesh();
         if crate::io::MeshFormat::from_path(path)? != crate::io::MeshFormat::Ply {
             return crate::io::write_mesh(path, &mesh);
         }
+        // Per vertex rather than per corner: seams are already split.
+        mesh.uvs = None;
         let face: Vec<u32> = self.provenance.iter().map(|p| p.face).collect();
         let u: Vec<f64> = self.provenance.iter().map(|p| p.u).collect();
         let v: Vec<f64> = self.provenance.iter().map(|p| p.v).collect();
+        let texture = self.uvs.as_deref().unwrap_or(&[]);
+        let s: Vec<f64> = texture.iter().step_by(2).copied().collect();
+        let t: Vec<f64> = texture.iter().skip(1).step_by(2).copied().collect();
+        let texture_props = [
+            VertexProperty {
+                name: "s",
+                values: PropertyValues::Double(&s),
+            },
+            VertexProperty {
+                name: "t",
+                values: PropertyValues::Double(&t),
+            },
+        ];
         let props = [
             VertexProperty {
                 name: "face",
@@ -187,8 +209,10 @@ impl TriMesh {
                 values: PropertyValues::Double(&v),
             },
         ];
+        // A property list of the wrong length (no texture coordinates) is not written.
+        let all: Vec<VertexProperty> = props.into_iter().chain(texture_props).collect();
         crate::io::write_atomically(path, |w| {
-            write_ply_with(&mesh, &props, w, PlyEncoding::BinaryLittleEndian)
+            write_ply_with(&mesh, &all, w, PlyEncoding::BinaryLittleEndian)
         })
     }
 

@@ -130,15 +130,28 @@ pub(super) fn skip_element(body: &mut Body, element: &Element) -> Result<()> {
 /// What each vertex property feeds: a coordinate slot 0..3, a normal slot 3..6, the
 /// sharpness (slot 6), or none.
 pub(super) fn vertex_slots(element: &Element) -> (Vec<Option<usize>>, bool) {
-    let names = ["x", "y", "z", "nx", "ny", "nz", "sharpness"];
-    let has_normals = names[3..6].iter().all(|n| find(element, n).is_some());
+    // Texture coordinates (slots 7 and 8) under either of their common names.
+    let names = ["x", "y", "z", "nx", "ny", "nz", "sharpness", "s", "t"];
+    fn alias(n: &str) -> &str {
+        match n {
+            "s" => "texture_u",
+            "t" => "texture_v",
+            other => other,
+        }
+    }
+    let has = |n: &str| find(element, n).is_some() || find(element, alias(n)).is_some();
+    let has_normals = names[3..6].iter().all(|n| has(n));
+    let has_uvs = has("s") && has("t");
     let slot = |i| {
-        names
-            .iter()
-            .position(|&n| find(element, n).is_some_and(|(j, _)| j == i))
+        names.iter().position(|&n| {
+            find(element, n)
+                .or_else(|| find(element, alias(n)))
+                .is_some_and(|(j, _)| j == i)
+        })
     };
-    let slots =
-        (0..element.props.len()).map(|i| slot(i).filter(|&s| s < 3 || s == 6 || has_normals));
+    let slots = (0..element.props.len()).map(|i| {
+        slot(i).filter(|&s| s < 3 || s == 6 || (s < 6 && has_normals) || (s > 6 && has_uvs))
+    });
     (slots.collect(), has_normals)
 }
 
@@ -158,8 +171,10 @@ pub(super) fn read_vertices(body: &mut Body, element: &Element, mesh: &mut PolyM
     } else {
         0
     });
+    let has_uvs = slots.contains(&Some(7)) && slots.contains(&Some(8));
+    let mut uvs = Vec::new();
     for i in 0..element.count {
-        let mut record = [0.0f64; 7];
+        let mut record = [0.0f64; 9];
         for (p, slot) in element.props.iter().zip(&slots) {
             let err = record_error(element, i);
             match (slot.and_then(|s| record.get_mut(s)), &p.kind) {
@@ -171,6 +186,9 @@ pub(super) fn read_vertices(body: &mut Body, element: &Element, mesh: &mut PolyM
         if has_normals {
             normals.extend_from_slice(&record[3..6]);
         }
+        if has_uvs {
+            uvs.extend_from_slice(&record[7..9]);
+        }
         let sharpness = record[6] as f32;
         if sharpness > 0.0 || sharpness.is_nan() {
             // NaN is kept, for the topology's check to name the vertex.
@@ -181,12 +199,54 @@ pub(super) fn read_vertices(body: &mut Body, element: &Element, mesh: &mut PolyM
         }
     }
     mesh.normals = has_normals.then_some(normals);
+    // Per-vertex texture coordinates: their corners are filled in once the faces are
+    // read (`texture_from_vertices`), unless the faces carry their own.
+    mesh.uvs = has_uvs.then_some(crate::mesh::FaceVarying {
+        values: uvs,
+        indices: Vec::new(),
+    });
     Ok(())
 }
 
-pub(super) fn read_faces(body: &mut Body, element: &Element, mesh: &mut PolyMesh) -> Result<()> {
+/// The face element's `texcoord` lists, u, v per corner, in face order.
+pub(super) type CornerUvs = Vec<f64>;
+
+/// Texture coordinates once everything is read: per-corner lists from the faces (a
+/// value per vertex and distinct (u, v), so that corners which agree share it), else
+/// the vertices' own, else none.
+pub(super) fn texture_coordinates(mesh: &mut PolyMesh, corners: Option<CornerUvs>) {
+    if let Some(corners) = corners {
+        let mut key_to_value: std::collections::HashMap<(u32, u64, u64), u32> = Default::default();
+        let mut values = Vec::new();
+        let indices = mesh
+            .face_vertices
+            .iter()
+            .zip(corners.chunks_exact(2))
+            .map(|(&v, uv)| {
+                let next = key_to_value.len() as u32;
+                *key_to_value
+                    .entry((v, uv[0].to_bits(), uv[1].to_bits()))
+                    .or_insert_with(|| {
+                        values.extend_from_slice(uv);
+                        next
+                    })
+            })
+            .collect();
+        mesh.uvs = Some(crate::mesh::FaceVarying { values, indices });
+    } else if let Some(uvs) = mesh.uvs.as_mut() {
+        uvs.indices = mesh.face_vertices.clone();
+    }
+}
+
+pub(super) fn read_faces(
+    body: &mut Body,
+    element: &Element,
+    mesh: &mut PolyMesh,
+) -> Result<Option<CornerUvs>> {
     let list = face_list(element).map(|(j, _)| j);
     let hole = find(element, "hole").map(|(j, _)| j);
+    let texcoord = find(element, "texcoord").map(|(j, _)| j);
+    let mut corners = texcoord.map(|_| CornerUvs::new());
     mesh.face_sizes = Vec::with_capacity(usize::try_from(element.count).unwrap_or(0));
     for i in 0..element.count {
         let err = record_error(element, i);
@@ -194,6 +254,14 @@ pub(super) fn read_faces(body: &mut Body, element: &Element, mesh: &mut PolyMesh
             match &p.kind {
                 Kind::List(count, item) if Some(j) == list => {
                     read_face(body, *count, *item, mesh).map_err(&err)?;
+                }
+                Kind::List(count, item) if Some(j) == texcoord => {
+                    let out = corners.as_mut().expect("texcoord is declared");
+                    let n = body.list_len(*count).map_err(&err)?;
+                    // No reservation from `n`: every value read consumes input.
+                    for _ in 0..n {
+                        out.push(body.value(*item).map_err(&err)?);
+                    }
                 }
                 Kind::Scalar(ty) if Some(j) == hole => {
                     if body.value(*ty).map_err(&err)? != 0.0 {
@@ -203,8 +271,19 @@ pub(super) fn read_faces(body: &mut Body, element: &Element, mesh: &mut PolyMesh
                 kind => body.skip_property(kind).map_err(&err)?,
             }
         }
+        if let Some(out) = corners.as_ref() {
+            let expected = 2 * mesh.face_vertices.len();
+            if out.len() != expected {
+                let size = mesh.face_sizes.last().copied().unwrap_or(0);
+                return Err(err(format!(
+                    "texcoord lists {} numbers so far where its {size} corners and the faces \
+                     before it need {expected} (u, v per corner)",
+                    out.len()
+                )));
+            }
+        }
     }
-    Ok(())
+    Ok(corners)
 }
 
 /// The `crease` element: scalar `vertex1`, `vertex2` (vertex indices) and `sharpness`.

@@ -21,6 +21,12 @@
 //!
 //! Hostile headers: before anything is reserved, the element counts are checked against
 //! the bytes that follow the header, using each element's smallest possible record.
+//!
+//! Texture coordinates: read from a `face` list property `texcoord` (u, v per corner, as
+//! MeshLab writes it; corners of one vertex with the same (u, v) share a value) or from
+//! `vertex` properties `s t` (or `texture_u texture_v`); written as `texcoord` lists of
+//! `double` for a mesh with [`PolyMesh::uvs`]. A tessellation writes them per vertex,
+//! as `s t` (`TriMesh::write`).
 
 mod body;
 mod header;
@@ -28,7 +34,10 @@ mod write;
 
 use crate::mesh::PolyMesh;
 use crate::Result;
-use body::{check_face_indices, read_creases, read_faces, read_vertices, skip_element, Body};
+use body::{
+    check_face_indices, read_creases, read_faces, read_vertices, skip_element, texture_coordinates,
+    Body,
+};
 use header::{check_sizes, parse_header};
 pub use write::{write_ply, write_ply_with};
 
@@ -54,15 +63,17 @@ pub fn read_ply(bytes: &[u8]) -> Result<PolyMesh> {
         encoding: header.encoding,
     };
     let mut mesh = PolyMesh::default();
+    let mut corner_uvs = None;
     for element in &header.elements {
         match element.name.as_str() {
             "vertex" => read_vertices(&mut body, element, &mut mesh)?,
-            "face" => read_faces(&mut body, element, &mut mesh)?,
+            "face" => corner_uvs = read_faces(&mut body, element, &mut mesh)?,
             "crease" => read_creases(&mut body, element, &mut mesh)?,
             _ => skip_element(&mut body, element)?,
         }
     }
     check_face_indices(&mesh)?;
+    texture_coordinates(&mut mesh, corner_uvs);
     mesh.tags.rules = rules(&header.rules)?;
     Ok(mesh)
 }

@@ -55,10 +55,12 @@ pub fn write_ply_with(
         .collect();
     // `uchar` counts are what most tools expect; only faces over 255 corners need `uint`.
     let uchar = mesh.faces().all(|f| f.len() <= 255);
+    let uvs = mesh.usable_uvs();
     let layout = Layout {
         normals: normals.is_some(),
         uchar,
         holes: holes.is_some(),
+        texcoord: uvs.is_some(),
     };
     write_header(&mut w, mesh, &layout, &extra, encoding)?;
     let ascii = encoding == PlyEncoding::Ascii;
@@ -93,13 +95,26 @@ pub fn write_ply_with(
             w.write_all(b"\n")?;
         }
     }
+    let mut corner = 0usize;
     for (f, face) in mesh.faces().enumerate() {
         // `faces()` slices are at most a u32 face size long.
         let len = u32::try_from(face.len()).unwrap_or(u32::MAX);
         let hole = holes.as_ref().map(|h| u8::from(h[f]));
+        let texcoord: Vec<f64> = uvs.map_or_else(Vec::new, |t| {
+            (corner..corner + face.len())
+                .flat_map(|c| t.at_corner(c))
+                .collect()
+        });
+        corner += face.len();
         if ascii {
             write!(w, "{len}")?;
             face.iter().try_for_each(|v| write!(w, " {v}"))?;
+            if uvs.is_some() {
+                write!(w, " {}", texcoord.len())?;
+                texcoord
+                    .iter()
+                    .try_for_each(|&x| write!(w, " {}", Num(x)))?;
+            }
             if let Some(h) = hole {
                 write!(w, " {h}")?;
             }
@@ -111,6 +126,16 @@ pub fn write_ply_with(
             _ => w.write_all(&u32_bytes(len))?,
         }
         face.iter().try_for_each(|&v| w.write_all(&u32_bytes(v)))?;
+        if uvs.is_some() {
+            let n = u32::try_from(texcoord.len()).unwrap_or(u32::MAX);
+            match u8::try_from(n) {
+                Ok(n) if layout.texcoord_uchar(mesh) => w.write_all(&[n])?,
+                _ => w.write_all(&u32_bytes(n))?,
+            }
+            texcoord
+                .iter()
+                .try_for_each(|&x| w.write_all(&f64_bytes(x)))?;
+        }
         if let Some(h) = hole {
             w.write_all(&[h])?;
         }
@@ -134,6 +159,15 @@ struct Layout {
     normals: bool,
     uchar: bool,
     holes: bool,
+    texcoord: bool,
+}
+
+impl Layout {
+    /// `texcoord` lists hold two numbers per corner: a `uchar` count fits up to 127
+    /// corners.
+    fn texcoord_uchar(&self, mesh: &PolyMesh) -> bool {
+        mesh.faces().all(|f| 2 * f.len() <= 255)
+    }
 }
 
 fn write_header(
@@ -169,6 +203,14 @@ fn write_header(
     let count_type = if layout.uchar { "uchar" } else { "uint" };
     writeln!(w, "element face {}", mesh.face_count())?;
     writeln!(w, "property list {count_type} uint vertex_indices")?;
+    if layout.texcoord {
+        let count = if layout.texcoord_uchar(mesh) {
+            "uchar"
+        } else {
+            "uint"
+        };
+        writeln!(w, "property list {count} double texcoord")?;
+    }
     if layout.holes {
         writeln!(w, "property uchar hole")?;
     }
