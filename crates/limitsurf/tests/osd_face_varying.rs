@@ -107,6 +107,31 @@ fn cases() -> Vec<Case> {
         with_islands(grid.clone(), |f, _| u32::from(f % 4 >= 2)),
     );
     corner_grid.boundary = BoundaryInterpolation::EdgeAndCorner;
+    // A semi-sharp crease that ends at a seam from one side: under corners-plus1/2 the
+    // other side's value depends on it.
+    let two_islands = with_islands(grid.clone(), |f, _| u32::from(f % 4 >= 2));
+    let mut ending = two_islands.clone();
+    ending.tags.creases = vec![Crease {
+        vertices: [11, 12],
+        sharpness: 1.5,
+    }];
+    let mut ending_chaikin = case("grid, crease ending at a seam, chaikin", ending.clone());
+    ending_chaikin.crease_method = CreaseMethod::Chaikin;
+    let mut sharp_end = two_islands.clone();
+    sharp_end.tags.creases = vec![
+        Crease {
+            vertices: [11, 12],
+            sharpness: 10.0,
+        },
+        Crease {
+            vertices: [6, 7],
+            sharpness: 2.5,
+        },
+    ];
+    sharp_end.tags.corners = vec![Corner {
+        vertex: 17,
+        sharpness: 1.2,
+    }];
     let mut none_grid = case(
         "grid, boundary none",
         with_islands(grid.clone(), |f, _| u32::from(f >= 8)),
@@ -131,6 +156,9 @@ fn cases() -> Vec<Case> {
         none_grid,
         case("creased cube", creased),
         chaikin,
+        case("grid, crease ending at a seam", ending),
+        ending_chaikin,
+        case("grid, sharp crease at a seam", sharp_end),
         case(
             "pyramid (EV, triangles)",
             with_islands(shapes::pyramid(5), |f, _| u32::from(f % 2 == 1)),
@@ -235,20 +263,33 @@ fn texture_coordinates_refine_as_in_opensubdiv() {
     let mut failures = Vec::new();
     for c in cases() {
         for fvar in FvarInterpolation::ALL {
-            let (refined, _) = refine_difference(&c, fvar, 3);
-            println!("{:<28} {:<14} refined {refined:.2e}", c.name, fvar.name());
-            // Known, unexplained: a value index shared by two single-face fans at one
-            // vertex (a UV bowtie: the pyramid's apex, islands alternating) refines as
-            // a corner here and as two creases in OpenSubdiv under `none`; the other
-            // five options agree. Checked to stay the only difference.
-            let known = c.name.starts_with("pyramid") && fvar == FvarInterpolation::None;
-            if known {
-                assert!(
-                    refined > 1e-3,
-                    "the known difference has gone: update the docs"
-                );
-            } else if refined > 1e-12 {
+            let (refined, limit) = refine_difference(&c, fvar, 3);
+            println!(
+                "{:<28} {:<14} refined {refined:.2e} limit {limit:.2e}",
+                c.name,
+                fvar.name()
+            );
+            if refined > 1e-12 {
                 failures.push(format!("{} / {}: {refined:.3e}", c.name, fvar.name()));
+            }
+            // LimitFaceVarying weights a crease value with 1/6 and 2/3 rounded to f32
+            // (relative error 3.0e-8 in all); where no value is a smooth crease
+            // (`boundaries`, `all`) it is exact.
+            let scale = c
+                .mesh
+                .uvs
+                .as_ref()
+                .map_or(1.0, |t| t.values.iter().fold(1.0f64, |m, x| m.max(x.abs())));
+            let bound = match fvar {
+                FvarInterpolation::Boundaries | FvarInterpolation::All => 1e-12,
+                _ => 3.0e-8 * scale,
+            };
+            if limit > bound {
+                failures.push(format!(
+                    "{} / {} limit: {limit:.3e} > {bound:.1e}",
+                    c.name,
+                    fvar.name()
+                ));
             }
         }
     }

@@ -30,11 +30,9 @@
 //! # Exactness against OpenSubdiv
 //!
 //! Refinement matches `Far::PrimvarRefiner::InterpolateFaceVarying` to rounding
-//! (`tests/osd_face_varying.rs`, 1e-12 on 12 cages × 6 options) with two known
-//! exceptions. A value index shared by two separate fans of one face each at a vertex
-//! (a UV "bowtie") is a corner here, as our reading of `FVarLevel` says, but OpenSubdiv
-//! 3.5 refines each fan as a crease under `none` (unexplained; 0.11 on the test's
-//! pyramid; the other five options agree). And a *dependent* value
+//! (`tests/osd_face_varying.rs`, 1e-12 on 12 cages × 6 options), including
+//! OpenSubdiv's own way of telling values apart around a vertex ([`siblings`]), with one
+//! known exception: a *dependent* value
 //! (under `corners-plus1`/`corners-plus2`, the region without semi-sharp edges at a
 //! vertex whose other region has some) is given the largest sharpness of the other
 //! region's semi-sharp edges, which reproduces OpenSubdiv's rule when that region holds
@@ -224,6 +222,8 @@ struct Fan {
     /// Positions in the vertex's ring.
     faces: Vec<usize>,
     value: u32,
+    /// OpenSubdiv's sibling index of the value at this vertex (see [`siblings`]).
+    sibling: u32,
     /// Semi-sharp and infinitely sharp edges between its faces, and the sharpest
     /// semi-sharp one.
     semi: usize,
@@ -415,6 +415,10 @@ fn fans(
     } else {
         (0..n).find(|&i| seam[ring.edges[i] as usize]).unwrap_or(0)
     };
+    let values: Vec<u32> = (0..n)
+        .map(|i| value_at(ring.faces[i], ring.corners[i]))
+        .collect();
+    let sibling = siblings(&values, ring.faces, ring.boundary);
     let mut out: Vec<Fan> = Vec::new();
     for step in 0..n {
         let i = (start + step) % n;
@@ -436,6 +440,7 @@ fn fans(
             _ => out.push(Fan {
                 faces: vec![i],
                 value: value_at(ring.faces[i], ring.corners[i]),
+                sibling: sibling[i],
                 semi: 0,
                 infinite: 0,
                 max_semi: 0.0,
@@ -456,6 +461,46 @@ fn fans(
     out
 }
 
+/// The sibling index OpenSubdiv gives the value of each face around a vertex
+/// (`FVarLevel::completeTopologyFromFaceValues`, first pass), which groups faces by
+/// value with one quirk we reproduce: walking the faces from the first one (the
+/// boundary's, or the lowest-numbered face of an interior vertex), a value that differs
+/// from its predecessor while exactly two are known is taken as new unless it is the
+/// *first* one known, so a value that recurs after another in that state becomes a
+/// sibling of its own (measured: a pyramid's apex with UV islands alternating,
+/// `tests/osd_face_varying.rs`).
+fn siblings(values: &[u32], faces: &[u32], boundary: bool) -> Vec<u32> {
+    let n = values.len();
+    let mut out = vec![0u32; n];
+    if n == 0 {
+        return out;
+    }
+    let start = if boundary {
+        0
+    } else {
+        (0..n).min_by_key(|&i| faces[i]).unwrap_or(0)
+    };
+    let mut unique = vec![values[start]];
+    for k in 1..n {
+        let (i, prev) = ((start + k) % n, (start + k - 1) % n);
+        out[i] = if values[i] == values[prev] {
+            out[prev]
+        } else if unique.len() == 2 && unique[0] != values[i] || unique.len() == 1 {
+            unique.push(values[i]);
+            unique.len() as u32 - 1
+        } else {
+            match unique.iter().position(|&u| u == values[i]) {
+                Some(j) => j as u32,
+                None => {
+                    unique.push(values[i]);
+                    unique.len() as u32 - 1
+                }
+            }
+        };
+    }
+    out
+}
+
 /// OpenSubdiv's decision for each fan of a mismatched vertex (`FVarLevel::
 /// completeTopologyFromFaceValues`, second pass).
 fn classify(fans: &[Fan], vertex: f32, boundary: bool, fvar: FvarInterpolation) -> Vec<Kind> {
@@ -465,14 +510,14 @@ fn classify(fans: &[Fan], vertex: f32, boundary: bool, fvar: FvarInterpolation) 
     let plus2 = fvar == F::CornersPlus2;
     let corners_sharp = fvar != F::None;
     let sharpen_darts = plus2 || linear_boundaries;
-    // Distinct values in order of first appearance, and the fans of each.
+    // OpenSubdiv's values at the vertex (its siblings), and the fans of each.
     let mut values: Vec<u32> = Vec::new();
     for fan in fans {
-        if !values.contains(&fan.value) {
-            values.push(fan.value);
+        if !values.contains(&fan.sibling) {
+            values.push(fan.sibling);
         }
     }
-    let fans_of = |value: u32| fans.iter().filter(move |f| f.value == value);
+    let fans_of = |value: u32| fans.iter().filter(move |f| f.sibling == value);
     let disjoint = |value: u32| fans_of(value).count() > 1;
     let size = |value: u32| fans_of(value).map(|f| f.faces.len()).sum::<usize>();
     let inner = |value: u32| {
@@ -498,7 +543,7 @@ fn classify(fans: &[Fan], vertex: f32, boundary: bool, fvar: FvarInterpolation) 
     }
     fans.iter()
         .map(|fan| {
-            let value = fan.value;
+            let value = fan.sibling;
             if disjoint(value) {
                 return Kind::Corner;
             }
