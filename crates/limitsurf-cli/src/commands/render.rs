@@ -1,5 +1,6 @@
 //! `limitsurf render MESH [--method M] [--scheme S] [--levels N] [--view V]
-//! [--shading flat|smooth] [--edges] [--color deviation|curvature] -o OUT.png`.
+//! [--shading flat|smooth] [--edges] [--color deviation|curvature] [--save-mesh MESH]
+//! -o OUT.png`.
 
 use crate::commands::tessellate::SurfaceArgs;
 use crate::scheme_arg::{parse_scheme, warn_about_shape};
@@ -50,6 +51,11 @@ pub struct RenderArgs {
     /// Output PNG.
     #[arg(long, short = 'o')]
     pub output: PathBuf,
+    /// Also write the mesh drawn (.obj, .ply, .off, .gltf, .glb): the polygonization
+    /// as `tessellate -o` writes it (PLY and glTF with each vertex's provenance), or
+    /// without --method the control mesh.
+    #[arg(long)]
+    pub save_mesh: Option<PathBuf>,
 }
 
 /// Run `render`.
@@ -68,6 +74,9 @@ pub fn run(args: &RenderArgs) -> Result<()> {
             ),
         )
         .into());
+    }
+    if let Some(path) = &args.save_mesh {
+        limitsurf::io::MeshFormat::from_path(path)?;
     }
     let colouring = args.color.as_deref().map(Colouring::parse).transpose()?;
     let method = args
@@ -113,6 +122,9 @@ pub fn run(args: &RenderArgs) -> Result<()> {
     ));
     let (image, triangles) = picture(&mesh, scheme.as_ref(), &request)?;
     crate::outputs::file(&args.output, |temp| Ok(image.save(temp)?))?;
+    if let Some(path) = &args.save_mesh {
+        save_mesh(path, &mesh, scheme.as_ref(), &request)?;
+    }
     crate::progress::finish();
     eprintln!(
         "limitsurf: wrote {} ({}×{}, {} triangles{})",
@@ -124,7 +136,28 @@ pub fn run(args: &RenderArgs) -> Result<()> {
             .map(|m| format!(", {}", m.name()))
             .unwrap_or_default()
     );
+    if let Some(path) = &args.save_mesh {
+        eprintln!("limitsurf: wrote {} (the mesh drawn)", path.display());
+    }
     Ok(())
+}
+
+/// `--save-mesh`: the mesh [`picture`] drew, tessellated again with the same request
+/// (the polygonizations are deterministic, so it is the same mesh).
+fn save_mesh(
+    path: &std::path::Path,
+    mesh: &limitsurf::mesh::PolyMesh,
+    scheme: &dyn limitsurf::scheme::Scheme,
+    request: &Picture,
+) -> Result<()> {
+    crate::progress::phase(format!("writing {}", path.display()));
+    match request.method {
+        Some(method) => {
+            let t = limitsurf::tessellate::tessellate(mesh, scheme, method, &request.tessellation)?;
+            crate::outputs::file(path, |temp| Ok(t.write(temp)?))
+        }
+        None => crate::outputs::file(path, |temp| Ok(limitsurf::io::write_mesh(temp, mesh)?)),
+    }
 }
 
 /// `--shading`: flat or smooth.

@@ -12,7 +12,7 @@ pub struct ShapeArgs {
     /// (a valence-N fan of M × M quads per sector), N from 3 to 1024, M from 1 to 16.
     #[arg(required_unless_present = "list")]
     pub name: Option<String>,
-    /// Output mesh file (.obj, .ply, .off).
+    /// Output mesh file (.obj, .ply, .off; .gltf, .glb for shapes without creases).
     #[arg(long, short = 'o', required_unless_present = "list")]
     pub output: Option<PathBuf>,
     /// List the available shapes.
