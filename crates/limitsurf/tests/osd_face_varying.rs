@@ -300,64 +300,77 @@ fn texture_coordinates_refine_as_in_opensubdiv() {
     );
 }
 
-/// The value mesh's exact limit at (face, u, v) against OpenSubdiv's face-varying
-/// patches, inside faces of the cube's islands (its EVs on seams) and the slit grid.
+/// Points inside every face: three in a quad, two in each sub-face of an n-gon (Bfr's
+/// layout: sub-face k is the tile (k mod d, k div d) of side ½).
+fn face_points(mesh: &PolyMesh) -> Vec<(usize, f64, f64)> {
+    let mut out = Vec::new();
+    for (f, &n) in mesh.face_sizes.iter().enumerate() {
+        if n == 4 {
+            out.extend([(f, 0.5, 0.5), (f, 0.25, 0.75), (f, 0.9, 0.1)]);
+            continue;
+        }
+        let d = if n < 5 {
+            2
+        } else if n < 10 {
+            3
+        } else {
+            1 + ((n - 1) as f64).sqrt() as u32
+        };
+        for k in 0..n {
+            let (i, j) = (f64::from(k % d), f64::from(k / d));
+            out.extend([(f, i + 0.25, j + 0.25), (f, i + 0.15, j + 0.4)]);
+        }
+    }
+    out
+}
+
+/// The exact limit of the texture coordinates at (face, u, v) against OpenSubdiv's
+/// face-varying patches: every option on the quad cages (the cube's EVs on seams, the
+/// slit grid, UV corners), and the bilinear `all` on the n-gon cages too.
 #[test]
 fn texture_coordinates_evaluate_as_opensubdivs_patches() {
     if require_oracle().is_none() {
         return;
     }
-    use limitsurf::eval::{EvalOptions, Evaluator};
+    use limitsurf::eval::TextureEvaluator;
     let mut worst = 0.0f64;
-    for c in cases().into_iter().filter(|c| {
-        c.mesh.face_sizes.iter().all(|&n| n == 4) && c.boundary != BoundaryInterpolation::None
-    }) {
-        let points: Vec<(usize, f64, f64)> = (0..c.mesh.face_count())
-            .flat_map(|f| [(f, 0.5, 0.5), (f, 0.25, 0.75), (f, 0.9, 0.1)])
-            .collect();
-        for fvar in [
-            FvarInterpolation::None,
-            FvarInterpolation::CornersOnly,
-            FvarInterpolation::Boundaries,
-        ] {
+    for c in cases()
+        .into_iter()
+        .filter(|c| c.boundary != BoundaryInterpolation::None)
+    {
+        let quads = c.mesh.face_sizes.iter().all(|&n| n == 4);
+        // OpenSubdiv's patches are approximate at semi-sharp features (as for positions).
+        let semi = !c.mesh.tags.is_empty();
+        let points = face_points(&c.mesh);
+        for fvar in FvarInterpolation::ALL {
+            if !(quads || fvar == FvarInterpolation::All)
+                || (semi && fvar != FvarInterpolation::All)
+            {
+                continue;
+            }
             let file = scratch_file("fvar-eval", "obj").expect("scratch file");
             limitsurf::io::write_mesh(&file.0, &c.mesh).expect("write cage");
             let (_, osd) = oracle_fvar_file(&file.0, 1, fvar.name(), &oracle_options(&c), &points)
                 .unwrap_or_else(|e| panic!("{}: {e}", c.name));
             let opts = options(&c, fvar);
             let topology = limitsurf::mesh::Topology::new(&c.mesh).expect("topology");
-            let values = limitsurf::refine::ValueMesh::new(&c.mesh, &topology, &opts)
-                .expect("value mesh")
+            let eval = TextureEvaluator::new(&c.mesh, &topology, &CatmullClark, &opts)
+                .expect("evaluator")
                 .expect("has uvs");
-            let eval = Evaluator::new(
-                &values.mesh,
-                &CatmullClark,
-                &EvalOptions::default().with_rules(&values.options),
-            )
-            .expect("evaluator");
             for (&(f, u, v), o) in points.iter().zip(&osd) {
                 let o = o.expect("not a hole");
                 let s = eval.evaluate(f, u, v).expect("evaluate");
-                let d = [
-                    s.position[0] - o[0],
-                    s.position[1] - o[1],
-                    s.du[0] - o[2],
-                    s.du[1] - o[3],
-                    s.dv[0] - o[4],
-                    s.dv[1] - o[5],
-                ]
-                .iter()
-                .fold(0.0f64, |m, x| m.max(x.abs()));
-                // Semi-sharp values: OpenSubdiv's patches there are approximate.
-                if !c.name.starts_with("creased") {
-                    worst = worst.max(d);
-                    assert!(
-                        d < 1e-10,
-                        "{} / {} at ({f}, {u}, {v}): {d:.3e}",
-                        c.name,
-                        fvar.name()
-                    );
-                }
+                let ours = [s.uv[0], s.uv[1], s.du[0], s.du[1], s.dv[0], s.dv[1]];
+                let d = (0..6)
+                    .map(|k| (ours[k] - o[k]).abs())
+                    .fold(0.0f64, f64::max);
+                worst = worst.max(d);
+                assert!(
+                    d < 1e-10,
+                    "{} / {} at ({f}, {u}, {v}): {d:.3e}\nours {ours:?}\nosd  {o:?}",
+                    c.name,
+                    fvar.name()
+                );
             }
         }
     }

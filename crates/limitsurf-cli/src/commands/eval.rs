@@ -10,7 +10,7 @@
 use crate::scheme_arg::parse_scheme;
 use anyhow::{Context, Result};
 use clap::Args;
-use limitsurf::eval::{EvalOptions, Evaluator, LimitSample};
+use limitsurf::eval::{EvalOptions, Evaluator, LimitSample, TextureEvaluator};
 use limitsurf::Error;
 use std::io::Read;
 use std::path::{Path, PathBuf};
@@ -88,8 +88,8 @@ pub fn run(args: &EvalArgs) -> Result<()> {
         if let Some(t) = texture_samples.as_mut().and_then(Iterator::next) {
             let t = t.map_err(at)?;
             for x in [
-                t.position[0],
-                t.position[1],
+                t.uv[0],
+                t.uv[1],
                 t.du[0],
                 t.du[1],
                 t.dv[0],
@@ -109,24 +109,22 @@ pub fn run(args: &EvalArgs) -> Result<()> {
     }
 }
 
-/// The exact evaluator of the cage's texture coordinates (its value mesh).
+/// The exact evaluator of the cage's texture coordinates.
 fn texture_evaluator(
     mesh: &limitsurf::mesh::PolyMesh,
     topology: &limitsurf::mesh::Topology,
     scheme: &dyn limitsurf::scheme::Scheme,
     rules: &limitsurf::refine::RefineOptions,
     mesh_name: &str,
-) -> Result<Evaluator> {
-    let values = limitsurf::refine::ValueMesh::new(mesh, topology, rules)
+) -> Result<TextureEvaluator> {
+    Ok(TextureEvaluator::new(mesh, topology, scheme, rules)
         .map_err(|e| e.in_file(mesh_name))?
         .ok_or_else(|| {
             Error::invalid(
                 mesh_name,
                 "--texture: the cage has no texture coordinates (OBJ vt with f v/vt)",
             )
-        })?;
-    let options = EvalOptions::default().with_rules(&values.options);
-    Ok(Evaluator::new(&values.mesh, scheme, &options).map_err(|e| e.in_file(mesh_name))?)
+        })?)
 }
 
 fn read_points_text(path: &Path) -> Result<String> {

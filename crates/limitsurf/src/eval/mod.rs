@@ -89,11 +89,13 @@ mod sampling;
 mod sectors;
 mod tagged_region;
 mod template;
+mod texture;
 
 pub use evaluator::{Evaluator, MAX_DEPTH, MAX_ISOLATION_LEVELS};
 pub use face_point::{Coord, FacePoint};
 pub use options::{Derivatives, EvalOptions, Isolation};
 pub use sample::LimitSample;
+pub use texture::{TextureEvaluator, TextureSample};
 
 use crate::mesh::PolyMesh;
 use crate::scheme::Scheme;

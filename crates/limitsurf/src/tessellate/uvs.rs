@@ -4,16 +4,13 @@
 //! whose corners get different values (it lies on a seam) is copied, one copy per
 //! value, so that seams stay seams.
 //!
-//! Under [`crate::mesh::FvarInterpolation::All`] the values of quads are bilinear, as
-//! OpenSubdiv's; those of other faces are the limit of the all-sharp value mesh, which
-//! is smooth inside the face rather than bilinear per sub-quad (a known approximation).
-//! For `uniform`, whose positions are refined points rather than limit points, the
+//! (Under [`crate::mesh::FvarInterpolation::All`], bilinear: [`TextureEvaluator`].) For `uniform`, whose positions are refined points rather than limit points, the
 //! texture coordinates are still the limit's at each vertex's (face, u, v).
 
 use super::TriMesh;
-use crate::eval::{Derivatives, EvalOptions, Evaluator};
+use crate::eval::TextureEvaluator;
 use crate::mesh::{PolyMesh, Topology};
-use crate::refine::{RefineOptions, ValueMesh};
+use crate::refine::RefineOptions;
 use crate::scheme::Scheme;
 use crate::Result;
 use rayon::prelude::*;
@@ -28,13 +25,9 @@ pub(crate) fn attach(
     scheme: &dyn Scheme,
     rules: &RefineOptions,
 ) -> Result<()> {
-    let Some(values) = ValueMesh::new(mesh, topology, rules)? else {
+    let Some(evaluator) = TextureEvaluator::new(mesh, topology, scheme, rules)? else {
         return Ok(());
     };
-    let options = EvalOptions::default()
-        .with_rules(&values.options)
-        .with_derivatives(Derivatives::First);
-    let evaluator = Evaluator::new(&values.mesh, scheme, &options)?;
     // One evaluation per (vertex, face): a vertex inside a face has one, one on a face
     // edge has one per face around it.
     let mut keys: HashMap<(u32, u32), usize> = HashMap::new();
@@ -52,7 +45,7 @@ pub(crate) fn attach(
     let samples = evaluator.evaluate_many(&points);
     let uv: Vec<[f64; 2]> = samples
         .into_par_iter()
-        .map(|s| s.map(|s| [s.position[0], s.position[1]]))
+        .map(|s| s.map(|s| s.uv))
         .collect::<Result<_>>()?;
     split(out, &keys, &uv);
     Ok(())
