@@ -948,6 +948,7 @@ fn demo_writes_pictures_tables_and_plots() {
         "spoke-ratio.png",
         "deviation-lambda-0.9.png",
         "fidelity.md",
+        "viewer.html",
     ] {
         assert!(
             listed.contains(&dir.join(name)),

@@ -9,6 +9,8 @@
 //!   close-up on the EV), a composite of all methods per scheme, and every method
 //!   coloured by its normal deviation;
 //! * the fidelity tables as JSON (the shape of `compare --json`) and Markdown;
+//! * `viewer.html`, the interactive page of the λ = 0.9 polygonizations (`limitsurf
+//!   view`'s);
 //! * the plots: spectra, curvature along rays, fidelity against triangle count, and the
 //!   spoke/edge ratio against (λ/½)ⁿ.
 
@@ -127,8 +129,9 @@ pub fn run(args: &DemoArgs) -> Result<()> {
     }
     progress.say("colouring each method by its normal deviation (λ = 0.9)");
     written.push(deviation_figure(dir, main, &views)?);
-    progress.say("writing the fidelity tables");
+    progress.say("writing the fidelity tables and the viewer page");
     written.extend(write_tables(dir, &runs)?);
+    written.push(write_viewer(dir, &mesh, &topology, main)?);
     progress.say("plotting spectra, curvature, fidelity and spoke ratios");
     written.extend(crate::commands::demo_plots::write_plots(
         dir,
@@ -365,6 +368,32 @@ fn write_tables(dir: &Path, runs: &[Run]) -> Result<Vec<PathBuf>> {
     crate::outputs::bytes(&path, md.as_bytes())?;
     out.push(path);
     Ok(out)
+}
+
+/// `viewer.html`: the interactive page of `run`'s six polygonizations.
+fn write_viewer(dir: &Path, mesh: &PolyMesh, topology: &Topology, run: &Run) -> Result<PathBuf> {
+    let title = format!(
+        "Figure 1: figure-1.obj under {}, level {LEVELS}",
+        run.scheme.name()
+    );
+    let page = limitsurf_render::viewer::page(&limitsurf_render::viewer::PageInput {
+        title: &title,
+        cage: mesh,
+        topology,
+        scheme: run.scheme.as_ref(),
+        surface: &run.surface,
+        levels: LEVELS,
+        shown: run
+            .polygons
+            .iter()
+            .zip(&run.fidelity)
+            .map(|((_, mesh), fidelity)| limitsurf_render::viewer::Shown { mesh, fidelity })
+            .collect(),
+        refused: Vec::new(),
+    })?;
+    let path = dir.join("viewer.html");
+    crate::outputs::bytes(&path, page.as_bytes())?;
+    Ok(path)
 }
 
 /// What the plots need of each run.

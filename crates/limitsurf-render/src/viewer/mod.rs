@@ -12,9 +12,9 @@
 //! **Our own WebGL2, no three.js.** Issue 16 suggested inlining a three.js bundle. The
 //! page needs a small part of it: lit triangles with per-vertex colour, lines for the
 //! edges and the cage, and an orbit camera. `viewer.js` does exactly that in one file of
-//! our own, about the size of three.js's orbit controls alone. Three more reasons:
+//! our own (about 570 lines, 23 KB). Three more reasons:
 //! * The house rule: no third-party code in the repository, and the binary embeds the
-//!   page (three.js's minified bundle is 567 KB; this script is about 30 KB).
+//!   page (three.js's minified bundle is 567 KB).
 //! * The lighting and colour map are the CPU renderer's (`shade.rs`, `colormap.rs`):
 //!   the same two lights in camera space, the same sRGB stops, the same gamma. So a
 //!   deviation picture in the browser has the colours of `limitsurf render --color

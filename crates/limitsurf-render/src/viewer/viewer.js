@@ -335,7 +335,16 @@
       gl.drawElements(gl.LINES, l.count, gl.UNSIGNED_INT, 0);
     };
     if (state.edges) drawLines(g.edges, [20 / 255, 20 / 255, 30 / 255, 1]);
-    if (state.cage) drawLines(cage, [0.85, 0.33, 0.05, 1]);
+    if (state.cage) {
+      // Faint where the surface hides it, full where it is in front.
+      gl.enable(gl.BLEND);
+      gl.blendFunc(gl.SRC_ALPHA, gl.ONE_MINUS_SRC_ALPHA);
+      gl.disable(gl.DEPTH_TEST);
+      drawLines(cage, [0.85, 0.33, 0.05, 0.3]);
+      gl.enable(gl.DEPTH_TEST);
+      gl.disable(gl.BLEND);
+      drawLines(cage, [0.85, 0.33, 0.05, 1]);
+    }
     gl.bindVertexArray(null);
     window.FRAMES += 1;
     window.RENDERED = true;

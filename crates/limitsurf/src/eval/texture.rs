@@ -32,11 +32,8 @@ pub struct TextureEvaluator {
 
 enum Inner {
     Smooth(Box<Evaluator>),
-    /// The value mesh's corner values, face by face.
-    Bilinear {
-        mesh: PolyMesh,
-        offsets: Vec<usize>,
-    },
+    /// The value mesh, whose corners hold the values, and its face offsets.
+    Bilinear(Box<(PolyMesh, Vec<usize>)>),
 }
 
 impl TextureEvaluator {
