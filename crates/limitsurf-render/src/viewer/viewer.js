@@ -563,5 +563,6 @@
   state.cage = hash.get('cage') === '1';
   if (['averaged', 'exact', 'flat'].includes(hash.get('shading'))) state.shading = hash.get('shading');
   setView(VIEWS[hash.get('view')] ? hash.get('view') : 'three-quarter');
-  for (let i = Number(hash.get('ev') || 0); i > 0; i--) nextEv();
+  const presses = Math.min(Number(hash.get('ev')) || 0, data.evs.length);
+  for (let i = 0; i < presses; i++) nextEv();
 })();
