@@ -111,8 +111,8 @@ impl PyMesh {
         py.import("json")?.call_method1("loads", (json,))
     }
 
-    /// Write the mesh (.obj, .ply, .off by the extension), atomically: a failure leaves
-    /// an existing file as it was.
+    /// Write the mesh (.obj, .ply, .off, .gltf or .glb by the extension), atomically: a
+    /// failure leaves an existing file as it was.
     fn write(&self, py: Python<'_>, path: PathBuf) -> PyResult<()> {
         let mesh = self.inner.clone();
         py.detach(move || limitsurf::io::write_mesh(&path, &mesh))

@@ -4,7 +4,7 @@
 
 mod gltf_support;
 
-use gltf_support::{validate, Asset};
+use gltf_support::{report, validate, Asset};
 use limitsurf::io::{encode_gltf, read_mesh, write_mesh, GltfForm};
 use limitsurf::mesh::{FaceVarying, PolyMesh, Topology};
 use limitsurf::refine::{RefineOptions, RefinementPlan};
@@ -157,8 +157,25 @@ fn every_written_file_passes_the_khronos_validator() {
         files.extend(write_both(&dir, stem, |p| write_mesh(p, mesh).unwrap()));
     }
     let summaries = validate(&files);
-    for s in &summaries {
+    for (s, file) in summaries.iter().zip(&files) {
         eprintln!("{s}");
+        // The only message: an info on texture coordinates no material uses.
+        let textured = Asset::read(file).count("TEXCOORD_0").is_some();
+        let codes: Vec<&str> = s["messages"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .filter_map(|m| m["code"].as_str())
+            .collect();
+        assert_eq!(
+            codes,
+            if textured {
+                vec!["UNUSED_OBJECT"]
+            } else {
+                vec![]
+            },
+            "{s}"
+        );
     }
     let grid = Asset::read(&dir.join("grid-300.glb"));
     let indices = grid.json["meshes"][0]["primitives"][0]["indices"]
@@ -379,6 +396,45 @@ fn bad_data_is_refused_and_the_old_file_kept() {
     assert!(
         read.to_string().contains("glTF is written, not read"),
         "{read}"
+    );
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+/// Why `_FACE` is a float: the validator refuses the same file with `_FACE` as
+/// `UNSIGNED_INT`, and as a packed `UNSIGNED_SHORT` (the module docs' two codes).
+#[test]
+fn integer_face_attributes_are_refused_by_the_validator() {
+    let dir = scratch("integer-faces");
+    let path = dir.join("t.gltf");
+    tessellation(false).write(&path).unwrap();
+    let json: serde_json::Value = serde_json::from_slice(&std::fs::read(&path).unwrap()).unwrap();
+    let face = json["meshes"][0]["primitives"][0]["attributes"]["_FACE"]
+        .as_u64()
+        .unwrap();
+    let mut files = Vec::new();
+    for (component, name) in [(5125, "uint.gltf"), (5123, "ushort.gltf")] {
+        let mut variant = json.clone();
+        variant["accessors"][face as usize]["componentType"] = component.into();
+        let file = dir.join(name);
+        std::fs::write(&file, serde_json::to_vec(&variant).unwrap()).unwrap();
+        files.push(file);
+    }
+    let (summaries, passed) = report(&files);
+    assert!(!passed);
+    let codes: Vec<Vec<&str>> = summaries
+        .iter()
+        .map(|s| {
+            let messages = s["messages"].as_array().unwrap();
+            messages.iter().filter_map(|m| m["code"].as_str()).collect()
+        })
+        .collect();
+    assert!(
+        codes[0].contains(&"MESH_PRIMITIVE_ATTRIBUTES_ACCESSOR_UNSIGNED_INT"),
+        "{codes:?}"
+    );
+    assert!(
+        codes[1].contains(&"MESH_PRIMITIVE_ACCESSOR_UNALIGNED"),
+        "{codes:?}"
     );
     let _ = std::fs::remove_dir_all(&dir);
 }

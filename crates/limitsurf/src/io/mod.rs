@@ -37,8 +37,8 @@
 //! positions, normals and texture coordinates rounded to f32, polygons as triangle
 //! fans, and for a tessellation ([`write_gltf_trimesh`]) its provenance as the custom
 //! attributes `_FACE` and `_UV`; `.glb` is the binary container, `.gltf` JSON with the
-//! buffer embedded, each one self-contained file. Its module docs say exactly what is
-//! rounded, how texture coordinates are flipped and split, and what is refused.
+//! buffer embedded, each one self-contained file. The [`gltf`] module's docs say exactly
+//! what is rounded, how texture coordinates are flipped and split, and what is refused.
 //! Reading glTF is [`Error::Unsupported`].
 //!
 //! # Robustness
@@ -48,7 +48,7 @@
 //! follows before anything is reserved. Errors are [`Error::InvalidInput`] naming the
 //! line, or the element and its index, or the byte offset at fault.
 
-mod gltf;
+pub mod gltf;
 mod obj;
 mod obj_tags;
 mod off;
@@ -155,8 +155,9 @@ fn gltf_not_read(what: &str) -> Error {
 }
 
 /// Write a mesh file, choosing the format by extension (PLY is written as
-/// `binary_little_endian`). Failures are [`Error::Io`] naming the path. Atomic: see
-/// [`write_atomically`].
+/// `binary_little_endian`; `.glb` and `.gltf` through [`encode_gltf`], whose refusals
+/// come back as they are, before anything is written). Other failures are
+/// [`Error::Io`] naming the path. Atomic: see [`write_atomically`].
 pub fn write_mesh(path: &Path, mesh: &PolyMesh) -> Result<()> {
     let format = MeshFormat::from_path(path)?;
     if let Some(form) = format.gltf_form() {

@@ -17,6 +17,18 @@ pub fn repo_root() -> PathBuf {
 /// script's JSON lines), after asserting that none has an error or a warning. Panics,
 /// failing the test, when Node or the validator is missing: never passes quietly.
 pub fn validate(files: &[PathBuf]) -> Vec<Value> {
+    let (summaries, success) = report(files);
+    for s in &summaries {
+        assert_eq!(s["numErrors"], 0, "{s}");
+        assert_eq!(s["numWarnings"], 0, "{s}");
+    }
+    assert!(success, "validator: {summaries:?}");
+    summaries
+}
+
+/// The validator's summary of each file, and whether it passed them all (no error, no
+/// warning). Panics when Node or the validator is missing.
+pub fn report(files: &[PathBuf]) -> (Vec<Value>, bool) {
     let root = repo_root();
     let script = root.join("web/validate-gltf.mjs");
     let package = root.join("web/node_modules/gltf-validator/package.json");
@@ -44,12 +56,7 @@ pub fn validate(files: &[PathBuf]) -> Vec<Value> {
         "validator output: {stdout}\nstderr: {}",
         String::from_utf8_lossy(&output.stderr)
     );
-    for s in &summaries {
-        assert_eq!(s["numErrors"], 0, "{s}");
-        assert_eq!(s["numWarnings"], 0, "{s}");
-    }
-    assert!(output.status.success(), "validator: {stdout}");
-    summaries
+    (summaries, output.status.success())
 }
 
 /// A glTF file read back: its JSON and its binary buffer.

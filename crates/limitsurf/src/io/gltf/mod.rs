@@ -10,7 +10,7 @@
 //!
 //! * `POSITION` (`VEC3`), with the `min` and `max` glTF requires (of the f32 values).
 //! * `NORMAL` (`VEC3`) when the mesh has one normal per vertex. Each is scaled to unit
-//!   length in f64 and then rounded, so its f32 length is 1 to within about 1e-7. A
+//!   length in f64 and then rounded, so its f32 length is 1 to within 1e-6. A
 //!   normal that is zero or not finite is replaced by the area-weighted normal of the
 //!   vertex's triangles (what a viewer computes for a mesh without normals), or by +z
 //!   for a vertex on no triangle of nonzero area: one bad normal neither makes the file
@@ -22,9 +22,10 @@
 //!   a `FLOAT`: the Khronos validator (npm `gltf-validator` 2.0.0-dev.3.10) refuses an
 //!   `UNSIGNED_INT` attribute (`MESH_PRIMITIVE_ATTRIBUTES_ACCESSOR_UNSIGNED_INT`) and a
 //!   packed `UNSIGNED_SHORT` one (`MESH_PRIMITIVE_ACCESSOR_UNALIGNED`: vertex attributes
-//!   are 4-byte aligned), and 16 bits would stop at 65 535 faces. Every face index up
+//!   are 4-byte aligned), and 16 bits would stop at 65 536 faces. Every face index up
 //!   to 2²⁴ = 16 777 216 is exact in f32; a tessellation naming a larger one is
-//!   refused. The mesh's `extras` say what the two attributes mean.
+//!   refused (`tests/gltf.rs` runs the validator on both integer variants). The
+//!   mesh's `extras` say what the two attributes mean.
 //!
 //! Indices are `UNSIGNED_SHORT` for fewer than 65 536 vertices, `UNSIGNED_INT` above
 //! (never `UNSIGNED_BYTE`, which some GPU APIs cannot draw from). The all-ones index is
@@ -32,14 +33,15 @@
 //!
 //! A tessellation's vertices and triangles are written in its own order. A polygon
 //! mesh's polygons are split into triangle fans with the polygon's orientation: from
-//! corner 0, as most exporters do, unless that fan folds (a non-convex polygon whose
-//! reflex corner is not corner 0); then from the first of its first 16 corners whose
-//! fan does not, so that a non-convex quad (whose reflex corner a fan from there
-//! never folds over) is always split inside. Without texture coordinates its vertices
-//! are its own, in its order; with them, glTF's attributes being per vertex, there is
-//! one vertex per distinct (vertex, texture value) pair, in the order of first use, so
-//! a vertex on a UV seam becomes one per side (same position and normal) and the seam
-//! stays a seam; a vertex no face uses is then left out.
+//! corner 0, as most exporters do, unless that fan folds (a triangle facing against
+//! the polygon's Newell normal: some non-convex polygons); then from the first of its
+//! first 16 corners whose fan does not fold. A non-convex quad has one reflex corner
+//! and its fan from there never folds, so every quad is split inside its outline.
+//! Without texture coordinates a polygon mesh's vertices are its own, in its order;
+//! with them, glTF's attributes being per vertex, there is one vertex per distinct
+//! (vertex, texture value) pair, in the order of first use, so a vertex on a UV seam
+//! becomes one per side (same position and normal) and the seam stays a seam; a
+//! vertex no face uses is then left out.
 //!
 //! # Exactness
 //!
