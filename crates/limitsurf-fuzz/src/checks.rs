@@ -153,6 +153,9 @@ pub fn difference(mesh: &PolyMesh, back: &PolyMesh, format: MeshFormat) -> Optio
             mesh.normals, back.normals
         ));
     }
+    if let Some(why) = uv_difference(mesh, back, format) {
+        return Some(why);
+    }
     let (nv, nf) = (mesh.vertex_count(), mesh.face_count());
     let (a, b) = (
         canonical_tags(&mesh.tags, nv, nf),
@@ -162,6 +165,32 @@ pub fn difference(mesh: &PolyMesh, back: &PolyMesh, format: MeshFormat) -> Optio
         return Some(format!("tags differ: {a:?} became {b:?}"));
     }
     None
+}
+
+/// Texture coordinates survive a round trip by meaning: the same (u, v) bits at every
+/// face corner; OBJ also keeps the value indices as they are (PLY stores values per
+/// corner, and its reader shares a value between corners of one vertex that agree).
+/// Writers drop texture coordinates that do not name one in-range value per corner.
+fn uv_difference(mesh: &PolyMesh, back: &PolyMesh, format: MeshFormat) -> Option<String> {
+    let (a, b) = (mesh.usable_uvs(), back.uvs.as_ref());
+    let same = match (a, b) {
+        (None, None) => true,
+        (Some(a), Some(b)) if b.indices.len() == a.indices.len() => {
+            let corners = |t: &limitsurf::mesh::FaceVarying| -> Vec<f64> {
+                (0..t.indices.len()).flat_map(|c| t.at_corner(c)).collect()
+            };
+            same_slice(&corners(a), &corners(b))
+                && (format != MeshFormat::Obj
+                    || (a.indices == b.indices && same_slice(&a.values, &b.values)))
+        }
+        _ => false,
+    };
+    (!same).then(|| {
+        format!(
+            "texture coordinates differ: {:?} became {:?}",
+            mesh.uvs, back.uvs
+        )
+    })
 }
 
 fn has_unused_vertex(mesh: &PolyMesh) -> bool {
@@ -175,13 +204,14 @@ fn has_unused_vertex(mesh: &PolyMesh) -> bool {
 }
 
 /// Write `mesh` in `format` and read it back; `None` when the writer refuses the mesh
-/// (OFF cannot carry tags), or when the reader refuses what was written and `strict`
+/// (OFF cannot carry tags or texture coordinates), or when the reader refuses what was written and `strict`
 /// is false (a cage with out-of-range indices, say, is written as it is and refused on
 /// reading, rightly). With `strict`, the reader must accept it.
 pub fn write_and_read(mesh: &PolyMesh, format: MeshFormat, strict: bool) -> Option<PolyMesh> {
     let mut bytes = Vec::new();
     if let Err(e) = write_mesh_to(&mut bytes, mesh, format) {
-        let has_tags = mesh.tags != SubdivisionTags::default();
+        // OFF has no place for tags or texture coordinates.
+        let has_tags = mesh.tags != SubdivisionTags::default() || mesh.uvs.is_some();
         assert!(
             format == MeshFormat::Off && has_tags,
             "{format:?} writer refused a mesh: {e}"
@@ -248,6 +278,13 @@ pub fn assert_tessellation(t: &TriMesh, faces: usize, moderate: bool) {
     }
     for (k, &s) in t.same_point.iter().enumerate() {
         assert!((s as usize) < nv, "vertex {k} a copy of vertex {s} of {nv}");
+    }
+    if let Some(uvs) = &t.uvs {
+        assert_eq!(uvs.len(), 2 * nv, "one (s, t) per vertex");
+        assert!(
+            !moderate || uvs.iter().all(|x| x.is_finite()),
+            "non-finite tessellation texture coordinate from a moderate cage"
+        );
     }
     if moderate {
         assert!(

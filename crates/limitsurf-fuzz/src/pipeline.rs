@@ -9,8 +9,8 @@ use crate::checks::{assert_tessellation, difference, moderate, write_and_read, F
 use limitsurf::eval::{EvalOptions, Evaluator, LimitSample};
 use limitsurf::io::MeshFormat;
 use limitsurf::mesh::{
-    BoundaryInterpolation, Corner, Crease, CreaseMethod, PolyMesh, SubdivisionTags,
-    TriangleSubdivision, INFINITELY_SHARP,
+    BoundaryInterpolation, Corner, Crease, CreaseMethod, FaceVarying, FvarInterpolation, PolyMesh,
+    SubdivisionTags, TriangleSubdivision, INFINITELY_SHARP,
 };
 use limitsurf::refine::{RefineOptions, RefinementPlan};
 use limitsurf::scheme::{Bounded, CatmullClark, CustomScheme, Scheme};
@@ -124,6 +124,8 @@ pub struct PipelineCase {
     pub ring_density: u32,
     /// Points `(face, u, v)` to evaluate.
     pub points: Vec<(usize, f64, f64)>,
+    /// The face-varying rule of the cage's texture coordinates (when it has some).
+    pub fvar: FvarInterpolation,
 }
 
 impl PipelineCase {
@@ -184,8 +186,14 @@ impl PipelineCase {
         // The centre of each of the first faces, so that every case evaluates something.
         let nf = cage.faces.len();
         points.extend((0..nf.min(2)).map(|f| (f, 0.5, 0.5)));
+        let mut mesh = cage.into_mesh();
+        // The scheme byte's high bits (unused by the scheme choice) give texture
+        // coordinates: islands of faces, placed from the positions (NaN included).
+        if scheme_byte & 16 != 0 {
+            with_islands(&mut mesh, 1 + u32::from(scheme_byte >> 5) % 3);
+        }
         PipelineCase {
-            mesh: cage.into_mesh(),
+            mesh,
             scheme,
             lambda,
             boundary,
@@ -197,8 +205,30 @@ impl PipelineCase {
             tessellate_levels,
             ring_density,
             points,
+            fvar: FvarInterpolation::ALL[usize::from(scheme_byte >> 5) % 6],
         }
     }
+}
+
+/// Texture coordinates keyed by (vertex, island), the island of face f being f mod
+/// `islands`: seams between islands, values from the positions.
+fn with_islands(mesh: &mut PolyMesh, islands: u32) {
+    let mut keys = std::collections::HashMap::new();
+    let (mut values, mut indices) = (Vec::new(), Vec::new());
+    let faces: Vec<Vec<u32>> = mesh.faces().map(<[u32]>::to_vec).collect();
+    for (f, face) in faces.iter().enumerate() {
+        let island = f as u32 % islands;
+        for &v in face {
+            let next = keys.len() as u32;
+            indices.push(*keys.entry((v, island)).or_insert_with(|| {
+                let p = mesh.positions.get(3 * v as usize..3 * v as usize + 3);
+                let (x, y) = p.map_or((0.0, 0.0), |p| (p[0], p[1]));
+                values.extend([x + 3.0 * f64::from(island), y]);
+                next
+            }));
+        }
+    }
+    mesh.uvs = Some(FaceVarying { values, indices });
 }
 
 /// A cage being decoded: positions, faces and tags, edited in place.
@@ -442,6 +472,27 @@ fn run(case: &PipelineCase) {
     }
     if let Some(t) = case.triangles {
         rules = rules.with_triangles(t);
+    }
+    rules = rules.with_fvar(case.fvar);
+    if mesh.uvs.is_some() {
+        // Texture coordinates refine with the cage (or are refused with it).
+        if let Ok(out) =
+            limitsurf::limit::refine_cage(&mesh, scheme, case.refine_levels, &rules, true)
+        {
+            let uvs = out
+                .uvs
+                .as_ref()
+                .expect("a refined textured cage keeps its texture coordinates");
+            assert_eq!(
+                uvs.indices.len(),
+                out.face_vertices.len(),
+                "one value per refined corner"
+            );
+            assert!(
+                !moderate || uvs.values.iter().all(|x| x.is_finite()),
+                "non-finite texture coordinate from a moderate cage"
+            );
+        }
     }
 
     // Validate (with the commands' manifold fallback) and refine.
