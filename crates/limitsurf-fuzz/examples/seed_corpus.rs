@@ -51,7 +51,21 @@ fn meshes() -> Vec<(&'static str, PolyMesh)> {
         ("pyramid-5", shapes::pyramid(5)),
         ("creased-cube", shapes::creased_cube()),
         ("cube-normals", with_normals(shapes::cube())),
+        ("cube-uv-islands", with_uv_islands(shapes::cube())),
     ]
+}
+
+/// Texture coordinates with a seam between every pair of faces (one island per face).
+fn with_uv_islands(mut mesh: PolyMesh) -> PolyMesh {
+    let corners = mesh.face_vertices.len() as u32;
+    let values = (0..corners)
+        .flat_map(|c| [f64::from(c % 4) * 0.25, f64::from(c / 4) * 0.125])
+        .collect();
+    mesh.uvs = Some(limitsurf::mesh::FaceVarying {
+        values,
+        indices: (0..corners).collect(),
+    });
+    mesh
 }
 
 const OBJ_BY_HAND: &[(&str, &str)] = &[
@@ -180,7 +194,7 @@ fn pipeline_seeds() {
 
 fn main() {
     for (name, mesh) in meshes() {
-        if mesh.tags.is_empty() {
+        if mesh.tags.is_empty() && mesh.uvs.is_none() {
             put(
                 "off",
                 &format!("{name}.off"),
