@@ -111,6 +111,8 @@ fn bad_view_requests_exit_2_and_keep_the_old_page() {
     let dir = scratch("view-bad");
     let mesh = dir.join("cube.obj");
     shape("cube", &mesh);
+    let torus = dir.join("torus.obj");
+    shape("torus-12x8", &torus);
     let page = dir.join("old.html");
     std::fs::write(&page, "the old page").unwrap();
     let bad_mesh = dir.join("bad.obj");
@@ -123,8 +125,8 @@ fn bad_view_requests_exit_2_and_keep_the_old_page() {
         (vec![s(&mesh), "--methods", "uniform,sideways"], "sideways"),
         (vec![s(&mesh), "--boundary", "sometimes"], "sometimes"),
         (
-            vec![s(&mesh), "-n", "7"],
-            "budget of 64 MiB; --levels 6 would fit",
+            vec![s(&torus), "-n", "6"],
+            "budget of 64 MiB; --levels 5 would fit",
         ),
     ];
     for (args, part) in cases {
@@ -147,5 +149,5 @@ fn bad_view_requests_exit_2_and_keep_the_old_page() {
         .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
         .collect();
     names.sort();
-    assert_eq!(names, ["bad.obj", "cube.obj", "old.html"]);
+    assert_eq!(names, ["bad.obj", "cube.obj", "old.html", "torus.obj"]);
 }

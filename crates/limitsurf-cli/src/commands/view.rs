@@ -120,10 +120,11 @@ fn chosen_methods(names: &[String]) -> Result<Vec<Method>> {
 /// naming the largest level that would.
 fn check_page_size(mesh: &limitsurf::mesh::PolyMesh, levels: u32, methods: usize) -> Result<()> {
     // Each face of the cage becomes (size) quads at level 1 and 4× as many at each
-    // level after; each quad two triangles. The accurate methods add up to about 20%.
+    // level after; each quad two triangles. The accurate methods add a few percent
+    // (`adaptive` 12% on the Figure-1 shape, the others 1–4%): 2.1 per quad in all.
     let bytes = |n: u32| {
         let quads = mesh.face_vertices.len() as f64 * 4f64.powi(n.max(1) as i32 - 1);
-        viewer::estimated_bytes(methods, 2.4 * quads)
+        viewer::estimated_bytes(methods, 2.1 * quads)
     };
     let budget = PAGE_BUDGET as f64;
     if bytes(levels) <= budget {

@@ -49,11 +49,11 @@ use serde_json::{json, Value};
 
 /// The largest embedded data a page may carry, bytes.
 pub const PAGE_BUDGET: usize = 64 << 20;
-/// Embedded bytes per triangle of a polygonization, an upper bound: its share of
-/// vertices (about one half, 24 bytes each), its indices (12), its deviation (4) and its
-/// share of polygon edges (about one, 8), as base64 (4/3), rounded up. Measured: 48 on
-/// the Figure-1 shape at level 3 (4.7 MiB for its six polygonizations).
-pub const BYTES_PER_TRIANGLE: f64 = 64.0;
+/// Embedded bytes per triangle of a polygonization: its share of vertices (about one
+/// half, 24 bytes each), its indices (12), its deviation (4) and its share of polygon
+/// edges (about one, 8), as base64 (4/3). Measured: 48.0 on `torus-12x8` at level 4,
+/// 48.7 on the Figure-1 shape at level 3, 49.9 on `grid-4x3` at level 3.
+pub const BYTES_PER_TRIANGLE: f64 = 50.0;
 /// EVs the page can frame; beyond this many the button cycles through the first ones.
 pub const MAX_EVS: usize = 4096;
 /// Zoom of the EV view, in sizes of the EV's faces at the polygonization's level (the
@@ -90,7 +90,8 @@ pub struct PageInput<'a> {
 }
 
 /// The embedded bytes of a page of `methods` polygonizations of about `triangles`
-/// triangles each (an upper bound, from [`BYTES_PER_TRIANGLE`]).
+/// triangles each, from [`BYTES_PER_TRIANGLE`]: an estimate, for refusing early; the
+/// page [`page`] builds is measured and refused above [`PAGE_BUDGET`] too.
 pub fn estimated_bytes(methods: usize, triangles: f64) -> f64 {
     methods as f64 * triangles * BYTES_PER_TRIANGLE
 }
