@@ -169,6 +169,34 @@ test('the EV button frames the nearest EV, then each of the others in turn', asy
   await tab.close();
 });
 
+test('the mouse orbits, pans and zooms', async () => {
+  const { fan } = await ready;
+  const { tab, problems } = await open(fan);
+  const state = () => tab.evaluate(() => window.viewerState());
+  const drag = async (shift) => {
+    if (shift) await tab.keyboard.down('Shift');
+    await tab.mouse.move(500, 300);
+    await tab.mouse.down();
+    await tab.mouse.move(560, 330, { steps: 4 });
+    await tab.mouse.up();
+    if (shift) await tab.keyboard.up('Shift');
+  };
+  const start = await state();
+  await andRedraw(tab, () => drag(false));
+  const orbited = await state();
+  assert.ok(orbited.az !== start.az && orbited.el !== start.el, 'a drag orbits');
+  assert.deepEqual(orbited.target, start.target);
+  await andRedraw(tab, () => drag(true));
+  const panned = await state();
+  assert.notDeepEqual(panned.target, orbited.target, 'a shift-drag pans');
+  assert.equal(panned.az, orbited.az);
+  await andRedraw(tab, () => tab.mouse.wheel(0, -240));
+  const zoomed = await state();
+  assert.ok(zoomed.dist < panned.dist, `the wheel zooms in: ${panned.dist} → ${zoomed.dist}`);
+  assert.deepEqual(problems, []);
+  await tab.close();
+});
+
 // ---- deviation colours against the CPU renderer --------------------------------------
 
 /// The colour map's sRGB colour at t (the page's stops, linear between them, as
