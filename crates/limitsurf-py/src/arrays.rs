@@ -7,15 +7,28 @@ use pyo3::prelude::*;
 
 /// An (N, 3) float64 array as xyz triples, or an error naming `name`.
 pub fn points(name: &str, array: &Bound<'_, PyAny>) -> PyResult<Vec<f64>> {
-    let array = array
-        .cast::<PyArray2<f64>>()
-        .map_err(|_| argument(name, "expected a 2-D float64 numpy array of shape (N, 3)"))?;
+    columns(name, array, 3)
+}
+
+/// An (N, 2) float64 array as pairs (texture coordinates), or an error naming `name`.
+pub fn pairs(name: &str, array: &Bound<'_, PyAny>) -> PyResult<Vec<f64>> {
+    columns(name, array, 2)
+}
+
+/// An (N, `width`) float64 array, row after row, or an error naming `name`.
+fn columns(name: &str, array: &Bound<'_, PyAny>, width: usize) -> PyResult<Vec<f64>> {
+    let array = array.cast::<PyArray2<f64>>().map_err(|_| {
+        argument(
+            name,
+            format!("expected a 2-D float64 numpy array of shape (N, {width})"),
+        )
+    })?;
     let view = array.readonly();
     let shape = view.shape();
-    if shape[1] != 3 {
+    if shape[1] != width {
         return Err(argument(
             name,
-            format!("expected shape (N, 3), got ({}, {})", shape[0], shape[1]),
+            format!("expected shape (N, {width}), got ({}, {})", shape[0], shape[1]),
         ));
     }
     Ok(view.as_array().iter().copied().collect())

@@ -1,8 +1,8 @@
 //! `limitsurf.Mesh`, `limitsurf.read` and `limitsurf.shape`.
 
-use crate::arrays::{points, to_points, vector};
+use crate::arrays::{points, to_points, to_rows, vector};
 use crate::errors::{argument, to_py};
-use crate::scheme::{cage_rules, scheme_of};
+use crate::scheme::{cage_rules, scheme_of, with_fvar};
 use limitsurf::mesh::{MeshInfo, PolyMesh, Topology};
 use numpy::{PyArray1, PyArray2};
 use pyo3::prelude::*;
@@ -19,16 +19,21 @@ pub struct PyMesh {
 
 #[pymethods]
 impl PyMesh {
-    /// Mesh(vertices, faces, face_sizes=None): vertices an (N, 3) float64 array; faces a
-    /// list of index lists, an (M, k) integer array (every face of k corners), or a flat
-    /// integer array with `face_sizes` giving each face's corner count. Indices are
-    /// 0-based and checked against N.
+    /// Mesh(vertices, faces, face_sizes=None, uvs=None, uv_indices=None): vertices an
+    /// (N, 3) float64 array; faces a list of index lists, an (M, k) integer array (every
+    /// face of k corners), or a flat integer array with `face_sizes` giving each face's
+    /// corner count. Indices are 0-based and checked against N. Texture coordinates:
+    /// `uvs` a (K, 2) float64 array of values and `uv_indices` the value of each face
+    /// corner (a flat int64 array in the order of `face_indices`); without
+    /// `uv_indices`, one value per vertex (K = N).
     #[new]
-    #[pyo3(signature = (vertices, faces, face_sizes=None))]
+    #[pyo3(signature = (vertices, faces, face_sizes=None, uvs=None, uv_indices=None))]
     fn new(
         vertices: &Bound<'_, PyAny>,
         faces: &Bound<'_, PyAny>,
         face_sizes: Option<&Bound<'_, PyAny>>,
+        uvs: Option<&Bound<'_, PyAny>>,
+        uv_indices: Option<&Bound<'_, PyAny>>,
     ) -> PyResult<Self> {
         let positions = points("vertices", vertices)?;
         let (sizes, indices) = faces_of(faces, face_sizes)?;
@@ -46,13 +51,30 @@ impl PyMesh {
                 ),
             ));
         }
-        let mesh = PolyMesh {
+        let mut mesh = PolyMesh {
             positions,
             face_sizes: sizes,
             face_vertices: indices.iter().map(|&v| v as u32).collect(),
             ..PolyMesh::default()
         };
+        mesh.uvs = texture_of(uvs, uv_indices, &mesh)?;
         Ok(PyMesh { inner: mesh })
+    }
+
+    /// Texture coordinate values, a (K, 2) float64 array, or None.
+    #[getter]
+    fn uvs<'py>(&self, py: Python<'py>) -> Option<Bound<'py, PyArray2<f64>>> {
+        let t = self.inner.uvs.as_ref()?;
+        let rows: Vec<[f64; 2]> = t.values.chunks_exact(2).map(|p| [p[0], p[1]]).collect();
+        Some(to_rows(py, &rows))
+    }
+
+    /// The texture coordinate value of each face corner, a flat int64 array in the
+    /// order of `face_indices`, or None.
+    #[getter]
+    fn uv_indices<'py>(&self, py: Python<'py>) -> Option<Bound<'py, PyArray1<i64>>> {
+        let t = self.inner.uvs.as_ref()?;
+        Some(PyArray1::from_vec(py, t.indices.iter().map(|&i| i64::from(i)).collect()))
     }
 
     /// Vertex positions, an (N, 3) float64 array (a copy).
@@ -120,10 +142,13 @@ impl PyMesh {
     }
 
     /// refine(levels, scheme=None, boundary=None, crease_method=None,
-    /// triangles=None, limit=False): the mesh refined `levels` times. With `limit`, the
-    /// vertices are pushed to the limit surface and carry its normals. Rules not given
-    /// are the file's (its `t` tags), else the defaults.
-    #[pyo3(signature = (levels, scheme=None, boundary=None, crease_method=None, triangles=None, limit=false))]
+    /// triangles=None, limit=False, fvar=None): the mesh refined `levels` times. With
+    /// `limit`, the vertices are pushed to the limit surface and carry its normals.
+    /// Texture coordinates are refined with it under the face-varying rule `fvar`
+    /// (`none`, `corners-only`, `corners-plus1`, `corners-plus2`, `boundaries` (the
+    /// default, OpenSubdiv's) or `all`). Rules not given are the file's (its `t` tags),
+    /// else the defaults.
+    #[pyo3(signature = (levels, scheme=None, boundary=None, crease_method=None, triangles=None, limit=false, fvar=None))]
     #[allow(clippy::too_many_arguments)]
     fn refine(
         &self,
@@ -134,9 +159,13 @@ impl PyMesh {
         crease_method: Option<&str>,
         triangles: Option<&str>,
         limit: bool,
+        fvar: Option<&str>,
     ) -> PyResult<PyMesh> {
         let scheme = scheme_of(scheme)?;
-        let options = cage_rules(&self.inner, boundary, crease_method, triangles)?;
+        let options = with_fvar(
+            cage_rules(&self.inner, boundary, crease_method, triangles)?,
+            fvar,
+        )?;
         let mesh = self.inner.clone();
         let out = py
             .detach(move || {
@@ -153,6 +182,61 @@ impl PyMesh {
             self.inner.face_count()
         )
     }
+}
+
+/// The texture coordinates of `Mesh(..., uvs, uv_indices)`, checked against the faces.
+fn texture_of(
+    uvs: Option<&Bound<'_, PyAny>>,
+    uv_indices: Option<&Bound<'_, PyAny>>,
+    mesh: &PolyMesh,
+) -> PyResult<Option<limitsurf::mesh::FaceVarying>> {
+    let Some(uvs) = uvs else {
+        if uv_indices.is_some() {
+            return Err(argument("uv_indices", "given without uvs"));
+        }
+        return Ok(None);
+    };
+    let values = crate::arrays::pairs("uvs", uvs)?;
+    let count = values.len() / 2;
+    let indices: Vec<i64> = match uv_indices {
+        Some(i) => vector("uv_indices", i, "int64")?,
+        None if count == mesh.vertex_count() => {
+            mesh.face_vertices.iter().map(|&v| i64::from(v)).collect()
+        }
+        None => {
+            return Err(argument(
+                "uvs",
+                format!(
+                    "{count} values for {} vertices: give one per vertex, or uv_indices",
+                    mesh.vertex_count()
+                ),
+            ))
+        }
+    };
+    if indices.len() != mesh.face_vertices.len() {
+        return Err(argument(
+            "uv_indices",
+            format!(
+                "{} indices for {} face corners (one per corner, in the order of face_indices)",
+                indices.len(),
+                mesh.face_vertices.len()
+            ),
+        ));
+    }
+    if let Some((i, &v)) = indices
+        .iter()
+        .enumerate()
+        .find(|(_, &v)| v < 0 || v as usize >= count)
+    {
+        return Err(argument(
+            "uv_indices",
+            format!("index {v} at position {i} is not a value (0 to {})", count as i64 - 1),
+        ));
+    }
+    Ok(Some(limitsurf::mesh::FaceVarying {
+        values,
+        indices: indices.iter().map(|&v| v as u32).collect(),
+    }))
 }
 
 /// (sizes, flat indices) of the `faces` argument in any of its three forms.

@@ -127,6 +127,15 @@ pub fn cage_rules(
         .with_file_rules(&rules_of(boundary, crease_method, triangles)?))
 }
 
+/// `rules` with the face-varying rule `fvar=` (texture coordinates), when given.
+pub fn with_fvar(
+    rules: limitsurf::refine::RefineOptions,
+    fvar: Option<&str>,
+) -> PyResult<limitsurf::refine::RefineOptions> {
+    let given = limitsurf::catalog::rules(None, None, None, fvar).map_err(to_py)?;
+    Ok(rules.with_file_rules(&given))
+}
+
 /// The rules of `boundary=`, `crease_method=` and `triangles=` (each None when not
 /// given).
 pub fn rules_of(

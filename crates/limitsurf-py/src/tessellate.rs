@@ -3,7 +3,7 @@
 use crate::arrays::{to_points, to_rows};
 use crate::errors::{argument, to_py};
 use crate::mesh::PyMesh;
-use crate::scheme::{cage_rules, scheme_of};
+use crate::scheme::{cage_rules, scheme_of, with_fvar};
 use limitsurf::refine::RefineOptions;
 use limitsurf::tessellate::{Method, TessellateOptions};
 use numpy::PyArray1;
@@ -11,13 +11,15 @@ use pyo3::prelude::*;
 use pyo3::types::PyDict;
 
 /// tessellate(mesh, method, levels=3, scheme=None, ring_density=1,
-/// boundary=None, crease_method=None, triangles=None): the triangle mesh of a
-/// polygonization, as a dict of arrays: "vertices" (N, 3), "normals" (N, 3) unit limit
-/// normals, "triangles" (M, 3) int64, counter-clockwise, and each vertex's provenance
-/// "face" (N,) int64, "u", "v" (N,) float64 (the (face, u, v) `Evaluator.evaluate`
-/// takes).
+/// boundary=None, crease_method=None, triangles=None, fvar=None): the triangle mesh of
+/// a polygonization, as a dict of arrays: "vertices" (N, 3), "normals" (N, 3) unit
+/// limit normals, "triangles" (M, 3) int64, counter-clockwise, and each vertex's
+/// provenance "face" (N,) int64, "u", "v" (N,) float64 (the (face, u, v)
+/// `Evaluator.evaluate` takes); for a cage with texture coordinates also "uvs" (N, 2),
+/// the limit of its values at each vertex under the face-varying rule `fvar`
+/// (vertices on a seam are copied, one per side).
 #[pyfunction]
-#[pyo3(signature = (mesh, method, levels=3, scheme=None, ring_density=1, boundary=None, crease_method=None, triangles=None))]
+#[pyo3(signature = (mesh, method, levels=3, scheme=None, ring_density=1, boundary=None, crease_method=None, triangles=None, fvar=None))]
 #[allow(clippy::too_many_arguments)]
 pub fn tessellate<'py>(
     py: Python<'py>,
@@ -29,10 +31,14 @@ pub fn tessellate<'py>(
     boundary: Option<&str>,
     crease_method: Option<&str>,
     triangles: Option<&str>,
+    fvar: Option<&str>,
 ) -> PyResult<Bound<'py, PyDict>> {
     let method = method_of(method)?;
     let scheme = scheme_of(scheme)?;
-    let rules = cage_rules(&mesh.inner, boundary, crease_method, triangles)?;
+    let rules = with_fvar(
+        cage_rules(&mesh.inner, boundary, crease_method, triangles)?,
+        fvar,
+    )?;
     let options = TessellateOptions::default()
         .with_levels(levels)
         .with_ring_density(ring_density)
@@ -52,6 +58,10 @@ pub fn tessellate<'py>(
     let v: Vec<f64> = out.provenance.iter().map(|p| p.v).collect();
     d.set_item("u", PyArray1::from_vec(py, u))?;
     d.set_item("v", PyArray1::from_vec(py, v))?;
+    if let Some(uvs) = out.uvs {
+        let rows: Vec<[f64; 2]> = uvs.chunks_exact(2).map(|p| [p[0], p[1]]).collect();
+        d.set_item("uvs", to_rows(py, &rows))?;
+    }
     Ok(d)
 }
 

@@ -33,9 +33,15 @@ class Mesh:
         vertices: FloatArray,
         faces: Union[Sequence[Sequence[int]], IntArray],
         face_sizes: Optional[IntArray] = None,
+        uvs: Optional[FloatArray] = None,
+        uv_indices: Optional[IntArray] = None,
     ) -> None: ...
     @property
     def vertices(self) -> FloatArray: ...
+    @property
+    def uvs(self) -> Optional[FloatArray]: ...
+    @property
+    def uv_indices(self) -> Optional[IntArray]: ...
     @property
     def face_sizes(self) -> IntArray: ...
     @property
@@ -58,6 +64,7 @@ class Mesh:
         crease_method: Optional[str] = None,
         triangles: Optional[str] = None,
         limit: bool = False,
+        fvar: Optional[str] = None,
     ) -> "Mesh": ...
     @staticmethod
     def from_trimesh(mesh: object) -> "Mesh": ...
@@ -120,6 +127,7 @@ def tessellate(
     boundary: Optional[str] = None,
     crease_method: Optional[str] = None,
     triangles: Optional[str] = None,
+    fvar: Optional[str] = None,
 ) -> Dict[str, npt.NDArray]: ...
 def methods() -> List[str]: ...
 def compare(
