@@ -28,7 +28,10 @@ fn columns(name: &str, array: &Bound<'_, PyAny>, width: usize) -> PyResult<Vec<f
     if shape[1] != width {
         return Err(argument(
             name,
-            format!("expected shape (N, {width}), got ({}, {})", shape[0], shape[1]),
+            format!(
+                "expected shape (N, {width}), got ({}, {})",
+                shape[0], shape[1]
+            ),
         ));
     }
     Ok(view.as_array().iter().copied().collect())
