@@ -74,7 +74,10 @@ impl PyMesh {
     #[getter]
     fn uv_indices<'py>(&self, py: Python<'py>) -> Option<Bound<'py, PyArray1<i64>>> {
         let t = self.inner.uvs.as_ref()?;
-        Some(PyArray1::from_vec(py, t.indices.iter().map(|&i| i64::from(i)).collect()))
+        Some(PyArray1::from_vec(
+            py,
+            t.indices.iter().map(|&i| i64::from(i)).collect(),
+        ))
     }
 
     /// Vertex positions, an (N, 3) float64 array (a copy).
@@ -230,7 +233,10 @@ fn texture_of(
     {
         return Err(argument(
             "uv_indices",
-            format!("index {v} at position {i} is not a value (0 to {})", count as i64 - 1),
+            format!(
+                "index {v} at position {i} is not a value (0 to {})",
+                count as i64 - 1
+            ),
         ));
     }
     Ok(Some(limitsurf::mesh::FaceVarying {

@@ -87,14 +87,7 @@ pub fn run(args: &EvalArgs) -> Result<()> {
         text.push_str(&format_sample(&s, args.normals));
         if let Some(t) = texture_samples.as_mut().and_then(Iterator::next) {
             let t = t.map_err(at)?;
-            for x in [
-                t.uv[0],
-                t.uv[1],
-                t.du[0],
-                t.du[1],
-                t.dv[0],
-                t.dv[1],
-            ] {
+            for x in [t.uv[0], t.uv[1], t.du[0], t.du[1], t.dv[0], t.dv[1]] {
                 text.push(' ');
                 text.push_str(&g17(x));
             }
