@@ -37,11 +37,14 @@ impl PolyMesh {
     }
 
     /// The texture coordinates if they name one value per face corner, every index in
-    /// range (writers ignore inconsistent ones rather than emit a contradictory file).
+    /// range, and there is a corner at all (writers ignore inconsistent ones rather than
+    /// emit a contradictory file, and a mesh without faces has nothing to attach them
+    /// to).
     pub fn usable_uvs(&self) -> Option<&super::FaceVarying> {
         self.uvs.as_ref().filter(|t| {
             let count = t.value_count();
-            t.indices.len() == self.face_vertices.len()
+            !t.indices.is_empty()
+                && t.indices.len() == self.face_vertices.len()
                 && t.indices.iter().all(|&i| (i as usize) < count)
         })
     }
