@@ -2,28 +2,7 @@
 //! `Float32Array` and `Uint32Array` read back in the browser), and the JSON that carries
 //! them inside a `<script type="application/json">`.
 
-const ALPHABET: &[u8; 64] = b"ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
-
-/// Standard base64 (RFC 4648, with `=` padding), what the browser's `atob` decodes.
-pub(super) fn base64(bytes: &[u8]) -> String {
-    let mut out = String::with_capacity(bytes.len().div_ceil(3) * 4);
-    for chunk in bytes.chunks(3) {
-        let b = [
-            chunk[0],
-            chunk.get(1).copied().unwrap_or(0),
-            chunk.get(2).copied().unwrap_or(0),
-        ];
-        let n = (u32::from(b[0]) << 16) | (u32::from(b[1]) << 8) | u32::from(b[2]);
-        for k in 0..4 {
-            if k <= chunk.len() {
-                out.push(char::from(ALPHABET[(n >> (18 - 6 * k) & 63) as usize]));
-            } else {
-                out.push('=');
-            }
-        }
-    }
-    out
-}
+use limitsurf::io::base64::encode as base64;
 
 /// `values` as 32-bit floats, base64; `None` when one of them is not finite as an f32
 /// (the caller's values are in the page's unit frame, so that means a broken input).
@@ -83,16 +62,6 @@ fn replace_chars(text: &str, escapes: &[(char, &str)]) -> String {
 #[cfg(test)]
 mod tests {
     use super::*;
-
-    #[test]
-    fn base64_is_rfc_4648s() {
-        let encoded = ["", "Zg==", "Zm8=", "Zm9v", "Zm9vYmFy"].map(String::from);
-        assert_eq!(
-            ["", "f", "fo", "foo", "foobar"].map(|t| base64(t.as_bytes())),
-            encoded
-        );
-        assert_eq!(base64(&[0xff, 0xfe, 0xfd]), "//79");
-    }
 
     #[test]
     fn arrays_are_little_endian_and_non_finite_floats_are_refused() {

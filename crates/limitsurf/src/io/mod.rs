@@ -48,6 +48,7 @@
 //! follows before anything is reserved. Errors are [`Error::InvalidInput`] naming the
 //! line, or the element and its index, or the byte offset at fault.
 
+pub mod base64;
 pub mod gltf;
 mod obj;
 mod obj_tags;

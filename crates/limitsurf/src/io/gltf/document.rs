@@ -113,7 +113,10 @@ fn describe(primitive: &Primitive, form: GltfForm) -> (Vec<u8>, Vec<u8>) {
     }));
     let mut buffer_json = json!({ "byteLength": buffer.len() });
     if form == GltfForm::Embedded {
-        let uri = format!("data:application/octet-stream;base64,{}", base64(&buffer));
+        let uri = format!(
+            "data:application/octet-stream;base64,{}",
+            crate::io::base64::encode(&buffer)
+        );
         buffer_json["uri"] = json!(uri);
     }
     let mut mesh = json!({
@@ -185,48 +188,9 @@ fn glb(json: &[u8], buffer: &[u8]) -> Result<Vec<u8>> {
     Ok(out)
 }
 
-/// Standard base64 (RFC 4648, with `=` padding), as data URIs use.
-fn base64(bytes: &[u8]) -> String {
-    const ALPHABET: &[u8; 64] = b"ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
-    let mut out = String::with_capacity(bytes.len().div_ceil(3) * 4);
-    for chunk in bytes.chunks(3) {
-        let b = [
-            chunk[0],
-            *chunk.get(1).unwrap_or(&0),
-            *chunk.get(2).unwrap_or(&0),
-        ];
-        let n = u32::from(b[0]) << 16 | u32::from(b[1]) << 8 | u32::from(b[2]);
-        for k in 0..4 {
-            if k <= chunk.len() {
-                out.push(ALPHABET[(n >> (18 - 6 * k) & 63) as usize] as char);
-            } else {
-                out.push('=');
-            }
-        }
-    }
-    out
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
-
-    #[test]
-    fn base64_matches_rfc_4648_examples() {
-        let cases = [
-            ("", ""),
-            ("f", "Zg=="),
-            ("fo", "Zm8="),
-            ("foo", "Zm9v"),
-            ("foob", "Zm9vYg=="),
-            ("fooba", "Zm9vYmE="),
-            ("foobar", "Zm9vYmFy"),
-        ];
-        for (text, encoded) in cases {
-            assert_eq!(base64(text.as_bytes()), encoded);
-        }
-        assert_eq!(base64(&[0xFF, 0xFE, 0xFD]), "//79");
-    }
 
     #[test]
     fn an_empty_primitive_is_refused() {
